@@ -1,4 +1,5 @@
 set(classes
+  vtkSilhouetteAlgorithm
   vtkSilhouetteConeSource
   vtkVisualHull)
 

@@ -38,16 +38,6 @@ vtkSilhouetteConeSource::vtkSilhouetteConeSource()
   , Intrinsics{ 1, 0, 0, 0, 1, 0, 0, 0, 1 }
   , Rotation{ 1, 0, 0, 0, 1, 0, 0, 0, 1 }
   , Translation{ 0, 0, 0 }
-  , Threshold(127)
-  , Invert(false)
-  , OpenSize(0)
-  , CloseSize(0)
-  , Tolerance(1)
-  , MinimumArea(4)
-  , NearDepth(0)
-  , FarDepth(0)
-  , UseBoundingBox(false)
-  , Bounds{ 0, 0, 0, 0, 0, 0 }
 {
 }
 
@@ -112,13 +102,7 @@ int vtkSilhouetteConeSource::RequestData(
     std::copy(this->Translation, this->Translation + 3, camera.T.begin());
   }
 
-  csg::SilhouetteOptions options;
-  options.Threshold = this->Threshold;
-  options.Invert = this->Invert;
-  options.OpenSize = this->OpenSize;
-  options.CloseSize = this->CloseSize;
-  options.Tolerance = this->Tolerance;
-  options.MinimumArea = this->MinimumArea;
+  const csg::SilhouetteOptions options = vtkVisualHullConversion::SilhouetteOptionsOf(this);
   csg::Silhouette silhouette;
   vtkImageData* image = this->GetNumberOfInputConnections(0) > 0
     ? vtkImageData::GetData(inputVector[0])
@@ -207,19 +191,8 @@ void vtkSilhouetteConeSource::PrintSelf(ostream& os, vtkIndent indent)
   };
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "BackgroundFileName: " << this->BackgroundFileName << "\n";
-  os << indent << "CameraFileName: " << this->CameraFileName << "\n";
   os << indent << "CameraIndex: " << this->CameraIndex << "\n";
   print("Intrinsics", this->Intrinsics, 9);
   print("Rotation", this->Rotation, 9);
   print("Translation", this->Translation, 3);
-  os << indent << "Threshold: " << this->Threshold << "\n";
-  os << indent << "Invert: " << (this->Invert ? "On" : "Off") << "\n";
-  os << indent << "OpenSize: " << this->OpenSize << "\n";
-  os << indent << "CloseSize: " << this->CloseSize << "\n";
-  os << indent << "Tolerance: " << this->Tolerance << "\n";
-  os << indent << "MinimumArea: " << this->MinimumArea << "\n";
-  os << indent << "NearDepth: " << this->NearDepth << "\n";
-  os << indent << "FarDepth: " << this->FarDepth << "\n";
-  os << indent << "UseBoundingBox: " << (this->UseBoundingBox ? "On" : "Off") << "\n";
-  print("Bounds", this->Bounds, 6);
 }

@@ -36,15 +36,15 @@
 #define vtkSilhouetteConeSource_h
 
 #include "vtkCSGFiltersVisualHullModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSilhouetteAlgorithm.h"
 
 #include <string> // for std::string
 
-class VTKCSGFILTERSVISUALHULL_EXPORT vtkSilhouetteConeSource : public vtkPolyDataAlgorithm
+class VTKCSGFILTERSVISUALHULL_EXPORT vtkSilhouetteConeSource : public vtkSilhouetteAlgorithm
 {
 public:
   static vtkSilhouetteConeSource* New();
-  vtkTypeMacro(vtkSilhouetteConeSource, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSilhouetteConeSource, vtkSilhouetteAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -62,9 +62,7 @@ public:
   ///@}
 
   ///@{
-  /** A camera file and the view in it (defaults none and 0). */
-  vtkSetStdStringFromCharMacro(CameraFileName);
-  vtkGetCharFromStdStringMacro(CameraFileName);
+  /** The view of CameraFileName to use (default 0). */
   vtkSetClampMacro(CameraIndex, int, 0, VTK_INT_MAX);
   vtkGetMacro(CameraIndex, int);
   ///@}
@@ -84,52 +82,6 @@ public:
    * any non-zero scale; false (and an error) when its left 3x3 block is singular. */
   bool SetProjectionMatrix(const double projection[12]);
 
-  ///@{
-  /** Foreground threshold on the 8-bit scale (default 127) and whether foreground is dark
-   * instead (default off). */
-  vtkSetClampMacro(Threshold, double, 0, 255);
-  vtkGetMacro(Threshold, double);
-  vtkSetMacro(Invert, bool);
-  vtkGetMacro(Invert, bool);
-  vtkBooleanMacro(Invert, bool);
-  ///@}
-
-  ///@{
-  /** Diameters in pixels of the morphological opening and closing (default 0: none). */
-  vtkSetClampMacro(OpenSize, int, 0, VTK_INT_MAX);
-  vtkGetMacro(OpenSize, int);
-  vtkSetClampMacro(CloseSize, int, 0, VTK_INT_MAX);
-  vtkGetMacro(CloseSize, int);
-  ///@}
-
-  ///@{
-  /** approxPolyDP distance in pixels (default 1; 0 keeps every contour corner), and the
-   * smallest region or hole kept, in square pixels (default 4). */
-  vtkSetClampMacro(Tolerance, double, 0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Tolerance, double);
-  vtkSetClampMacro(MinimumArea, double, 0, VTK_DOUBLE_MAX);
-  vtkGetMacro(MinimumArea, double);
-  ///@}
-
-  ///@{
-  /** Depth range of the cone along the optical axis (defaults 0: must be set unless
-   * UseBoundingBox). */
-  vtkSetMacro(NearDepth, double);
-  vtkGetMacro(NearDepth, double);
-  vtkSetMacro(FarDepth, double);
-  vtkGetMacro(FarDepth, double);
-  ///@}
-
-  ///@{
-  /** Take the depth range from Bounds (xmin, xmax, ymin, ymax, zmin, zmax) instead (default
-   * off). */
-  vtkSetMacro(UseBoundingBox, bool);
-  vtkGetMacro(UseBoundingBox, bool);
-  vtkBooleanMacro(UseBoundingBox, bool);
-  vtkSetVector6Macro(Bounds, double);
-  vtkGetVector6Macro(Bounds, double);
-  ///@}
-
 protected:
   vtkSilhouetteConeSource();
   ~vtkSilhouetteConeSource() override;
@@ -140,21 +92,10 @@ protected:
 
   std::string FileName;
   std::string BackgroundFileName;
-  std::string CameraFileName;
   int CameraIndex;
   double Intrinsics[9];
   double Rotation[9];
   double Translation[3];
-  double Threshold;
-  bool Invert;
-  int OpenSize;
-  int CloseSize;
-  double Tolerance;
-  double MinimumArea;
-  double NearDepth;
-  double FarDepth;
-  bool UseBoundingBox;
-  double Bounds[6];
 
 private:
   vtkSilhouetteConeSource(const vtkSilhouetteConeSource&) = delete;

@@ -42,17 +42,7 @@ void AddField(vtkFieldData* fieldData, const char* name, Value value)
 
 //------------------------------------------------------------------------------
 vtkVisualHull::vtkVisualHull()
-  : Threshold(127)
-  , Invert(false)
-  , OpenSize(0)
-  , CloseSize(0)
-  , Tolerance(1)
-  , MinimumArea(4)
-  , NearDepth(0)
-  , FarDepth(0)
-  , UseBoundingBox(false)
-  , Bounds{ 0, 0, 0, 0, 0, 0 }
-  , NumberOfThreads(0)
+  : NumberOfThreads(0)
   , OutputTriangles(true)
 {
 }
@@ -124,13 +114,7 @@ int vtkVisualHull::RequestData(
     const std::string directory = this->ImageDirectory.empty()
       ? vtkVisualHullConversion::DirectoryOf(this->CameraFileName)
       : this->ImageDirectory + "/";
-    csg::SilhouetteOptions options;
-    options.Threshold = this->Threshold;
-    options.Invert = this->Invert;
-    options.OpenSize = this->OpenSize;
-    options.CloseSize = this->CloseSize;
-    options.Tolerance = this->Tolerance;
-    options.MinimumArea = this->MinimumArea;
+    const csg::SilhouetteOptions options = vtkVisualHullConversion::SilhouetteOptionsOf(this);
     std::vector<csg::Silhouette> silhouettes(cameras.size());
     for (size_t i = 0; i < cameras.size(); ++i)
     {
@@ -200,20 +184,7 @@ int vtkVisualHull::RequestData(
 void vtkVisualHull::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "CameraFileName: " << this->CameraFileName << "\n";
   os << indent << "ImageDirectory: " << this->ImageDirectory << "\n";
-  os << indent << "Threshold: " << this->Threshold << "\n";
-  os << indent << "Invert: " << (this->Invert ? "On" : "Off") << "\n";
-  os << indent << "OpenSize: " << this->OpenSize << "\n";
-  os << indent << "CloseSize: " << this->CloseSize << "\n";
-  os << indent << "Tolerance: " << this->Tolerance << "\n";
-  os << indent << "MinimumArea: " << this->MinimumArea << "\n";
-  os << indent << "NearDepth: " << this->NearDepth << "\n";
-  os << indent << "FarDepth: " << this->FarDepth << "\n";
-  os << indent << "UseBoundingBox: " << (this->UseBoundingBox ? "On" : "Off") << "\n";
-  os << indent << "Bounds: " << this->Bounds[0] << " " << this->Bounds[1] << " "
-     << this->Bounds[2] << " " << this->Bounds[3] << " " << this->Bounds[4] << " "
-     << this->Bounds[5] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "OutputTriangles: " << (this->OutputTriangles ? "On" : "Off") << "\n";
 }

@@ -38,60 +38,21 @@
 #define vtkVisualHull_h
 
 #include "vtkCSGFiltersVisualHullModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSilhouetteAlgorithm.h"
 
 #include <string> // for std::string
 
-class VTKCSGFILTERSVISUALHULL_EXPORT vtkVisualHull : public vtkPolyDataAlgorithm
+class VTKCSGFILTERSVISUALHULL_EXPORT vtkVisualHull : public vtkSilhouetteAlgorithm
 {
 public:
   static vtkVisualHull* New();
-  vtkTypeMacro(vtkVisualHull, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkVisualHull, vtkSilhouetteAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The camera file (default none) and the folder of its images (default none: the
-   * camera file's folder). */
-  vtkSetStdStringFromCharMacro(CameraFileName);
-  vtkGetCharFromStdStringMacro(CameraFileName);
+  /** The folder of the camera file's images (default none: the camera file's folder). */
   vtkSetStdStringFromCharMacro(ImageDirectory);
   vtkGetCharFromStdStringMacro(ImageDirectory);
-  ///@}
-
-  ///@{
-  /** Silhouette extraction, as vtkSilhouetteConeSource: Threshold (default 127), Invert
-   * (off), OpenSize and CloseSize (0), Tolerance (1 pixel), MinimumArea (4 square pixels). */
-  vtkSetClampMacro(Threshold, double, 0, 255);
-  vtkGetMacro(Threshold, double);
-  vtkSetMacro(Invert, bool);
-  vtkGetMacro(Invert, bool);
-  vtkBooleanMacro(Invert, bool);
-  vtkSetClampMacro(OpenSize, int, 0, VTK_INT_MAX);
-  vtkGetMacro(OpenSize, int);
-  vtkSetClampMacro(CloseSize, int, 0, VTK_INT_MAX);
-  vtkGetMacro(CloseSize, int);
-  vtkSetClampMacro(Tolerance, double, 0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Tolerance, double);
-  vtkSetClampMacro(MinimumArea, double, 0, VTK_DOUBLE_MAX);
-  vtkGetMacro(MinimumArea, double);
-  ///@}
-
-  ///@{
-  /** Depth range of every cone (defaults 0: must be set unless UseBoundingBox). */
-  vtkSetMacro(NearDepth, double);
-  vtkGetMacro(NearDepth, double);
-  vtkSetMacro(FarDepth, double);
-  vtkGetMacro(FarDepth, double);
-  ///@}
-
-  ///@{
-  /** Cones over the depths of Bounds (xmin, xmax, ymin, ymax, zmin, zmax), the hull
-   * clipped to them (default off). */
-  vtkSetMacro(UseBoundingBox, bool);
-  vtkGetMacro(UseBoundingBox, bool);
-  vtkBooleanMacro(UseBoundingBox, bool);
-  vtkSetVector6Macro(Bounds, double);
-  vtkGetVector6Macro(Bounds, double);
   ///@}
 
   ///@{
@@ -115,18 +76,7 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
-  std::string CameraFileName;
   std::string ImageDirectory;
-  double Threshold;
-  bool Invert;
-  int OpenSize;
-  int CloseSize;
-  double Tolerance;
-  double MinimumArea;
-  double NearDepth;
-  double FarDepth;
-  bool UseBoundingBox;
-  double Bounds[6];
   int NumberOfThreads;
   bool OutputTriangles;
 

@@ -11,6 +11,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSilhouetteAlgorithm.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -102,6 +103,18 @@ bool ImageToMat(vtkImageData* image, cv::Mat& mat, std::string* error)
   }
   cv::flip(converted, mat, 0);
   return true;
+}
+
+csg::SilhouetteOptions SilhouetteOptionsOf(vtkSilhouetteAlgorithm* algorithm)
+{
+  csg::SilhouetteOptions options;
+  options.Threshold = algorithm->GetThreshold();
+  options.Invert = algorithm->GetInvert();
+  options.OpenSize = algorithm->GetOpenSize();
+  options.CloseSize = algorithm->GetCloseSize();
+  options.Tolerance = algorithm->GetTolerance();
+  options.MinimumArea = algorithm->GetMinimumArea();
+  return options;
 }
 
 std::string DirectoryOf(const std::string& path)
