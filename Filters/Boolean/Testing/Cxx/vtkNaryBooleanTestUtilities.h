@@ -3,6 +3,7 @@
 #ifndef vtkNaryBooleanTestUtilities_h
 #define vtkNaryBooleanTestUtilities_h
 
+#include "vtkCSGMeshChecks.h"
 #include "vtkCSGTestChecks.h"
 
 #include "vtkCellArray.h"
@@ -10,8 +11,6 @@
 #include "vtkCleanPolyData.h"
 #include "vtkCommand.h"
 #include "vtkCubeSource.h"
-#include "vtkFeatureEdges.h"
-#include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -66,28 +65,8 @@ inline vtkSmartPointer<vtkPolyData> MakeSphere(double cx, double cy, double cz, 
   return mesh;
 }
 
-inline double Volume(vtkPolyData* mesh)
-{
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(mesh);
-  vtkNew<vtkMassProperties> mass;
-  mass->SetInputConnection(triangles->GetOutputPort());
-  mass->Update();
-  return mass->GetVolume();
-}
-
-/** Boundary plus non-manifold edges (0 for a closed 2-manifold with shared points). */
-inline vtkIdType CountOpenEdges(vtkPolyData* mesh)
-{
-  vtkNew<vtkFeatureEdges> edges;
-  edges->SetInputData(mesh);
-  edges->BoundaryEdgesOn();
-  edges->NonManifoldEdgesOn();
-  edges->FeatureEdgesOff();
-  edges->ManifoldEdgesOff();
-  edges->Update();
-  return edges->GetOutput()->GetNumberOfLines();
-}
+using vtkCSGTesting::CountOpenEdges;
+using vtkCSGTesting::Volume;
 
 /** Whether no two points have the same coordinates. */
 inline bool PointsAreUnique(vtkPolyData* mesh)

@@ -3,17 +3,15 @@
 #ifndef vtkVisualHullTestUtilities_h
 #define vtkVisualHullTestUtilities_h
 
+#include "vtkCSGMeshChecks.h"
 #include "vtkCSGTestChecks.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCommand.h"
-#include "vtkFeatureEdges.h"
-#include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 
 #include "csgPaperCases.h"
 #include "csgSyntheticViews.h"
@@ -76,28 +74,8 @@ inline csg::Mesh ToMesh(vtkPolyData* polyData)
   return mesh;
 }
 
-inline double Volume(vtkPolyData* mesh)
-{
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(mesh);
-  vtkNew<vtkMassProperties> mass;
-  mass->SetInputConnection(triangles->GetOutputPort());
-  mass->Update();
-  return mass->GetVolume();
-}
-
-/** Boundary plus non-manifold edges (0 for a closed 2-manifold with shared points). */
-inline vtkIdType CountOpenEdges(vtkPolyData* mesh)
-{
-  vtkNew<vtkFeatureEdges> edges;
-  edges->SetInputData(mesh);
-  edges->BoundaryEdgesOn();
-  edges->NonManifoldEdgesOn();
-  edges->FeatureEdgesOff();
-  edges->ManifoldEdgesOff();
-  edges->Update();
-  return edges->GetOutput()->GetNumberOfLines();
-}
+using vtkCSGTesting::CountOpenEdges;
+using vtkCSGTesting::Volume;
 
 }
 
