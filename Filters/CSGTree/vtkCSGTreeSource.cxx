@@ -29,6 +29,17 @@ int vtkCSGTreeSource::GetPaperSize(int scene, int variant)
 }
 
 //------------------------------------------------------------------------------
+void vtkCSGTreeSource::SetSeedAsIdType(vtkIdType seed)
+{
+  if (seed < 0)
+  {
+    vtkErrorMacro("Seed " << seed << " is negative: seeds are 64-bit unsigned integers.");
+    return;
+  }
+  this->SetSeed(static_cast<vtkTypeUInt64>(seed));
+}
+
+//------------------------------------------------------------------------------
 int vtkCSGTreeSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkCSGTree* output = vtkCSGTree::GetData(outputVector);

@@ -61,6 +61,13 @@ public:
   vtkGetMacro(Seed, vtkTypeUInt64);
   ///@}
 
+  /**
+   * The seed as a vtkIdType, for wrappers without 64-bit unsigned integers
+   * (ParaView 5.11's client-server wrapper skips SetSeed). Seeds are
+   * non-negative: a negative one is an error and leaves the seed unchanged.
+   */
+  void SetSeedAsIdType(vtkIdType seed);
+
   ///@{
   /** Orbit time of the satellites (default 0); the other scenes ignore it. */
   vtkSetMacro(Time, double);

@@ -1,8 +1,10 @@
 <ServerManagerConfiguration>
   <!-- Each proxy maps one vtkCSG class; the algorithms report progress with UpdateProgress.
-       No Seed properties: ParaView 5.11's client-server wrapper skips SetSeed(vtkTypeUInt64),
-       so the classes' default seeds apply. The vtkCSGTree inputs have no DataTypeDomain:
-       ParaView's domains know only VTK's own data types; the pipeline rejects other inputs. -->
+       ParaView 5.11's client-server wrapper skips SetSeed(vtkTypeUInt64): the paper scene's
+       Seed goes through SetSeedAsIdType, and Nary Boolean keeps its class's default seed.
+       The vtkCSGTree inputs have no DataTypeDomain: ParaView's domains know only VTK's own
+       data types; the pipeline rejects other inputs. Proxies whose output is a vtkCSGTree
+       hint the render view to show it with CSGTreeRepresentation, the GPU ray tracer. -->
   <ProxyGroup name="sources">
     <SourceProxy name="CSGSceneReader" class="vtkCSGTreeReader" label="CSG Scene Reader">
       <Documentation short_help="Reads a CSG tree (.csg.json, OpenSCAD .csg)."
@@ -18,17 +20,17 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="csg.json csg" file_description="vtkCSG Scene Files"/>
+        <Representation view="RenderView" type="CSGTreeRepresentation"/>
       </Hints>
     </SourceProxy>
 
     <SourceProxy name="CSGPaperScene" class="vtkCSGTreeSource" label="CSG Paper Scene">
       <Documentation short_help="City, Cheese or Satellites CSG tree."
                      long_help="The procedural scenes of the CSG tree layout paper.">
-        The test scenes of Ulyanov, Bogolepov and Turlapov, deterministic for a given Size (and
-        the class's default seed): City (buildings of boxes and cylinders with windows
-        subtracted; Size is the primitive budget), Cheese (a bevelled block minus Size spheres)
-        and Satellites (a planet and Size satellites of 5 primitives on orbits, at orbit time
-        Time).
+        The test scenes of Ulyanov, Bogolepov and Turlapov, deterministic for a given Size and
+        Seed: City (buildings of boxes and cylinders with windows subtracted; Size is the
+        primitive budget), Cheese (a bevelled block minus Size spheres) and Satellites (a planet
+        and Size satellites of 5 primitives on orbits, at orbit time Time).
       </Documentation>
       <IntVectorProperty name="Scene" command="SetScene" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -45,6 +47,13 @@
       <DoubleVectorProperty name="Time" command="SetTime" number_of_elements="1" default_values="0">
         <Documentation>Orbit time of the satellites; the other scenes ignore it.</Documentation>
       </DoubleVectorProperty>
+      <IdTypeVectorProperty name="Seed" command="SetSeedAsIdType" number_of_elements="1"
+                            default_values="1">
+        <Documentation>Seed of the generator (non-negative): another seed, another scene.</Documentation>
+      </IdTypeVectorProperty>
+      <Hints>
+        <Representation view="RenderView" type="CSGTreeRepresentation"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 
@@ -143,6 +152,9 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Leaves that local distributions may copy, per input leaf.</Documentation>
       </DoubleVectorProperty>
+      <Hints>
+        <Representation view="RenderView" type="CSGTreeRepresentation"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="CSGToMesh" class="vtkCSGTreeToPolyData" label="CSG To Mesh">
@@ -188,5 +200,135 @@
         <Documentation>Worker threads of the booleans (0: all); the output does not depend on it.</Documentation>
       </IntVectorProperty>
     </SourceProxy>
+
+    <SourceProxy name="CSGReferenceRender" class="vtkCSGReferenceRenderer" label="CSG Reference Render">
+      <Documentation short_help="Ray traces a CSG tree on the CPU into id, depth and colour images."
+                     long_help="The CPU reference of the GPU ray tracer: one ray per pixel.">
+        The single-hit traversal of the CSG tree layout paper on the CPU, threaded over pixels:
+        an image of Width x Height points (origin at the lower left) with the point arrays
+        PrimitiveId and FaceId (-1 where the ray misses), Depth (distance from the camera),
+        Normal, RGB (headlight shading) and Steps (traversal iterations). The camera has
+        vtkCamera's meaning; with Reset Camera on it frames the tree as the render view's
+        camera reset does. The GPU representation must match its PrimitiveId image.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <Documentation>The CSG tree.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Width" command="SetWidth" number_of_elements="1" default_values="300">
+        <IntRangeDomain name="range" min="1" max="32768"/>
+        <Documentation>Image width in pixels.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Height" command="SetHeight" number_of_elements="1" default_values="300">
+        <IntRangeDomain name="range" min="1" max="32768"/>
+        <Documentation>Image height in pixels.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Position" command="SetPosition" number_of_elements="3"
+                            default_values="0 0 1">
+        <Documentation>Camera position.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FocalPoint" command="SetFocalPoint" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>Camera focal point.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ViewUp" command="SetViewUp" number_of_elements="3"
+                            default_values="0 1 0">
+        <Documentation>Camera view up (made orthogonal to the view direction).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ViewAngle" command="SetViewAngle" number_of_elements="1"
+                            default_values="30">
+        <DoubleRangeDomain name="range" min="0.00000001" max="179"/>
+        <Documentation>Vertical view angle in degrees.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ResetCamera" command="SetResetCamera" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Frame the tree's bounds along the current view direction first.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Background" command="SetBackground" number_of_elements="3"
+                            default_values="0 0 0">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>RGB of the pixels that miss.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="CSGTreeRepresentation" class="vtkCSGTreeRepresentation"
+                         processes="client|renderserver|dataserver">
+      <Documentation short_help="Shows a CSG tree in the render view by GPU ray tracing.">
+        Each pixel traces its camera ray through the CSG tree (vtkOpenGLCSGMapper) and writes
+        the hit's depth, so the tree and polygonal data occlude each other and ranks composite.
+        The tree is drawn where the pipeline produced it, so this representation always renders
+        on the server. Surface cell selections report primitives: cell id = primitive id (once
+        vtkOpenGLCSGMapper draws in the hardware selector's passes).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <Documentation>The CSG tree.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Show the tree.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DiffuseColor" command="SetDiffuseColor" number_of_elements="3"
+                            default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>Colour of the primitives that carry none.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Ambient coefficient of the Phong lighting.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Diffuse" command="SetDiffuse" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Diffuse coefficient of the Phong lighting.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Specular" command="SetSpecular" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Specular coefficient of the Phong lighting.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SpecularPower" command="SetSpecularPower" number_of_elements="1"
+                            default_values="100">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Specular exponent.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SpecularColor" command="SetSpecularColor" number_of_elements="3"
+                            default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>Colour of the highlights.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Position" command="SetPosition" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>Translation of the tree.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Orientation" command="SetOrientation" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>Rotation of the tree about x, y and z, in degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="3"
+                            default_values="1 1 1">
+        <Documentation>Scale of the tree along x, y and z.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Pickable" command="SetPickable" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Whether selections see the tree.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxTreeHeight" command="SetMaxTreeHeight" number_of_elements="1"
+                         default_values="64" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="4096"/>
+        <Documentation>
+          Highest tree the traversal stacks are built for; a higher tree is not drawn
+          (optimize it with CSG Tree Optimizer, or raise this).
+        </Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -16,7 +16,35 @@ add_test(NAME paraview.TestPluginMPI2
   COMMAND "${VTKCSG_MPIRUN}" --allow-run-as-root -np 2
     "${VTKCSG_PVBATCH}" "${script}" "${plugin}" "${CMAKE_CURRENT_BINARY_DIR}/mpi2.json" "${serial}")
 set_tests_properties(paraview.TestPluginMPI2 PROPERTIES FIXTURES_REQUIRED paraview_serial PROCESSORS 2)
-set_tests_properties(paraview.TestPlugin paraview.TestPluginMPI2 PROPERTIES
+
+# The representation draws with OpenGL: under an X server of its own, shared by the ranks.
+find_program(VTKCSG_XVFB_RUN xvfb-run REQUIRED)
+set(xvfb "${VTKCSG_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+set(script "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestRepresentation.py")
+set(serial "${CMAKE_CURRENT_BINARY_DIR}/representation-serial.json")
+add_test(NAME paraview.TestRepresentation
+  COMMAND ${xvfb} "${VTKCSG_PVBATCH}" "${script}" "${plugin}" "${serial}")
+set_tests_properties(paraview.TestRepresentation PROPERTIES FIXTURES_SETUP paraview_representation)
+# On 2 ranks the composited image must be the serial one.
+add_test(NAME paraview.TestRepresentationMPI2
+  COMMAND ${xvfb} "${VTKCSG_MPIRUN}" --allow-run-as-root -np 2 "${VTKCSG_PVBATCH}" "${script}"
+    "${plugin}" "${CMAKE_CURRENT_BINARY_DIR}/representation-mpi2.json" "${serial}")
+set_tests_properties(paraview.TestRepresentationMPI2 PROPERTIES
+  FIXTURES_REQUIRED paraview_representation PROCESSORS 2)
+add_test(NAME paraview.TestRepresentationSelection
+  COMMAND ${xvfb} "${VTKCSG_PVBATCH}" "${script}" "${plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/representation-selection.json" --select)
+# Selections need the mapper to draw in the hardware selector's passes (reading the selector's
+# current pass); until Rendering/CSG does, this test is listed but not run.
+set(mapper "${PROJECT_SOURCE_DIR}/Rendering/CSG/vtkOpenGLCSGMapper.cxx")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${mapper}")
+file(READ "${mapper}" mapper_source)
+if (NOT mapper_source MATCHES "GetCurrentPass")
+  set_tests_properties(paraview.TestRepresentationSelection PROPERTIES DISABLED TRUE)
+endif ()
+
+set_tests_properties(paraview.TestPlugin paraview.TestPluginMPI2 paraview.TestRepresentation
+    paraview.TestRepresentationMPI2 paraview.TestRepresentationSelection PROPERTIES
   ENVIRONMENT "PYTHONPATH=${VTKCSG_PARAVIEW_PYTHONPATH}"
   # Errors of any rank (vtkErrorMacro, Python tracebacks) fail the test, as a wrong result does.
   FAIL_REGULAR_EXPRESSION "ERR\\||Traceback"

@@ -93,13 +93,21 @@ for name, (text, expected) in scenes.items():
             failures.append(f"{name}: volume {volume}, not {expected}")
 
 # The paper scenes, small: the optimizer must not change the solid.
+paper_volumes = {}
 for scene, size in (("City", 40), ("Cheese", 30), ("Satellites", 4)):
     source = simple.CSGPaperScene(Scene=scene, Size=size)
-    plain = measure(scene, simple.CSGToMesh(Input=source))
+    plain = paper_volumes[scene] = measure(scene, simple.CSGToMesh(Input=source))
     optimized = measure(f"{scene} optimized",
                         simple.CSGToMesh(Input=simple.CSGTreeOptimizer(Input=source)))
     if abs(plain - optimized) > 1e-6 * plain:
         failures.append(f"{scene}: optimized volume {optimized} vs {plain}")
+
+# Seed (default 1): the same seed gives the same city, another seed another one.
+for seed in (1, 2):
+    volume = measure(f"City seed {seed}",
+                     simple.CSGToMesh(Input=simple.CSGPaperScene(Scene="City", Size=40, Seed=seed)))
+    if (volume == paper_volumes["City"]) != (seed == 1):
+        failures.append(f"City of seed {seed}: volume {volume}, default seed's {paper_volumes['City']}")
 
 with open(results_path, "w") as f:
     json.dump(results, f, indent=1, sort_keys=True)
