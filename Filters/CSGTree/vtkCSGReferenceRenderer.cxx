@@ -221,7 +221,10 @@ int vtkCSGReferenceRenderer::RequestData(
   output->Initialize();
   if (!input || input->IsEmpty())
   {
-    vtkErrorMacro("The input tree is empty.");
+    if (!vtkCSGTree::IsLaterPiece(outputVector->GetInformationObject(0)))
+    {
+      vtkErrorMacro("The input tree is empty.");
+    }
     return 1;
   }
   const csg::Scene& scene = input->GetScene();

@@ -5,6 +5,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "csgScene.h"
 #include "csgSceneOpenSCAD.h"
@@ -156,6 +157,12 @@ vtkCSGTree* vtkCSGTree::GetData(vtkInformation* info)
 vtkCSGTree* vtkCSGTree::GetData(vtkInformationVector* v, int i)
 {
   return vtkCSGTree::GetData(v->GetInformationObject(i));
+}
+
+//------------------------------------------------------------------------------
+bool vtkCSGTree::IsLaterPiece(vtkInformation* outInfo)
+{
+  return outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0;
 }
 
 //------------------------------------------------------------------------------

@@ -93,6 +93,12 @@ public:
   static vtkCSGTree* GetData(vtkInformationVector* v, int i = 0);
   ///@}
 
+  /**
+   * Whether the request in `outInfo` is for a piece other than 0. Tree sources and readers fill
+   * piece 0 only, so filters take an empty input tree there as expected, not as an error.
+   */
+  static bool IsLaterPiece(vtkInformation* outInfo);
+
 protected:
   vtkCSGTree();
   ~vtkCSGTree() override;

@@ -8,7 +8,6 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeInt64Array.h"
 
 #include "csgSceneOpenSCAD.h"
@@ -51,13 +50,10 @@ int vtkCSGTreeOptimizer::RequestData(
   output->Initialize();
   if (!input || input->IsEmpty())
   {
-    // Tree sources and readers fill piece 0 only: other pieces are empty, rightly.
-    if (outputVector->GetInformationObject(0)->Get(
-          vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+    if (!vtkCSGTree::IsLaterPiece(outputVector->GetInformationObject(0)))
     {
-      return 1;
+      vtkErrorMacro("The input tree is empty.");
     }
-    vtkErrorMacro("The input tree is empty.");
     return 1; // an empty output; a 0 would only add the executive's report
   }
 

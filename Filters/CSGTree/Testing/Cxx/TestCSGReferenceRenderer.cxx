@@ -366,6 +366,15 @@ bool TestOutputArrays()
   empty->Update();
   ok &= Check(observer->Mentions("empty") && empty->GetOutput()->GetNumberOfPoints() == 0,
     "an empty tree is an error and gives an empty image");
+
+  // Sources fill piece 0 only: the other ranks of a parallel run render nothing, quietly.
+  vtkNew<vtkCSGReferenceRenderer> laterPiece;
+  vtkNew<vtkCSGTreeTest::ErrorObserver> laterObserver;
+  laterPiece->AddObserver(vtkCommand::ErrorEvent, laterObserver);
+  laterPiece->SetInputData(vtkNew<vtkCSGTree>());
+  laterPiece->UpdatePiece(1, 2, 0);
+  ok &= Check(laterObserver->Errors.empty() && laterPiece->GetOutput()->GetNumberOfPoints() == 0,
+    "an empty tree in piece 1 of 2 is no error");
   return ok;
 }
 }

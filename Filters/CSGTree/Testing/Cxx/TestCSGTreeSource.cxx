@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkCSGTreeSource: each paper scene at a small size has the documented primitive count,
 // is deterministic for a seed and different for another, and renders with hits through
-// the optimizer.
+// the optimizer; a negative seed from ParaView is refused.
 #include "vtkCSGReferenceRenderer.h"
 #include "vtkCSGTreeOptimizer.h"
 #include "vtkCSGTreeSource.h"
 #include "vtkCSGTreeTestUtilities.h"
 
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -75,6 +76,14 @@ int TestCSGTreeSource(int, char*[])
     }
     ok &= Check(hits > c.MinHits, name + ": " + std::to_string(hits) + " pixels hit");
   }
+  vtkNew<vtkCSGTreeSource> seeded;
+  vtkNew<vtkCSGTreeTest::ErrorObserver> observer;
+  seeded->AddObserver(vtkCommand::ErrorEvent, observer);
+  seeded->SetSeedAsIdType(7);
+  ok &= Check(seeded->GetSeed() == 7 && observer->Errors.empty(), "SetSeedAsIdType(7)");
+  seeded->SetSeedAsIdType(-1);
+  ok &= Check(seeded->GetSeed() == 7 && observer->Mentions("negative"),
+    "SetSeedAsIdType(-1) is an error and keeps the seed");
   ok &= Check(vtkCSGTreeSource::GetPaperSize(vtkCSGTreeSource::CHEESE, 1) == 8000, "paper sizes");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
