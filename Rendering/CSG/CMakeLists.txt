@@ -1,12 +1,14 @@
 set(classes
+  vtkCSGActor
   vtkCSGIdBuffer
+  vtkCSGRenderPass
   vtkOpenGLCSGMapper)
 
 # The shaders stay .glsl files, encoded into C strings at build time as VTK's own
 # (vtk_encode_string comes with find_package(VTK)).
 set(shader_sources)
 set(shader_headers)
-foreach (shader IN ITEMS vtkCSGPrimitives vtkCSGTraversalFS)
+foreach (shader IN ITEMS vtkCSGPrimitives vtkCSGProxyVS vtkCSGTraversalFS)
   vtk_encode_string(
     INPUT         "glsl/${shader}.glsl"
     HEADER_OUTPUT shader_header

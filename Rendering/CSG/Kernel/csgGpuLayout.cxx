@@ -17,35 +17,37 @@ void AppendTexel(std::vector<float>& out, double x, double y, double z, double w
   out.insert(out.end(),
     { static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w) });
 }
+
+void AppendBox(std::vector<float>& out, const Box& b)
+{
+  out.insert(out.end(),
+    { Clamped(b.lo.x), Clamped(b.lo.y), Clamped(b.lo.z), 0.f, Clamped(b.hi.x), Clamped(b.hi.y),
+      Clamped(b.hi.z), 0.f });
 }
 
-GpuLayout FlattenForGpu(const Scene& scene)
+/** Appends scene's nodes, bounds and primitives with ids shifted past what is there. */
+void AppendScene(GpuLayout& layout, const Scene& scene)
 {
-  GpuLayout layout;
-  if (scene.Root < 0)
-  {
-    return layout;
-  }
-  layout.Root = scene.Root;
-  layout.Height = scene.Height();
-
+  const int32_t nodeOffset = static_cast<int32_t>(layout.Nodes.size() / 4);
+  const int32_t primitiveOffset =
+    static_cast<int32_t>(layout.Primitives.size() / (4 * GpuPrimitiveTexels));
   const size_t nodeCount = scene.Nodes.size();
-  layout.Nodes.reserve(4 * nodeCount);
-  layout.Bounds.reserve(8 * nodeCount);
+  layout.Nodes.reserve(layout.Nodes.size() + 4 * nodeCount);
+  layout.Bounds.reserve(layout.Bounds.size() + 8 * nodeCount);
   for (size_t i = 0; i < nodeCount; ++i)
   {
     const Node& node = scene.Nodes[i];
     const bool leaf = node.Type == NodeType::Primitive;
+    const int32_t parent = scene.Parents[i];
     layout.Nodes.insert(layout.Nodes.end(),
-      { static_cast<int32_t>(node.Type), leaf ? node.Primitive : node.Left, node.Right,
-        scene.Parents[i] });
-    const Box& b = scene.Bounds[i];
-    layout.Bounds.insert(layout.Bounds.end(),
-      { Clamped(b.lo.x), Clamped(b.lo.y), Clamped(b.lo.z), 0.f, Clamped(b.hi.x), Clamped(b.hi.y),
-        Clamped(b.hi.z), 0.f });
+      { static_cast<int32_t>(node.Type),
+        leaf ? node.Primitive + primitiveOffset : node.Left + nodeOffset,
+        leaf ? node.Right : node.Right + nodeOffset, parent < 0 ? -1 : parent + nodeOffset });
+    AppendBox(layout.Bounds, scene.Bounds[i]);
   }
 
-  layout.Primitives.reserve(4 * GpuPrimitiveTexels * scene.Primitives.size());
+  layout.Primitives.reserve(
+    layout.Primitives.size() + 4 * GpuPrimitiveTexels * scene.Primitives.size());
   for (const Primitive& p : scene.Primitives)
   {
     AppendTexel(layout.Primitives, static_cast<double>(p.Type), p.R0, p.R1, p.HasColor ? 1 : 0);
@@ -57,6 +59,74 @@ GpuLayout FlattenForGpu(const Scene& scene)
       AppendTexel(layout.Primitives, m[0], m[1], m[2], m[3]);
     }
     AppendTexel(layout.Primitives, p.Color[0], p.Color[1], p.Color[2], p.Color[3]);
+  }
+}
+}
+
+GpuLayout FlattenForGpu(const Scene& scene)
+{
+  GpuLayout layout;
+  if (scene.Root < 0)
+  {
+    return layout;
+  }
+  layout.Root = scene.Root;
+  layout.Height = scene.Height();
+  layout.GlobalPrimitiveCount = static_cast<int64_t>(scene.Primitives.size());
+  AppendScene(layout, scene);
+  return layout;
+}
+
+GpuLayout FlattenInstancesForGpu(const std::vector<const Scene*>& objects,
+  const std::vector<ObjectInstance>& instances, const TopLevelBVH& bvh)
+{
+  GpuLayout layout;
+  std::vector<int32_t> roots, firstPrimitives;
+  for (const Scene* object : objects)
+  {
+    const int32_t nodeOffset = static_cast<int32_t>(layout.Nodes.size() / 4);
+    roots.push_back(object->Root < 0 ? -1 : object->Root + nodeOffset);
+    firstPrimitives.push_back(
+      static_cast<int32_t>(layout.Primitives.size() / (4 * GpuPrimitiveTexels)));
+    if (object->Root >= 0)
+    {
+      layout.Height = std::max(layout.Height, object->Height());
+    }
+    AppendScene(layout, *object);
+  }
+  if (instances.empty())
+  {
+    return layout;
+  }
+
+  // Global primitive ids, in instance order.
+  std::vector<int64_t> globalFirst(instances.size());
+  for (size_t k = 0; k < instances.size(); ++k)
+  {
+    globalFirst[k] = layout.GlobalPrimitiveCount;
+    layout.GlobalPrimitiveCount +=
+      static_cast<int64_t>(objects[instances[k].Object]->Primitives.size());
+  }
+
+  layout.InstanceCount = static_cast<int32_t>(instances.size());
+  layout.BVHRoot = static_cast<int32_t>(layout.Nodes.size() / 4);
+  layout.InstanceFirst = layout.BVHRoot + static_cast<int32_t>(bvh.Nodes.size());
+  for (const TopLevelBVH::Node& node : bvh.Nodes)
+  {
+    layout.Nodes.insert(layout.Nodes.end(), { node.Left, node.Right, node.First, node.Count });
+    AppendBox(layout.Bounds, node.Bounds);
+  }
+  for (const int32_t k : bvh.Order)
+  {
+    const ObjectInstance& instance = instances[k];
+    layout.Nodes.insert(layout.Nodes.end(),
+      { roots[instance.Object], firstPrimitives[instance.Object],
+        static_cast<int32_t>(globalFirst[k]), 0 });
+    for (int row = 0; row < 3; ++row)
+    {
+      const double* m = instance.Inverse + 4 * row;
+      AppendTexel(layout.Bounds, m[0], m[1], m[2], m[3]);
+    }
   }
   return layout;
 }

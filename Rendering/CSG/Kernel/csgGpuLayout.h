@@ -3,6 +3,7 @@
 #define csgGpuLayout_h
 
 #include "csgScene.h"
+#include "csgTopLevelBVH.h"
 
 #include <cstdint>
 #include <vector>
@@ -27,15 +28,38 @@ namespace csg
  *                 6  colour RGBA
  *
  * Doubles become floats here: the GPU traces in single precision.
+ *
+ * Satellites (FlattenInstancesForGpu): the objects' trees one after the other in the three
+ * buffers (node, child, parent and primitive ids shifted; each object root's parent is -1),
+ * then the top-level BVH and the instances, appended to Nodes and Bounds so that the
+ * shader needs no other buffer:
+ *
+ *   Nodes   BVHRoot + i        BVH node i: (left, right, first, count) of TopLevelBVH::Node,
+ *                              children as BVH node indices
+ *           InstanceFirst + k  instance k in BVH leaf order: (its object's root node, the
+ *                              object's first primitive, the instance's first global
+ *                              primitive id, 0); root -1 for an empty object
+ *   Bounds  2 (BVHRoot + i)    BVH node i's (lo, 0), (hi, 0), clamped as node bounds
+ *           2 InstanceFirst + 3k  instance k's object-from-world transform, rows 0..2
+ *
+ * Global primitive ids number the primitives instance by instance (in instance order),
+ * each instance's in its object's order, as ObjectScene::Flatten does.
  */
 struct GpuLayout
 {
   std::vector<int32_t> Nodes;
   std::vector<float> Bounds;
   std::vector<float> Primitives;
-  int32_t Root = -1;
-  /** Longest root-to-leaf path in edges: sizes the traversal stacks (csgTraversal.h). */
+  int32_t Root = -1; // -1 for satellites
+  /** Longest root-to-leaf path in edges (of the highest object): sizes the stacks. */
   int32_t Height = 0;
+
+  int64_t GlobalPrimitiveCount = 0; // the scene's, or over all instances
+
+  // Satellites only; InstanceCount 0 otherwise.
+  int32_t InstanceCount = 0;
+  int32_t BVHRoot = -1;
+  int32_t InstanceFirst = -1;
 };
 
 constexpr int GpuPrimitiveTexels = 7;
@@ -45,6 +69,10 @@ constexpr float GpuInfinity = 1e30f;
 
 /** Flattens scene, on which Finalize() succeeded; an empty scene gives empty arrays. */
 GpuLayout FlattenForGpu(const Scene& scene);
+
+/** Flattens finalized objects and their instances under bvh (built over the instances). */
+GpuLayout FlattenInstancesForGpu(const std::vector<const Scene*>& objects,
+  const std::vector<ObjectInstance>& instances, const TopLevelBVH& bvh);
 
 /** Stack sizes of the traversal for a tree of the given height (csgTraversal.h). */
 struct GpuStackSizes

@@ -14,7 +14,17 @@ uniform isamplerBuffer csgNodes; // (type, left or primitive, right, parent)
 uniform samplerBuffer csgBounds; // (lo, 0), (hi, 0) per node
 uniform int csgRoot;
 
+// Satellites (0 instances: the single tree at csgRoot): objects' trees in the buffers above,
+// then a top-level BVH over the instances and the instance records (csgGpuLayout.h).
+uniform int csgInstanceCount;
+uniform int csgBVHRoot;       // in csgNodes and (2 texels per node) csgBounds
+uniform int csgInstanceFirst; // in csgNodes; object-from-world rows at 2 csgInstanceFirst + 3k
+const int CSG_BVH_STACK = 32; // csg::TopLevelMaxDepth
+
 in vec2 texCoord; // (0, 0) to (1, 1) over the viewport (vtkOpenGLQuadHelper)
+// The GL viewport (x, y, width, height): rays from gl_FragCoord, so that any proxy geometry
+// (vtkCSGProxyVS.glsl) can start the fragments. Width 0: rays from texCoord, for a quad.
+uniform vec4 csgViewport;
 uniform mat4 csgDCWCMatrix;  // normalized device to world coordinates
 uniform mat4 csgWCDCMatrix;  // world to normalized device coordinates
 uniform mat4 csgWCMCMatrix;  // world to model (the tree's) coordinates
@@ -24,6 +34,10 @@ uniform vec3 csgViewDirection; // unit direction of projection
 uniform int csgParallel;
 uniform int csgIdMode; // 1: write (primitive, face, distance, prop) instead of a colour
 uniform float csgPropIndex;
+// vtkHardwareSelector passes (0: off): 1 writes csgSelectionColor (prop, composite or process
+// colour), 2 and 3 the low and high 24 bits of the primitive id (the cell id).
+uniform int csgSelectionPass;
+uniform vec3 csgSelectionColor;
 
 // Phong with the renderer's lights, the actor's property and each primitive's colour.
 const int CSG_MAX_LIGHTS = 8;
@@ -95,9 +109,10 @@ CsgHit csgNoHit()
   return CsgHit(CSG_INF, vec3(0.0), -1, -1, CSG_MISS);
 }
 
-// The ray, in model coordinates.
+// The ray, in model coordinates (of the instance's object, for satellites).
 vec3 csgOrigin;
 vec3 csgDirection;
+int csgTreeRoot; // the root being traversed: csgRoot, or the instance's object's
 
 // Registers and stacks of the automaton (Fig. 3 and 4).
 int csgNode;
@@ -139,31 +154,36 @@ float csgPopTime()
 
 int csgLeftOf(int node)
 {
-  return node == CSG_VIRTUAL_ROOT ? csgRoot : texelFetch(csgNodes, node).y;
+  return node == CSG_VIRTUAL_ROOT ? csgTreeRoot : texelFetch(csgNodes, node).y;
 }
 
-// Ray against a node's bounds over (tMin, +inf); inclusive, so touching counts.
-bool csgIntersectBounds(int node, float tMin)
+// Where the ray enters box (lo, hi) within (tMin, tMax), or CSG_INF where it does not;
+// inclusive, so touching counts.
+float csgEnterBox(vec3 lo, vec3 hi, vec3 o, vec3 d, float tMin, float tMax)
 {
-  vec3 lo = texelFetch(csgBounds, 2 * node).xyz;
-  vec3 hi = texelFetch(csgBounds, 2 * node + 1).xyz;
-  float t0 = tMin, t1 = CSG_INF;
+  float t0 = tMin, t1 = tMax;
   for (int i = 0; i < 3; ++i)
   {
-    float o = csgOrigin[i], d = csgDirection[i];
-    if (d == 0.0)
+    if (d[i] == 0.0)
     {
-      if (o < lo[i] || o > hi[i])
+      if (o[i] < lo[i] || o[i] > hi[i])
       {
-        return false;
+        return CSG_INF;
       }
       continue;
     }
-    float tLo = (lo[i] - o) / d, tHi = (hi[i] - o) / d;
-    t0 = max(t0, d > 0.0 ? tLo : tHi);
-    t1 = min(t1, d > 0.0 ? tHi : tLo);
+    float tLo = (lo[i] - o[i]) / d[i], tHi = (hi[i] - o[i]) / d[i];
+    t0 = max(t0, d[i] > 0.0 ? tLo : tHi);
+    t1 = min(t1, d[i] > 0.0 ? tHi : tLo);
   }
-  return t0 <= t1;
+  return t0 <= t1 ? t0 : CSG_INF;
+}
+
+// Ray against a node's bounds over (tMin, +inf).
+bool csgIntersectBounds(int node, float tMin)
+{
+  return csgEnterBox(texelFetch(csgBounds, 2 * node).xyz, texelFetch(csgBounds, 2 * node + 1).xyz,
+           csgOrigin, csgDirection, tMin, CSG_INF) < CSG_INF;
 }
 
 // INTERSECT of a leaf: the first crossing of its primitive after tMin, classified.
@@ -344,7 +364,145 @@ CsgHit csgTraverse(float tMin)
   return csgL;
 }
 
-vec3 csgShade(CsgHit hit, vec3 pointW, vec3 directionW)
+// The trees to trace along the model ray: the single tree once, or (satellites) each
+// instance whose box the ray enters before the nearest hit so far, walking the top-level
+// BVH nearer child first. csgNextTree places the ray in the tree's coordinates (t
+// unchanged) and sets csgTreeRoot and csgInstance; csgInstanceNormal takes the tree's
+// normals back to model coordinates. One call site of csgTraverse keeps the shader small.
+int csgWalk[CSG_BVH_STACK];
+int csgWalkTop;
+int csgLeafNext, csgLeafEnd; // instances of the current BVH leaf
+bool csgSinglePending;
+ivec4 csgInstance; // (root, first primitive, first global id, 0): global = primitive - y + z
+mat3 csgInstanceNormal;
+
+float csgEnterBVHNode(int node, vec3 o, vec3 d, float tMax)
+{
+  return csgEnterBox(texelFetch(csgBounds, 2 * (csgBVHRoot + node)).xyz,
+    texelFetch(csgBounds, 2 * (csgBVHRoot + node) + 1).xyz, o, d, 0.0, tMax);
+}
+
+void csgStartWalk()
+{
+  csgSinglePending = csgInstanceCount == 0;
+  csgWalkTop = 0;
+  csgLeafNext = 0;
+  csgLeafEnd = 0;
+  if (!csgSinglePending)
+  {
+    csgWalk[csgWalkTop++] = 0;
+  }
+}
+
+bool csgNextTree(vec3 originM, vec3 directionM, float tMax)
+{
+  if (csgSinglePending)
+  {
+    csgSinglePending = false;
+    csgOrigin = originM;
+    csgDirection = directionM;
+    csgTreeRoot = csgRoot;
+    csgInstance = ivec4(csgRoot, 0, 0, 0);
+    csgInstanceNormal = mat3(1.0);
+    return true;
+  }
+#ifdef CSG_SATELLITES // defined by the mapper in satellites mode: single trees compile faster
+  while (true)
+  {
+    if (csgLeafNext < csgLeafEnd)
+    {
+      int k = csgLeafNext++;
+      csgInstance = texelFetch(csgNodes, csgInstanceFirst + k);
+      if (csgInstance.x < 0)
+      {
+        continue; // an empty object
+      }
+      int rows = 2 * csgInstanceFirst + 3 * k;
+      vec4 r0 = texelFetch(csgBounds, rows), r1 = texelFetch(csgBounds, rows + 1),
+           r2 = texelFetch(csgBounds, rows + 2);
+      csgOrigin = vec3(dot(r0.xyz, originM) + r0.w, dot(r1.xyz, originM) + r1.w,
+        dot(r2.xyz, originM) + r2.w);
+      csgDirection =
+        vec3(dot(r0.xyz, directionM), dot(r1.xyz, directionM), dot(r2.xyz, directionM));
+      // Object to model normals: the transposed linear part of object-from-model.
+      csgInstanceNormal = mat3(r0.xyz, r1.xyz, r2.xyz);
+      csgTreeRoot = csgInstance.x;
+      return true;
+    }
+    if (csgWalkTop == 0)
+    {
+      return false;
+    }
+    int index = csgWalk[--csgWalkTop];
+    if (csgEnterBVHNode(index, originM, directionM, tMax) >= CSG_INF)
+    {
+      continue; // missed, or no nearer than the hit found since it was pushed
+    }
+    ivec4 node = texelFetch(csgNodes, csgBVHRoot + index);
+    if (node.w > 0)
+    {
+      csgLeafNext = node.z;
+      csgLeafEnd = node.z + node.w;
+      continue;
+    }
+    bool leftFirst = csgEnterBVHNode(node.x, originM, directionM, tMax) <=
+      csgEnterBVHNode(node.y, originM, directionM, tMax);
+    csgWalk[csgWalkTop++] = leftFirst ? node.y : node.x;
+    csgWalk[csgWalkTop++] = leftFirst ? node.x : node.y;
+  }
+#else
+  return false;
+#endif
+}
+
+// The nearest hit over the trees along the model ray (originM, directionM) in (0, tMax]
+// (a halfspace never left reports t = +inf: no hit). Its normal is in model coordinates;
+// primitive is the id written out (global for satellites), -1 without a hit.
+CsgHit csgNearest(vec3 originM, vec3 directionM, float tMax, out int primitive)
+{
+  CsgHit hit = csgNoHit();
+  primitive = -1;
+  csgStartWalk();
+  while (csgNextTree(originM, directionM, min(hit.t, tMax)))
+  {
+    // The root's own bounds first: most fragments of a quad miss them.
+    if (!csgIntersectBounds(csgTreeRoot, 0.0))
+    {
+      continue;
+    }
+    CsgHit treeHit = csgTraverse(0.0);
+    if (treeHit.state != CSG_MISS && treeHit.t <= tMax && treeHit.t < hit.t)
+    {
+      treeHit.normal = csgInstanceNormal * treeHit.normal;
+      hit = treeHit;
+      primitive = treeHit.primitive - csgInstance.y + csgInstance.z;
+    }
+  }
+  csgOrigin = originM; // instances moved the ray into their objects
+  csgDirection = directionM;
+  return hit;
+}
+
+#ifdef CSG_SHADOWS // defined by the mapper when its Shadows are on
+// Whether anything lies between a lit point and light i: a ray from the point, moved off
+// the surface by offset along the normal nM (the side the light shines on), to the light
+// (positional: t in (0, 1]) or away against its direction (directional), in model
+// coordinates. The twin of the test's CPU computation with csg::Traverse.
+bool csgInShadow(int i, vec3 pointM, vec3 nM, float offset)
+{
+  vec3 origin = pointM + offset * nM;
+  bool positional = csgLightPositional[i] != 0;
+  vec3 direction = positional ? (csgWCMCMatrix * vec4(csgLightPosition[i], 1.0)).xyz - origin
+                              : mat3(csgWCMCMatrix) * -csgLightDirection[i];
+  int blocker;
+  csgNearest(origin, direction, positional ? 1.0 : 0.5 * CSG_INF, blocker);
+  return blocker >= 0;
+}
+#endif
+
+// Phong at the hit of the camera ray, given in world (pointW, directionW) and model (pointM,
+// directionM, as hit.normal) coordinates.
+vec3 csgShade(CsgHit hit, vec3 pointW, vec3 directionW, vec3 pointM, vec3 directionM)
 {
   int base = CSG_PRIMITIVE_TEXELS * hit.primitive;
   vec3 color = texelFetch(csgPrimitives, base).w > 0.5 ? texelFetch(csgPrimitives, base + 6).rgb
@@ -361,6 +519,16 @@ vec3 csgShade(CsgHit hit, vec3 pointW, vec3 directionW)
     vec3 toLight = csgLightPositional[i] != 0 ? normalize(csgLightPosition[i] - pointW)
                                               : -csgLightDirection[i];
     float lambert = max(dot(n, toLight), 0.0);
+#ifdef CSG_SHADOWS
+    // Off the surface by 1e-3 of the camera ray's length, well above its float error.
+    vec3 nM = normalize(hit.normal);
+    if (lambert > 0.0 &&
+      csgInShadow(i, pointM, dot(nM, directionM) > 0.0 ? -nM : nM,
+        1e-3 * hit.t * length(directionM)))
+    {
+      continue;
+    }
+#endif
     diffuse += lambert * csgLightColor[i];
     if (lambert > 0.0)
     {
@@ -372,9 +540,16 @@ vec3 csgShade(CsgHit hit, vec3 pointW, vec3 directionW)
     csgSpecular * specular * csgSpecularColor;
 }
 
+// 24 bits of an id as the RGB bytes that vtkHardwareSelector reads back, red lowest.
+vec3 csgIdBytes(int id)
+{
+  return vec3(float(id & 255), float((id >> 8) & 255), float((id >> 16) & 255)) / 255.0;
+}
+
 void main()
 {
-  vec2 ndc = 2.0 * texCoord - 1.0;
+  vec2 ndc = csgViewport.z > 0.0 ? 2.0 * (gl_FragCoord.xy - csgViewport.xy) / csgViewport.zw - 1.0
+                                  : 2.0 * texCoord - 1.0;
   vec4 nearW = csgDCWCMatrix * vec4(ndc, -1.0, 1.0);
   vec4 farW = csgDCWCMatrix * vec4(ndc, 1.0, 1.0);
   vec3 originW = nearW.xyz / nearW.w;
@@ -382,14 +557,10 @@ void main()
   csgOrigin = (csgWCMCMatrix * vec4(originW, 1.0)).xyz;
   csgDirection = mat3(csgWCMCMatrix) * directionW;
 
-  // The root's own bounds first: most fragments of the quad miss them.
-  if (!csgIntersectBounds(csgRoot, 0.0))
-  {
-    discard;
-  }
-  CsgHit hit = csgTraverse(0.0);
-  // t = +inf is a halfspace never left: no hit. Beyond t = 1 is behind the far plane.
-  if (hit.state == CSG_MISS || hit.t >= CSG_INF || hit.t > 1.0)
+  // The nearest hit before the far plane (t = 1).
+  int primitive; // the id written out: global for satellites
+  CsgHit hit = csgNearest(csgOrigin, csgDirection, 1.0, primitive);
+  if (primitive < 0)
   {
     discard;
   }
@@ -400,14 +571,22 @@ void main()
   gl_FragDepth = 0.5 * ((gl_DepthRange.far - gl_DepthRange.near) * zDC + gl_DepthRange.near +
                    gl_DepthRange.far);
 
-  if (csgIdMode != 0)
+  if (csgSelectionPass != 0)
+  {
+    vec3 color = csgSelectionPass == 1
+      ? csgSelectionColor
+      : csgIdBytes(csgSelectionPass == 2 ? primitive : primitive >> 24);
+    gl_FragData[0] = vec4(color, 1.0);
+  }
+  else if (csgIdMode != 0)
   {
     float distance = csgParallel != 0 ? dot(pointW - csgCameraPosition, csgViewDirection)
                                       : length(pointW - csgCameraPosition);
-    gl_FragData[0] = vec4(float(hit.primitive), float(hit.face), distance, csgPropIndex);
+    gl_FragData[0] = vec4(float(primitive), float(hit.face), distance, csgPropIndex);
   }
   else
   {
-    gl_FragData[0] = vec4(csgShade(hit, pointW, directionW), 1.0);
+    gl_FragData[0] =
+      vec4(csgShade(hit, pointW, directionW, csgOrigin + hit.t * csgDirection, csgDirection), 1.0);
   }
 }

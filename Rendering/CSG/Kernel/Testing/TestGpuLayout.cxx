@@ -2,7 +2,8 @@
 // The texel layout read by the GLSL traversal: every node and primitive record holds the
 // scene's values at the documented offsets (leaves carry their primitive in place of left,
 // parents match, infinite bounds are clamped), the height and the stack bounds follow the
-// tree, and an empty scene flattens to nothing.
+// tree, an empty scene flattens to nothing, and satellites (objects, top-level BVH and
+// instances) land at their documented offsets with ObjectScene::Flatten's global ids.
 #include "csgGpuLayout.h"
 #include "csgRandomScene.h"
 
@@ -84,5 +85,49 @@ int main()
     leaf.Actions == 3 && leaf.Hits == 1 && leaf.Times == 1, "a single leaf still gets slots");
   const csg::GpuLayout empty = csg::FlattenForGpu(csg::Scene());
   ok &= Check(empty.Root == -1 && empty.Nodes.empty() && empty.Primitives.empty(), "empty scene");
+
+  // Satellites: objects one after the other, then the BVH, then the instance records, whose
+  // global primitive ids are those of ObjectScene::Flatten.
+  const csg::SatelliteScene sat = csg::MakeSatellites(40, 5);
+  std::vector<const csg::Scene*> objects;
+  size_t objectNodes = 0;
+  for (const csg::Scene& object : sat.Objects)
+  {
+    objects.push_back(&object);
+    objectNodes += object.Nodes.size();
+  }
+  const csg::TopLevelBVH bvh =
+    csg::BuildTopLevelBVH(csg::InstanceBounds(objects, sat.Instances));
+  const csg::GpuLayout g = csg::FlattenInstancesForGpu(objects, sat.Instances, bvh);
+  const csg::Scene flat = sat.Flatten();
+  ok &= Check(g.InstanceCount == 41 && g.BVHRoot == static_cast<int32_t>(objectNodes) &&
+      g.InstanceFirst == g.BVHRoot + static_cast<int32_t>(bvh.Nodes.size()) &&
+      g.GlobalPrimitiveCount == static_cast<int64_t>(flat.Primitives.size()) &&
+      g.Nodes.size() == 4 * (objectNodes + bvh.Nodes.size() + 41) &&
+      g.Bounds.size() == 8 * (objectNodes + bvh.Nodes.size()) + 4 * 3 * 41,
+    "satellite layout sizes");
+  for (size_t slot = 0; slot < bvh.Order.size(); ++slot)
+  {
+    const int32_t k = bvh.Order[slot];
+    const int32_t* record = &g.Nodes[4 * (g.InstanceFirst + slot)];
+    const csg::Scene& object = sat.Objects[sat.Instances[k].Object];
+    // The record's object root is a root (parent -1) whose primitives start at record[1];
+    // its first global id is where Flatten put the instance's first primitive.
+    int64_t global = 0;
+    for (int32_t j = 0; j < k; ++j)
+    {
+      global += static_cast<int64_t>(sat.Objects[sat.Instances[j].Object].Primitives.size());
+    }
+    const float* inverse = &g.Bounds[8 * g.InstanceFirst + 12 * slot];
+    bool same = record[0] >= 0 && g.Nodes[4 * record[0] + 3] == -1 && record[2] == global;
+    for (int e = 0; e < 12; ++e)
+    {
+      same &= inverse[e] == static_cast<float>(sat.Instances[k].Inverse[e]);
+    }
+    const float* first = &g.Primitives[4 * csg::GpuPrimitiveTexels * record[1]];
+    same &= first[0] == static_cast<float>(object.Primitives[0].Type) &&
+      first[1] == static_cast<float>(object.Primitives[0].R0);
+    ok &= Check(same, "instance record " + std::to_string(slot));
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

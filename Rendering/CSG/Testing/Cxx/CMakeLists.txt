@@ -1,8 +1,12 @@
 # One driver for the module's tests. They need an OpenGL context: each runs under its own
 # X server (xvfb-run) with a small window.
 set(tests
+  TestCSGHardwareSelection
+  TestCSGMapperBoxProxy
   TestCSGMapperDepthCompositing
   TestCSGMapperReference
+  TestCSGMapperSatellites
+  TestCSGMapperShadows
   TestCSGMapperTooDeep)
 
 set(test_sources)

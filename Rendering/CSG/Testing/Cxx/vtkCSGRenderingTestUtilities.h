@@ -8,17 +8,23 @@
 #include "vtkCSGTestChecks.h"
 
 #include "vtkActor.h"
+#include "vtkCSGIdBuffer.h"
 #include "vtkCSGTree.h"
 #include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLCSGMapper.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
 #include "csgTraversal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -75,6 +81,8 @@ struct ReferenceImage
 {
   std::vector<int> PrimitiveId, FaceId; // -1 on a miss
   std::vector<double> Depth;            // distance from the camera; +inf on a miss
+  std::vector<csg::Ray> ModelRays;      // each pixel's ray in the tree's coordinates
+  std::vector<csg::Hit> Hits;           // its nearest hit (State Miss on a miss)
 };
 
 /**
@@ -105,6 +113,8 @@ inline ReferenceImage TraceReference(
   image.PrimitiveId.assign(n, -1);
   image.FaceId.assign(n, -1);
   image.Depth.assign(n, std::numeric_limits<double>::infinity());
+  image.ModelRays.resize(n);
+  image.Hits.assign(n, csg::Hit());
   csg::TraversalStacks stacks;
   for (int j = 0; j < height; ++j)
   {
@@ -122,17 +132,62 @@ inline ReferenceImage TraceReference(
       const csg::Ray ray{ ends[0], ends[1] - ends[0] };
       const csg::Ray modelRay{ toModel(ray.Origin, 1), toModel(ray.Direction, 0) };
       const csg::Hit hit = csg::Traverse(scene, modelRay, 0, stacks).Nearest;
+      const size_t p = i + static_cast<size_t>(j) * width;
+      image.ModelRays[p] = modelRay;
       if (hit.State == csg::HitState::Miss || !(hit.T <= 1))
       {
         continue;
       }
-      const size_t p = i + static_cast<size_t>(j) * width;
+      image.Hits[p] = hit;
       image.PrimitiveId[p] = hit.Primitive;
       image.FaceId[p] = hit.Face;
       image.Depth[p] = csg::Norm(ray.Origin + hit.T * ray.Direction - eye);
     }
   }
   return image;
+}
+
+/** How the last capture of an id buffer agrees with the reference, pixel by pixel. */
+struct Agreement
+{
+  double Fraction = 0;    // of the pixels with the reference's PrimitiveId
+  long EqualHits = 0;     // pixels where both hit the same primitive
+  long DepthFailures = 0; // of those, depth off by more than 1e-4 relative
+  double WorstDepth = 0;  // worst relative depth error over the equal hits
+  std::vector<int> PrimitiveId; // the capture's
+};
+
+inline Agreement Compare(vtkCSGIdBuffer* ids, const ReferenceImage& ref)
+{
+  vtkPointData* pd = ids->GetIdBuffer()->GetPointData();
+  auto* primitives = vtkIntArray::SafeDownCast(pd->GetArray("PrimitiveId"));
+  auto* depths = vtkFloatArray::SafeDownCast(pd->GetArray("Depth"));
+  Agreement a;
+  const size_t n = ref.PrimitiveId.size();
+  if (!primitives || !depths || primitives->GetNumberOfValues() != static_cast<vtkIdType>(n))
+  {
+    return a;
+  }
+  a.PrimitiveId.assign(primitives->GetPointer(0), primitives->GetPointer(0) + n);
+  long equal = 0;
+  for (size_t p = 0; p < n; ++p)
+  {
+    const int g = a.PrimitiveId[p];
+    if (g != ref.PrimitiveId[p])
+    {
+      continue;
+    }
+    ++equal;
+    if (g >= 0)
+    {
+      ++a.EqualHits;
+      const double relative = std::fabs(depths->GetValue(p) - ref.Depth[p]) / ref.Depth[p];
+      a.WorstDepth = std::max(a.WorstDepth, relative);
+      a.DepthFailures += relative > 1e-4;
+    }
+  }
+  a.Fraction = static_cast<double>(equal) / n;
+  return a;
 }
 }
 
