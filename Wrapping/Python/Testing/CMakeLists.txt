@@ -6,6 +6,16 @@ foreach (test IN ITEMS TestNaryBooleanSpheres TestSceneToMesh TestReferenceRende
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(Python.${test} PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}")
 endforeach ()
+# The GPU ray tracer needs an OpenGL context: its own X server, a small window.
+find_program(XVFB_RUN xvfb-run)
+if (XVFB_RUN)
+  add_test(NAME Python.TestCSGRenderPass
+    COMMAND "${XVFB_RUN}" -a -s "-screen 0 640x480x24"
+      "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCSGRenderPass.py"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(Python.TestCSGRenderPass
+    PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}")
+endif ()
 # `cmake --install` into a fresh prefix must give an importable package.
 add_test(NAME Python.InstallAndImport
   COMMAND "${CMAKE_COMMAND}" "-DBUILD=${CMAKE_BINARY_DIR}" "-DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix"
