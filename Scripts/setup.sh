@@ -12,6 +12,8 @@ packages=(
   libopenvdb-dev libboost-iostreams-dev  # Debian's FindOpenVDB.cmake also asks for Boost.Iostreams
   python3-numpy
   xvfb xauth
+  libegl-dev libopengl-dev libx11-dev  # csgEglBenchmark (headless EGL), vtkcsg's display check
+  libopencsg-dev libglew-dev           # the OpenCSG peer of csgRayTracingBenchmark
 )
 
 missing=()

@@ -9,6 +9,27 @@ target_compile_definitions(csgBenchmark PRIVATE VTKCSG_SOURCE_DIR="${PROJECT_SOU
 add_executable(csgVisualHullBenchmark csgVisualHullBenchmark.cxx)
 target_link_libraries(csgVisualHullBenchmark PRIVATE csgVisualHullKernel)
 
-# The CSG ray-tracing paper's scenes through the reference traversal (a program too).
-add_executable(csgRayTracingBenchmark csgRayTracingBenchmark.cxx)
-target_link_libraries(csgRayTracingBenchmark PRIVATE csgTreeKernel TBB::tbb)
+# The CSG ray-tracing paper's scenes through the reference traversal, the GLSL traversal and
+# OpenCSG (libopencsg-dev, with GLEW and GLX) as the peer (a program too).
+find_path(OPENCSG_INCLUDE_DIR opencsg.h REQUIRED)
+find_library(OPENCSG_LIBRARY opencsg REQUIRED)
+find_package(GLEW REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+find_package(X11 REQUIRED)
+add_executable(csgRayTracingBenchmark
+  csgRayTracingBenchmark.cxx csgGlxWindow.cxx csgOpenCSGPeer.cxx csgSumOfProducts.cxx)
+target_include_directories(csgRayTracingBenchmark PRIVATE "${OPENCSG_INCLUDE_DIR}")
+target_link_libraries(csgRayTracingBenchmark
+  PRIVATE csgGLTraversal csgTreeKernel "${OPENCSG_LIBRARY}" GLEW::GLEW OpenGL::GLX OpenGL::OpenGL
+    X11::X11 TBB::tbb)
+
+# A tiny smoke run (a few buildings, 64x36, one frame): OpenCSG must cover the pixels the GLSL
+# traversal covers, which only holds when both draw the same scene from the same camera.
+find_program(XVFB_RUN xvfb-run)
+if (BUILD_TESTING AND XVFB_RUN)
+  add_test(NAME Benchmarks.RayTracingSmoke
+    COMMAND "${XVFB_RUN}" -a -s "-screen 0 640x480x24" $<TARGET_FILE:csgRayTracingBenchmark>
+      --size 64x36 --count 40 --frames 1 --budget 1 city-a)
+  set_tests_properties(Benchmarks.RayTracingSmoke
+    PROPERTIES PASS_REGULAR_EXPRESSION "opencsg: [0-9]+ products.*coverage = glsl on (0\\.9[5-9]|1\\.000)")
+endif ()

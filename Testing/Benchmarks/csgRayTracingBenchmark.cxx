@@ -1,12 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The CSG ray-tracing paper's scenes (Ulyanov et al., Table 2) through the C++ reference
-// traversal on the CPU: traversal steps per pixel and frame time at 1280x720, without (-) and
-// with (+) the tree optimizer, and the +/- speed-up next to the paper's on a GTX 680.
-// A program, not a test. Expensive configurations trace a regular subset of the pixels (the
-// stride is printed) and extrapolate the frame time; steps per pixel are over the traced rays.
+// The CSG ray-tracing paper's scenes (Ulyanov et al., Table 2) at 1280x720, without (-) and
+// with (+) the tree optimizer, drawn three ways in one run:
+//   cpu      the C++ reference traversal, threaded (steps per pixel, frame time);
+//   glsl     vtkOpenGLCSGMapper's traversal shader (csgGLTraversal) in a GLX context;
+//   opencsg  the peer, OpenCSG 1.5 (OpenSCAD's preview renderer) drawing the tree's sum of
+//            products (csgSumOfProducts), skipped when the products exceed a cap.
+// Printed next to the paper's GTX 680 frame rates, with the GL renderer string. A program,
+// not a test. Expensive CPU configurations trace a regular subset of the pixels (the stride
+// is printed) and extrapolate the frame time; steps per pixel are over the traced rays. GL
+// frames follow a 20 degree orbit; ms_per_frame is their mean after one untimed frame.
+// --budget bounds the seconds each figure may take (CPU: a coarser stride; GL: fewer frames).
+#include "csgGLTraversal.h"
+#include "csgGlxWindow.h"
+#include "csgOpenCSGPeer.h"
 #include "csgPaperScenes.h"
+#include "csgSumOfProducts.h"
 #include "csgTraversal.h"
 #include "csgTreeOptimizer.h"
+#include "csgViewCamera.h"
+
+#include <GL/glew.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -14,18 +27,21 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 
 namespace
 {
 using csg::Vec3;
-constexpr int Width = 1280, Height = 720;
+int Width = 1280, Height = 720; // the paper's; --size changes them for smoke runs
+using Clock = std::chrono::steady_clock;
 
 struct Camera
 {
@@ -33,17 +49,15 @@ struct Camera
   double TanHalf;
 };
 
-/** An oblique view framing the scene's bounds, as vtkRenderer::ResetCamera frames them. */
-Camera FrameBounds(const csg::Box& bounds)
+/** The GL benchmark's first camera (csg::FrameBounds) as a pinhole for the CPU rays. */
+Camera PinholeOf(const csg::ViewCamera& view)
 {
-  const double angle = 30.0 * 3.14159265358979323846 / 180.0;
-  const double radius = 0.5 * bounds.Diagonal();
   Camera c;
-  c.Forward = csg::Normalized(Vec3(-1, 1.2, -0.8));
-  c.Position = bounds.Center() - (radius / std::sin(0.5 * angle)) * c.Forward;
-  c.Right = csg::Normalized(csg::Cross(c.Forward, Vec3(0, 0, 1)));
+  c.Position = view.Position;
+  c.Forward = view.Direction();
+  c.Right = csg::Normalized(csg::Cross(c.Forward, view.ViewUp));
   c.Up = csg::Cross(c.Right, c.Forward);
-  c.TanHalf = std::tan(0.5 * angle);
+  c.TanHalf = std::tan(0.5 * view.ViewAngle * 3.14159265358979323846 / 180.0);
   return c;
 }
 
@@ -114,21 +128,200 @@ struct Case
   int Variant;
   double PaperMinus, PaperPlus; // GTX 680 FPS without / with the optimizer (0: N/A)
 };
+
+double Seconds(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/**
+ * Mean milliseconds of up to `frames` frames on the orbit, after an untimed one (drivers
+ * compile shaders at the first draw: seconds on llvmpipe), stopping once `budget` seconds
+ * have passed; draw(camera) issues a frame.
+ */
+template <typename DrawFrame>
+double TimeFrames(const csg::Box& bounds, int frames, double budget, DrawFrame draw)
+{
+  draw(csg::FrameBounds(bounds, 0));
+  glFinish();
+  const auto start = Clock::now();
+  int timed = 0;
+  while (timed < frames && (timed == 0 || Seconds(start) < budget))
+  {
+    ++timed;
+    draw(csg::FrameBounds(bounds, 20.0 * timed / frames));
+    glFinish();
+  }
+  return 1e3 * Seconds(start) / timed;
+}
+
+/** The GLSL traversal's ms per frame, and its ids at the first camera; 0 if it failed. */
+double TimeTraversal(const csg::Scene& scene, int frames, double budget, std::vector<int>* ids,
+  const std::string& image)
+{
+  csg::GLTraversal gl;
+  std::string error;
+  if (!gl.Build(csg::FlattenForGpu(scene), Width, Height, &error))
+  {
+    std::fprintf(stderr, "glsl: %s\n", error.c_str());
+    return 0;
+  }
+  const csg::Box& bounds = scene.Bounds[scene.Root];
+  const double ms = TimeFrames(bounds, frames, budget, [&](const csg::ViewCamera& c) { gl.DrawColour(c); });
+  if (!image.empty())
+  {
+    gl.DrawColour(csg::FrameBounds(bounds, 0));
+    csg::WritePPM(image, Width, Height, gl.ReadColour());
+  }
+  if (ids)
+  {
+    *ids = gl.PrimitiveIds(csg::FrameBounds(bounds, 0));
+  }
+  return ms;
+}
+
+struct PeerResult
+{
+  double Milliseconds = 0; // 0: skipped
+  std::string Note;
+};
+
+/** How OpenCSG is run (its options, the caps on the products) and where its image goes. */
+struct PeerOptions
+{
+  size_t MaxProducts = 2000;
+  long long MaxLiterals = 4000000;
+  int Resolution = 16;
+  int Algorithm = 0;       // OpenCSG::Automatic: Goldfeather or SCS by convexity
+  int DepthComplexity = 0; // OpenCSG::NoDepthComplexitySampling, as OpenSCAD runs it
+  std::string Image;
+};
+
+/** OpenCSG on the scene's products, its coverage compared with the traversal's ids. */
+PeerResult TimeOpenCSG(const csg::Scene& scene, const std::vector<int>& ids, int frames,
+  double budget, const PeerOptions& options)
+{
+  PeerResult result;
+  const auto start = Clock::now();
+  const csg::SumOfProducts products = csg::NormalizeToProducts(scene, options.MaxLiterals);
+  char note[160];
+  if (!products.Complete)
+  {
+    std::snprintf(note, sizeof(note), "skipped (over %lld literals)", options.MaxLiterals);
+    result.Note = note;
+    return result;
+  }
+  if (products.Products.size() > options.MaxProducts)
+  {
+    std::snprintf(note, sizeof(note), "skipped (%zu products)", products.Products.size());
+    result.Note = note;
+    return result;
+  }
+  csg::OpenCSGPeer peer;
+  peer.Build(scene, products, options.Resolution, options.Algorithm, options.DepthComplexity);
+  const double setup = Seconds(start);
+  const csg::Box& bounds = scene.Bounds[scene.Root];
+  result.Milliseconds =
+    TimeFrames(bounds, frames, budget, [&](const csg::ViewCamera& c) { peer.Draw(c, Width, Height); });
+  peer.Draw(csg::FrameBounds(bounds, 0), Width, Height);
+  if (!options.Image.empty())
+  {
+    csg::WritePPM(options.Image, Width, Height, csg::ReadRGB(Width, Height));
+  }
+  const std::vector<bool> covered = peer.Coverage(Width, Height);
+  size_t same = 0;
+  for (size_t p = 0; p < covered.size() && p < ids.size(); ++p)
+  {
+    same += covered[p] == (ids[p] >= 0);
+  }
+  std::snprintf(note, sizeof(note), "%zu products, %lld literals, %lld triangles, setup %.1f s, coverage = glsl on %.3f",
+    products.Products.size(), static_cast<long long>(products.Literals), peer.GetNumberOfTriangles(), setup,
+    ids.empty() ? 0.0 : double(same) / covered.size());
+  result.Note = note;
+  return result;
+}
+
+void PrintUsage(const char* program)
+{
+  std::printf("usage: %s [--budget SECONDS] [--frames N] [--no-cpu] [--no-gl] [--max-products N]\n"
+              "          [--max-literals N] [--resolution SEGMENTS] [--algorithm 0|1|2]\n"
+              "          [--depth-complexity 0|1|2] [--size WxH] [--count N] [--images PREFIX] [CASE...]\n"
+              "CASE: city-a city-b city-c cheese-a cheese-b cheese-c satellites-a satellites-b.\n"
+              "--size (default 1280x720) and --count (the scene size instead of the paper's) are for\n"
+              "smoke runs. --budget: seconds per figure (CPU stride, GL frames; default 3).\n"
+              "--algorithm, --depth-complexity: OpenCSG's settings (default 0 0: automatic, none).\n"
+              "--images writes PREFIX<case>-glsl.ppm and PREFIX<case>-opencsg.ppm (first frame).\n"
+              "The GL columns need an X display (xvfb-run -a -s \"-screen 0 1280x1024x24\").\n",
+    program);
+}
 }
 
 int main(int argc, char* argv[])
 {
   double budget = 3;
+  int frames = 5, count = 0;
+  bool cpu = true, gl = true;
+  PeerOptions peerOptions;
+  std::string images;
   std::vector<std::string> only;
   for (int i = 1; i < argc; ++i)
   {
-    if (!std::strcmp(argv[i], "--budget") && i + 1 < argc)
+    const bool value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--budget") && value)
     {
       budget = std::atof(argv[++i]);
     }
-    else if (!std::strcmp(argv[i], "--help"))
+    else if (!std::strcmp(argv[i], "--frames") && value)
     {
-      std::printf("usage: %s [--budget SECONDS_PER_FRAME] [CASE...]\n", argv[0]);
+      frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--max-products") && value)
+    {
+      peerOptions.MaxProducts = std::strtoull(argv[++i], nullptr, 10);
+    }
+    else if (!std::strcmp(argv[i], "--max-literals") && value)
+    {
+      peerOptions.MaxLiterals = std::atoll(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--size") && value)
+    {
+      if (std::sscanf(argv[++i], "%dx%d", &Width, &Height) != 2 || Width < 1 || Height < 1)
+      {
+        std::fprintf(stderr, "--size needs WxH\n");
+        return 2;
+      }
+    }
+    else if (!std::strcmp(argv[i], "--count") && value)
+    {
+      count = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--resolution") && value)
+    {
+      peerOptions.Resolution = std::max(3, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--algorithm") && value)
+    {
+      peerOptions.Algorithm = std::atoi(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--depth-complexity") && value)
+    {
+      peerOptions.DepthComplexity = std::atoi(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--images") && value)
+    {
+      images = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--no-cpu"))
+    {
+      cpu = false;
+    }
+    else if (!std::strcmp(argv[i], "--no-gl"))
+    {
+      gl = false;
+    }
+    else if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h"))
+    {
+      PrintUsage(argv[0]);
       return 0;
     }
     else
@@ -146,44 +339,83 @@ int main(int argc, char* argv[])
     { "satellites-a", csg::PaperScene::Satellites, 0, 29, 65 },
     { "satellites-b", csg::PaperScene::Satellites, 1, 7, 15 },
   };
-  std::printf("CPU reference traversal, %dx%d, %s\n", Width, Height,
-    "frame times extrapolated from the traced stride; satellites flattened (no top-level BVH)");
-  std::printf("%-13s %9s %7s %9s %10s %10s %11s %11s %8s %8s %9s\n", "scene", "prims", "height",
-    "opt s", "steps -", "steps +", "ms/frame -", "ms/frame +", "+/- ", "paper", "peak MiB");
+  std::unique_ptr<csg::GlxWindow> window;
+  if (gl)
+  {
+    window.reset(new csg::GlxWindow);
+    std::string error;
+    if (!window->Create(Width, Height, &error) || glewInit() != GLEW_OK)
+    {
+      std::printf("GL columns skipped: %s\n", error.empty() ? "glewInit failed" : error.c_str());
+      window.reset();
+    }
+  }
+  std::printf("%dx%d; cpu: reference traversal, %s; satellites flattened (no top-level BVH)\n", Width, Height,
+    "frame times extrapolated from the traced stride");
+  if (window)
+  {
+    std::printf("gl_renderer %s; %d frames per figure, opencsg circles in %d segments\n",
+      csg::GLRendererString().c_str(), frames, peerOptions.Resolution);
+  }
+  std::printf("%-13s %8s %8s %8s %8s %9s %9s %9s %9s %8s %11s %9s %8s\n", "scene", "prims", "height",
+    "opt s", "steps +", "cpu ms -", "cpu ms +", "glsl ms -", "glsl ms +", "opencsg", "opencsg/gl+",
+    "paper FPS", "gl+/GTX");
   for (const Case& c : cases)
   {
     if (!only.empty() && std::find(only.begin(), only.end(), c.Name) == only.end())
     {
       continue;
     }
-    const int size = csg::PaperSceneSize(c.Scene, c.Variant);
-    csg::Scene scene = c.Scene == csg::PaperScene::City ? csg::MakeCity(size)
-      : c.Scene == csg::PaperScene::Cheese              ? csg::MakeCheese(size)
-                                                        : csg::MakeSatellites(size).Flatten();
-    const auto optimizeStart = std::chrono::steady_clock::now();
+    const int size = count > 0 ? count : csg::PaperSceneSize(c.Scene, c.Variant);
+    const csg::Scene scene = c.Scene == csg::PaperScene::City ? csg::MakeCity(size)
+      : c.Scene == csg::PaperScene::Cheese                    ? csg::MakeCheese(size)
+                                                              : csg::MakeSatellites(size).Flatten();
+    const auto optimizeStart = Clock::now();
     csg::TreeOptimizerStatistics stats;
     const csg::Scene optimized = csg::OptimizeTree(scene, csg::TreeOptimizerOptions(), &stats);
-    const double optimizeSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - optimizeStart).count();
-    const Camera camera = FrameBounds(scene.Bounds[scene.Root]);
+    const double optimizeSeconds = Seconds(optimizeStart);
+
+    const csg::Box& bounds = scene.Bounds[scene.Root];
+    double msMinus = 0, msPlus = 0, stepsPlus = 0;
     int strideMinus = 1, stridePlus = 1;
-    const Frame minus = Measure(scene, camera, budget, strideMinus);
-    const Frame plus = Measure(optimized, camera, budget, stridePlus);
-    const double msMinus = 1e3 * minus.Seconds * strideMinus * strideMinus;
-    const double msPlus = 1e3 * plus.Seconds * stridePlus * stridePlus;
-    char paper[32];
+    if (cpu)
+    {
+      const Camera camera = PinholeOf(csg::FrameBounds(bounds, 0));
+      const Frame minus = Measure(scene, camera, budget, strideMinus);
+      const Frame plus = Measure(optimized, camera, budget, stridePlus);
+      msMinus = 1e3 * minus.Seconds * strideMinus * strideMinus;
+      msPlus = 1e3 * plus.Seconds * stridePlus * stridePlus;
+      stepsPlus = plus.StepsPerRay;
+    }
+    double glMinus = 0, glPlus = 0;
+    PeerResult peer;
+    if (window)
+    {
+      std::vector<int> ids;
+      const std::string prefix = images.empty() ? "" : images + c.Name;
+      glMinus = TimeTraversal(scene, frames, budget, nullptr, "");
+      glPlus = TimeTraversal(optimized, frames, budget, &ids, prefix.empty() ? "" : prefix + "-glsl.ppm");
+      peerOptions.Image = prefix.empty() ? "" : prefix + "-opencsg.ppm";
+      peer = TimeOpenCSG(scene, ids, frames, budget, peerOptions);
+    }
+    char paper[32], opencsg[32], ratio[32], versus[32];
     if (c.PaperMinus > 0)
     {
-      std::snprintf(paper, sizeof(paper), "%.1fx", c.PaperPlus / c.PaperMinus);
+      std::snprintf(paper, sizeof(paper), "%.1f/%.0f", c.PaperMinus, c.PaperPlus);
     }
     else
     {
-      std::snprintf(paper, sizeof(paper), "n/a");
+      std::snprintf(paper, sizeof(paper), "n/a/%.0f", c.PaperPlus);
     }
-    std::printf("%-13s %9zu %3d->%-3d %9.2f %10.1f %10.1f %11.0f %11.0f %7.1fx %8s %9.0f\n", c.Name,
-      scene.Primitives.size(), stats.HeightBefore, stats.HeightAfter, optimizeSeconds, minus.StepsPerRay,
-      plus.StepsPerRay, msMinus, msPlus, msMinus / msPlus, paper, PeakMiB());
-    std::printf("%-13s strides %d / %d, hit fraction %.2f\n", "", strideMinus, stridePlus, plus.HitFraction);
+    std::snprintf(opencsg, sizeof(opencsg), peer.Milliseconds > 0 ? "%.0f" : "-", peer.Milliseconds);
+    std::snprintf(ratio, sizeof(ratio), peer.Milliseconds > 0 && glPlus > 0 ? "%.1fx" : "-",
+      peer.Milliseconds / glPlus);
+    std::snprintf(versus, sizeof(versus), glPlus > 0 ? "%.3f" : "-", 1e3 / glPlus / c.PaperPlus);
+    std::printf("%-13s %8zu %3d->%-3d %8.2f %8.1f %9.0f %9.0f %9.1f %9.1f %8s %11s %9s %8s\n", c.Name,
+      scene.Primitives.size(), stats.HeightBefore, stats.HeightAfter, optimizeSeconds, stepsPlus, msMinus,
+      msPlus, glMinus, glPlus, opencsg, ratio, paper, versus);
+    std::printf("%-13s cpu strides %d / %d; opencsg: %s; peak %.0f MiB\n", "", strideMinus, stridePlus,
+      peer.Note.empty() ? "not run" : peer.Note.c_str(), PeakMiB());
     std::fflush(stdout);
   }
   return 0;

@@ -1,9 +1,13 @@
 # `vtkcsg`: the command line, one source file per subcommand.
 find_package(nlohmann_json 3 REQUIRED)
+# `view`'s interactor style reaches VTK::mpi (through FiltersExtraction and ParallelDIY), whose
+# MPI::MPI_C must be visible where the top level imported VTK: hence GLOBAL.
+find_package(MPI REQUIRED COMPONENTS C GLOBAL)
 
 add_executable(vtkcsg
   vtkcsg.cxx
   vtkcsgBoolean.cxx
+  vtkcsgGLScene.cxx
   vtkcsgMesh.cxx
   vtkcsgMeshIO.cxx
   vtkcsgMessages.cxx
@@ -13,13 +17,18 @@ add_executable(vtkcsg
   vtkcsgScene.cxx
   vtkcsgSceneIO.cxx
   vtkcsgViews.cxx
+  vtkcsgView.cxx
   vtkcsgVisualHull.cxx)
+# RequireDisplay opens the X display itself: VTK's X window aborts without one.
+find_package(X11 REQUIRED)
 target_link_libraries(vtkcsg
   PRIVATE
     vtkCSG::FiltersBoolean
     vtkCSG::FiltersCSGTree
     vtkCSG::FiltersVisualHull
+    vtkCSG::RenderingCSG
     csgKernel
+    csgTreeKernel
     csgVisualHullKernel
     nlohmann_json::nlohmann_json
     VTK::CommonCore
@@ -30,9 +39,14 @@ target_link_libraries(vtkcsg
     VTK::IOPLY
     VTK::IOXML
     VTK::RenderingCore
-    VTK::RenderingOpenGL2)
-# The factory overrides that make vtkRenderWindow an OpenGL window (views renders masks).
-vtk_module_autoinit(TARGETS vtkcsg MODULES VTK::RenderingOpenGL2)
+    VTK::RenderingOpenGL2
+    VTK::InteractionStyle
+    VTK::RenderingUI
+    VTK::glew
+    X11::X11)
+# The factory overrides that make vtkRenderWindow an OpenGL window (views renders masks, render
+# and view draw scenes) and vtkRenderWindowInteractor an X one (view).
+vtk_module_autoinit(TARGETS vtkcsg MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingUI)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

@@ -20,6 +20,7 @@ const Command Commands[] = {
   { "scene", "write a procedural scene of the CSG tree layout paper", vtkcsg::RunScene },
   { "optimize", "restructure a CSG tree for fast ray traversal", vtkcsg::RunOptimize },
   { "render", "ray trace a CSG scene into an image and buffers", vtkcsg::RunRender },
+  { "view", "a CSG scene in an interactive window", vtkcsg::RunView },
   { "visualhull", "visual hull of calibrated silhouette images", vtkcsg::RunVisualHull },
   { "views", "write synthetic silhouettes and cameras of a mesh", vtkcsg::RunViews },
   { "mesh", "the exact boundary mesh of a CSG scene", vtkcsg::RunMesh },

@@ -37,8 +37,11 @@ int RunScene(int argc, char* argv[]);
 /** `vtkcsg optimize ...`: the CSG tree optimizer on a scene file. */
 int RunOptimize(int argc, char* argv[]);
 
-/** `vtkcsg render ...`: ray traces a scene file into an image. */
+/** `vtkcsg render ...`: ray traces a scene file into an image (OpenGL or CPU). */
 int RunRender(int argc, char* argv[]);
+
+/** `vtkcsg view ...`: a scene in an interactive OpenGL window. */
+int RunView(int argc, char* argv[]);
 
 /** `vtkcsg visualhull ...`: the visual hull of calibrated silhouette images. */
 int RunVisualHull(int argc, char* argv[]);

@@ -1,18 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `vtkcsg render`: ray traces a scene into a PNG, optionally with its buffers as .vti.
+// `vtkcsg render`: ray traces a scene into a PNG, optionally with its buffers as .vti, on
+// the CPU (vtkCSGReferenceRenderer) or in OpenGL (vtkOpenGLCSGMapper, vtkCSGIdBuffer).
 #include "vtkcsgCommands.h"
+#include "vtkcsgGLScene.h"
 #include "vtkcsgMessages.h"
 #include "vtkcsgSceneIO.h"
 
+#include "vtkCSGIdBuffer.h"
 #include "vtkCSGReferenceRenderer.h"
 #include "vtkCSGTree.h"
-#include "vtkCSGTreeOptimizer.h"
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLCSGMapper.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataWriter.h"
 
 #include <chrono>
@@ -26,8 +33,9 @@ namespace
 struct RenderArguments
 {
   std::string Input, Output, Buffers, Stats;
-  std::string Backend = "cpu";
+  std::string Backend = "gl";
   int Width = 1280, Height = 720;
+  int Frames = 1; // timed frames of the gl backend, on a camera orbit
   std::vector<double> Camera; // px, py, pz, fx, fy, fz, ux, uy, uz, angle; empty: framed
   bool Optimize = true;
 };
@@ -37,18 +45,25 @@ void PrintUsage(std::ostream& os)
   os << "usage: vtkcsg render SCENE -o IMAGE.png [options]\n"
         "\n"
         "Ray traces a CSG scene (.csg.json or OpenSCAD .csg), one ray per pixel, with the\n"
-        "reference single-hit traversal. Prints the figures.\n"
+        "single-hit traversal. Prints the figures.\n"
         "\n"
         "  -o, --output IMAGE.png  the shaded image\n"
-        "  --backend cpu           the C++ reference traversal, threaded (the only one)\n"
+        "  --backend gl|cpu        gl (default): the GLSL traversal of vtkOpenGLCSGMapper in\n"
+        "                          an off-screen window (needs an X display: xvfb-run);\n"
+        "                          cpu: the C++ reference traversal, threaded\n"
         "  --size WxH              image size in pixels (default 1280x720)\n"
+        "  --frames N              gl: time N frames (default 1) on a 20 degree orbit\n"
+        "                          about the focal point after the image; ms_per_frame\n"
+        "                          is their mean (the first frame, which builds the\n"
+        "                          shader, is ms_first_frame)\n"
         "  --camera px,py,pz,fx,fy,fz,ux,uy,uz,angle\n"
         "                          position, focal point, view up and vertical view angle\n"
         "                          in degrees, as vtkCamera; default: the scene framed as\n"
         "                          vtkRenderer::ResetCamera does, looking down -z\n"
         "  --no-optimize           trace the tree as read, without vtkCSGTreeOptimizer\n"
-        "  --buffers OUT.vti       write the buffers (PrimitiveId, FaceId, Depth, Normal,\n"
-        "                          RGB, Steps) as VTK image data\n"
+        "  --buffers OUT.vti       write the buffers as VTK image data: PrimitiveId, FaceId,\n"
+        "                          Depth (distance from the camera) and RGB; cpu adds\n"
+        "                          Normal and Steps\n"
         "  --stats FILE.json       write the figures as JSON\n"
         "  -h, --help              this text\n";
 }
@@ -80,26 +95,15 @@ bool ParseArguments(int argc, char* argv[], RenderArguments& args)
     }
     else if (arg == "--size")
     {
-      const std::string size = value();
-      const size_t x = size.find('x');
-      if (x == std::string::npos)
-      {
-        throw UsageError("--size needs WxH, e.g. 1280x720, not '" + size + "'");
-      }
-      args.Width = static_cast<int>(ParseInteger("--size width", size.substr(0, x), 1));
-      args.Height = static_cast<int>(ParseInteger("--size height", size.substr(x + 1), 1));
-      if (args.Width > (1 << 15) || args.Height > (1 << 15))
-      {
-        throw UsageError("--size: at most 32768 pixels a side");
-      }
+      ParseImageSize(value(), args.Width, args.Height);
+    }
+    else if (arg == "--frames")
+    {
+      args.Frames = static_cast<int>(ParseInteger(arg, value(), 1));
     }
     else if (arg == "--camera")
     {
-      args.Camera = ParseNumbers(arg, value(), 10, ',');
-      if (!(args.Camera[9] > 0 && args.Camera[9] < 180))
-      {
-        throw UsageError("--camera: the view angle must lie in (0, 180) degrees");
-      }
+      args.Camera = ParseCamera(value());
     }
     else if (arg == "--no-optimize")
     {
@@ -130,9 +134,13 @@ bool ParseArguments(int argc, char* argv[], RenderArguments& args)
   {
     throw UsageError("give a SCENE (see vtkcsg render --help)");
   }
-  if (args.Backend != "cpu")
+  if (args.Backend != "cpu" && args.Backend != "gl")
   {
-    throw UsageError("unknown backend '" + args.Backend + "' (available: cpu)");
+    throw UsageError("unknown backend '" + args.Backend + "' (available: gl, cpu)");
+  }
+  if (args.Frames != 1 && args.Backend != "gl")
+  {
+    throw UsageError("--frames times the gl backend only");
   }
   if (!HasExtension(args.Output, ".png"))
   {
@@ -156,37 +164,10 @@ std::vector<double> FieldTuple(vtkImageData* image, const char* name)
   }
   return values;
 }
-}
 
-int RunRender(int argc, char* argv[])
+vtkSmartPointer<vtkImageData> RenderCPU(
+  const RenderArguments& args, vtkCSGTree* tree, MessageWindow* messages, nlohmann::json& stats)
 {
-  RenderArguments args;
-  if (!ParseArguments(argc, argv, args))
-  {
-    PrintUsage(std::cout);
-    return 0;
-  }
-  MessageWindow* messages = MessageWindow::Install();
-  const auto start = std::chrono::steady_clock::now();
-  vtkSmartPointer<vtkCSGTree> tree = ReadScene(args.Input, messages);
-
-  nlohmann::json stats;
-  stats["input"] = args.Input;
-  stats["backend"] = args.Backend;
-  stats["primitives"] = static_cast<long long>(tree->GetNumberOfPrimitives());
-  stats["optimized"] = args.Optimize;
-  if (args.Optimize)
-  {
-    vtkNew<vtkCSGTreeOptimizer> optimizer;
-    optimizer->SetInputData(tree);
-    optimizer->Update();
-    messages->ThrowIfError("optimize");
-    tree = optimizer->GetOutput();
-    stats["optimize_time_s"] = tree->GetFieldData()->GetArray("Seconds")->GetComponent(0, 0);
-  }
-  stats["nodes"] = static_cast<long long>(tree->GetNumberOfNodes());
-  stats["tree_height"] = tree->GetHeight();
-
   vtkNew<vtkCSGReferenceRenderer> renderer;
   renderer->SetInputData(tree);
   renderer->SetWidth(args.Width);
@@ -202,6 +183,90 @@ int RunRender(int argc, char* argv[])
   renderer->Update();
   messages->ThrowIfError("render");
   vtkImageData* image = renderer->GetOutput();
+  stats["ms_per_frame"] = FieldTuple(image, "Milliseconds")[0];
+  stats["mean_steps_per_pixel"] = FieldTuple(image, "MeanStepsPerPixel")[0];
+  stats["camera"] = { { "position", FieldTuple(image, "CameraPosition") },
+    { "focal_point", FieldTuple(image, "CameraFocalPoint") },
+    { "view_up", FieldTuple(image, "CameraViewUp") },
+    { "view_angle", FieldTuple(image, "CameraViewAngle")[0] } };
+  return image;
+}
+
+/** One frame, finished on the GPU, in milliseconds. */
+double TimeFrame(vtkRenderWindow* window)
+{
+  const auto start = std::chrono::steady_clock::now();
+  window->Render();
+  window->WaitForCompletion();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+vtkSmartPointer<vtkImageData> RenderGL(
+  const RenderArguments& args, vtkCSGTree* tree, MessageWindow* messages, nlohmann::json& stats)
+{
+  RequireDisplay("render --backend gl", "run it under xvfb-run, or use --backend cpu");
+  GLScene gl(tree, args.Width, args.Height, true);
+  gl.PlaceCamera(args.Camera, tree);
+  vtkCamera* camera = gl.Renderer->GetActiveCamera();
+  stats["camera"] = { { "position", std::vector<double>(camera->GetPosition(), camera->GetPosition() + 3) },
+    { "focal_point", std::vector<double>(camera->GetFocalPoint(), camera->GetFocalPoint() + 3) },
+    { "view_up", std::vector<double>(camera->GetViewUp(), camera->GetViewUp() + 3) },
+    { "view_angle", camera->GetViewAngle() } };
+  stats["ms_first_frame"] = TimeFrame(gl.Window);
+  messages->ThrowIfError("render");
+  stats["gl_renderer"] = gl.RendererString();
+
+  vtkNew<vtkWindowToImageFilter> colours;
+  colours->SetInput(gl.Window);
+  colours->SetInputBufferTypeToRGB();
+  colours->ReadFrontBufferOff();
+  colours->ShouldRerenderOff();
+  colours->Update();
+  vtkNew<vtkCSGIdBuffer> ids;
+  if (!ids->Capture(gl.Renderer))
+  {
+    messages->ThrowIfError("id buffer");
+    throw Error("the id buffer could not be captured");
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(ids->GetIdBuffer());
+  vtkDataArray* rgb = colours->GetOutput()->GetPointData()->GetScalars();
+  rgb->SetName("RGB");
+  image->GetPointData()->AddArray(rgb);
+  image->GetPointData()->SetActiveScalars("RGB");
+
+  // The orbit: 20 degrees in all about the view up through the focal point.
+  double total = 0;
+  for (int frame = 0; frame < args.Frames; ++frame)
+  {
+    camera->Azimuth(20.0 / args.Frames);
+    gl.Renderer->ResetCameraClippingRange();
+    total += TimeFrame(gl.Window);
+  }
+  messages->ThrowIfError("render");
+  stats["frames"] = args.Frames;
+  stats["ms_per_frame"] = total / args.Frames;
+  return image;
+}
+}
+
+int RunRender(int argc, char* argv[])
+{
+  RenderArguments args;
+  if (!ParseArguments(argc, argv, args))
+  {
+    PrintUsage(std::cout);
+    return 0;
+  }
+  MessageWindow* messages = MessageWindow::Install();
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json stats;
+  vtkSmartPointer<vtkCSGTree> tree =
+    ReadSceneForRendering(args.Input, args.Optimize, messages, stats);
+  stats["backend"] = args.Backend;
+  vtkSmartPointer<vtkImageData> image = args.Backend == "gl"
+    ? RenderGL(args, tree, messages, stats)
+    : RenderCPU(args, tree, messages, stats);
 
   vtkDataArray* ids = image->GetPointData()->GetArray("PrimitiveId");
   long long hits = 0;
@@ -212,12 +277,6 @@ int RunRender(int argc, char* argv[])
   stats["width"] = args.Width;
   stats["height"] = args.Height;
   stats["hit_pixels"] = hits;
-  stats["ms_per_frame"] = FieldTuple(image, "Milliseconds")[0];
-  stats["mean_steps_per_pixel"] = FieldTuple(image, "MeanStepsPerPixel")[0];
-  stats["camera"] = { { "position", FieldTuple(image, "CameraPosition") },
-    { "focal_point", FieldTuple(image, "CameraFocalPoint") },
-    { "view_up", FieldTuple(image, "CameraViewUp") },
-    { "view_angle", FieldTuple(image, "CameraViewAngle")[0] } };
 
   vtkNew<vtkPNGWriter> png;
   png->SetInputData(image);
@@ -240,10 +299,20 @@ int RunRender(int argc, char* argv[])
   std::cout << std::setprecision(6) << "primitives            " << stats["primitives"] << "\n"
             << "nodes                 " << stats["nodes"] << " (height " << stats["tree_height"] << ")\n"
             << "image                 " << args.Width << "x" << args.Height << ", " << hits
-            << " pixels hit\n"
-            << "ms_per_frame          " << stats["ms_per_frame"].get<double>() << "\n"
-            << "mean_steps_per_pixel  " << stats["mean_steps_per_pixel"].get<double>() << "\n"
-            << "wrote                 " << args.Output
+            << " pixels hit\n";
+  if (args.Backend == "gl")
+  {
+    std::cout << "gl_renderer           " << stats["gl_renderer"].get<std::string>() << "\n"
+              << "ms_first_frame        " << stats["ms_first_frame"].get<double>() << "\n"
+              << "ms_per_frame          " << stats["ms_per_frame"].get<double>() << " (mean of "
+              << args.Frames << (args.Frames == 1 ? " frame)\n" : " frames)\n");
+  }
+  else
+  {
+    std::cout << "ms_per_frame          " << stats["ms_per_frame"].get<double>() << "\n"
+              << "mean_steps_per_pixel  " << stats["mean_steps_per_pixel"].get<double>() << "\n";
+  }
+  std::cout << "wrote                 " << args.Output
             << (args.Buffers.empty() ? "" : " and " + args.Buffers) << std::endl;
   if (!args.Stats.empty())
   {

@@ -1,36 +1,62 @@
 # Runs `vtkcsg` through RunVtkcsg.cmake, which checks the exit code, that a
-# failure says so in one line on stderr, and the statistics JSON.
+# failure says so in one line on stderr, the statistics JSON, and what stdout says.
 #
 #   vtkcsg_add_cli_test(<name> ARGS <arg>... [FAIL <stderr substring>]
 #     [STATS <file> [VOLUME <min> <max>] [KEYS <key>...]] [FILES <output>...]
-#     [SETUP <fixture>] [REQUIRES <fixture>])
+#     [STDOUT <regex>...] [BUFFERS <test.vti> <reference.vti>] [BASELINE <image> <png>]
+#     [DISPLAY] [SETUP <fixture>] [REQUIRES <fixture>...])
+#
+# BUFFERS compares the id buffers of two renders (PrimitiveId on 99.5% of the pixels, Depth
+# to 1e-4 relative), BASELINE an image with a committed one of Data/Baseline (vtkImageDifference),
+# both with vtkcsgCompareImages. DISPLAY runs under its own X server (xvfb-run).
 set(vtkcsg_cli_work "${CMAKE_CURRENT_BINARY_DIR}/Work")
 file(MAKE_DIRECTORY "${vtkcsg_cli_work}")
 
+add_executable(vtkcsgCompareImages vtkcsgCompareImages.cxx)
+target_link_libraries(vtkcsgCompareImages
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::ImagingCore)
+find_program(XVFB_RUN xvfb-run)
+
 function (vtkcsg_add_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "FAIL;STATS;SETUP;REQUIRES" "ARGS;VOLUME;KEYS;FILES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "DISPLAY" "FAIL;STATS;SETUP"
+    "ARGS;VOLUME;KEYS;FILES;STDOUT;BUFFERS;BASELINE;REQUIRES")
+  if (arg_DISPLAY AND NOT XVFB_RUN)
+    return () # OpenGL needs an X server of its own
+  endif ()
+  if (arg_BASELINE)
+    list(GET arg_BASELINE 1 baseline)
+    list(REMOVE_AT arg_BASELINE 1)
+    list(APPEND arg_BASELINE "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/${baseline}")
+  endif ()
   # A CMake list would be split into separate -D arguments; "^^" survives.
-  string(REPLACE ";" "^^" args "${arg_ARGS}")
-  string(REPLACE ";" "^^" volume "${arg_VOLUME}")
-  string(REPLACE ";" "^^" keys "${arg_KEYS}")
-  string(REPLACE ";" "^^" files "${arg_FILES}")
+  foreach (list IN ITEMS ARGS VOLUME KEYS FILES STDOUT BUFFERS BASELINE)
+    string(REPLACE ";" "^^" ${list} "${arg_${list}}")
+  endforeach ()
+  set(launcher)
+  if (arg_DISPLAY)
+    set(launcher "${XVFB_RUN}" -a -s "-screen 0 640x480x24")
+  endif ()
   add_test(
     NAME CLI.${name}
-    COMMAND "${CMAKE_COMMAND}"
+    COMMAND ${launcher} "${CMAKE_COMMAND}"
       "-DVTKCSG=$<TARGET_FILE:vtkcsg>"
-      "-DARGS=${args}"
+      "-DCOMPARE=$<TARGET_FILE:vtkcsgCompareImages>"
+      "-DARGS=${ARGS}"
       "-DFAIL=${arg_FAIL}"
       "-DSTATS=${arg_STATS}"
-      "-DVOLUME=${volume}"
-      "-DKEYS=${keys}"
-      "-DFILES=${files}"
+      "-DVOLUME=${VOLUME}"
+      "-DKEYS=${KEYS}"
+      "-DFILES=${FILES}"
+      "-DSTDOUT=${STDOUT}"
+      "-DBUFFERS=${BUFFERS}"
+      "-DBASELINE=${BASELINE}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkcsg.cmake"
     WORKING_DIRECTORY "${vtkcsg_cli_work}")
   if (arg_SETUP)
     set_tests_properties(CLI.${name} PROPERTIES FIXTURES_SETUP ${arg_SETUP})
   endif ()
   if (arg_REQUIRES)
-    set_tests_properties(CLI.${name} PROPERTIES FIXTURES_REQUIRED ${arg_REQUIRES})
+    set_tests_properties(CLI.${name} PROPERTIES FIXTURES_REQUIRED "${arg_REQUIRES}")
   endif ()
 endfunction ()
 
@@ -97,13 +123,14 @@ vtkcsg_add_cli_test(Render
     --stats tiny-render.json
   STATS tiny-render.json
   KEYS ms_per_frame mean_steps_per_pixel width height hit_pixels "camera;position;2"
-  FILES tiny.png tiny.vti tiny-render.json)
+  FILES tiny.png tiny.vti tiny-render.json SETUP tiny-cpu)
 vtkcsg_add_cli_test(RenderCamera
-  ARGS render tiny-optimized.csg.json -o tiny-camera.png --no-optimize --size 40x40
-    --camera 3,2,4,0.5,0.5,0.5,0,1,0,30 --stats tiny-camera.json
+  ARGS render tiny-optimized.csg.json -o tiny-camera.png --backend cpu --no-optimize --size 40x40
+    --camera 3,2,4,0.5,0.5,0.5,0,1,0,30 --buffers tiny-camera.vti --stats tiny-camera.json
   STATS tiny-camera.json KEYS ms_per_frame mean_steps_per_pixel
-  FILES tiny-camera.png REQUIRES tiny-optimized)
-vtkcsg_add_cli_test(RenderOpenSCAD ARGS render tiny.csg -o tiny-scad.png --size 32x24 FILES tiny-scad.png)
+  FILES tiny-camera.png tiny-camera.vti REQUIRES tiny-optimized SETUP tiny-camera-cpu)
+vtkcsg_add_cli_test(RenderOpenSCAD
+  ARGS render tiny.csg -o tiny-scad.png --backend cpu --size 32x24 FILES tiny-scad.png)
 vtkcsg_add_cli_test(RenderUnknownBackend
   ARGS render tiny.csg.json -o bad.png --backend gpu FAIL "unknown backend 'gpu'")
 vtkcsg_add_cli_test(RenderBadSize ARGS render tiny.csg.json -o bad.png --size 48 FAIL "WxH")
@@ -123,9 +150,55 @@ vtkcsg_add_cli_test(SceneCity ARGS scene city --size 300 -o city.csg.json FILES 
 vtkcsg_add_cli_test(SceneSatellites
   ARGS scene satellites --size 20 --time 0.5 -o satellites.csg.json FILES satellites.csg.json)
 vtkcsg_add_cli_test(RenderCheese
-  ARGS render cheese.csg.json -o cheese.png --size 64x48 --stats cheese-render.json
+  ARGS render cheese.csg.json -o cheese.png --backend cpu --size 64x48 --buffers cheese.vti
+    --stats cheese-render.json
   STATS cheese-render.json KEYS ms_per_frame mean_steps_per_pixel optimize_time_s
-  FILES cheese.png REQUIRES cheese)
+  FILES cheese.png cheese.vti REQUIRES cheese SETUP cheese-cpu)
+
+# The OpenGL backend (vtkOpenGLCSGMapper) against the CPU reference, from the command line:
+# the same camera, framed or given, and the same buffers; a clear error without a display.
+set(gl_keys ms_per_frame ms_first_frame frames gl_renderer hit_pixels camera)
+vtkcsg_add_cli_test(RenderGL DISPLAY
+  ARGS render tiny.csg.json -o tiny-gl.png --size 48x32 --buffers tiny-gl.vti --stats tiny-gl.json
+  STATS tiny-gl.json KEYS ${gl_keys} FILES tiny-gl.png tiny-gl.vti
+  STDOUT "gl_renderer +[A-Za-z]" "ms_per_frame +[0-9.e+-]+ \\(mean of 1 frame\\)"
+  BUFFERS tiny-gl.vti tiny.vti REQUIRES tiny-cpu)
+vtkcsg_add_cli_test(RenderGLCamera DISPLAY
+  ARGS render tiny-optimized.csg.json -o tiny-camera-gl.png --no-optimize --size 40x40
+    --camera 3,2,4,0.5,0.5,0.5,0,1,0,30 --buffers tiny-camera-gl.vti
+  FILES tiny-camera-gl.png BUFFERS tiny-camera-gl.vti tiny-camera.vti
+  REQUIRES tiny-optimized tiny-camera-cpu)
+vtkcsg_add_cli_test(RenderGLCheeseFrames DISPLAY
+  ARGS render cheese.csg.json -o cheese-gl.png --size 64x48 --frames 5 --buffers cheese-gl.vti
+    --stats cheese-gl.json
+  STATS cheese-gl.json KEYS ${gl_keys} optimize_time_s
+  STDOUT "ms_per_frame +[0-9.e+-]+ \\(mean of 5 frames\\)"
+  BUFFERS cheese-gl.vti cheese.vti REQUIRES cheese cheese-cpu)
+add_test(NAME CLI.RenderGLNoDisplay
+  COMMAND "${CMAKE_COMMAND}" -E env DISPLAY= "${CMAKE_COMMAND}"
+    "-DVTKCSG=$<TARGET_FILE:vtkcsg>" "-DARGS=render^^tiny.csg.json^^-o^^bad.png" "-DFAIL=X display"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkcsg.cmake"
+  WORKING_DIRECTORY "${vtkcsg_cli_work}")
+vtkcsg_add_cli_test(RenderGLFramesCPU
+  ARGS render tiny.csg.json -o bad.png --backend cpu --frames 3 FAIL "gl backend only")
+vtkcsg_add_cli_test(ViewHelp ARGS view --help)
+vtkcsg_add_cli_test(ViewMissingScene ARGS view missing.csg.json FAIL "missing.csg.json")
+
+# Regression images (vtkTesting, baselines drawn by vtkcsg itself): both backends, and the
+# interactive window of `view`, which must draw what the off-screen gl render draws.
+vtkcsg_add_cli_test(RegressionGLTiny DISPLAY
+  ARGS render tiny.csg.json -o regression-gl-tiny.png --size 200x150
+  BASELINE regression-gl-tiny.png RenderGLTiny.png)
+vtkcsg_add_cli_test(RegressionGLCheese DISPLAY
+  ARGS render cheese.csg.json -o regression-gl-cheese.png --size 200x150
+  BASELINE regression-gl-cheese.png RenderGLCheese.png REQUIRES cheese)
+vtkcsg_add_cli_test(RegressionCPUCheese
+  ARGS render cheese.csg.json -o regression-cpu-cheese.png --backend cpu --size 200x150
+  BASELINE regression-cpu-cheese.png RenderCPUCheese.png REQUIRES cheese)
+vtkcsg_add_cli_test(ViewScreenshot DISPLAY
+  ARGS view cheese.csg.json --size 200x150 --screenshot view-cheese.png
+  STDOUT "tree height" "wrote view-cheese.png"
+  BASELINE view-cheese.png RenderGLCheese.png REQUIRES cheese)
 vtkcsg_add_cli_test(SceneUnknown ARGS scene moon --size 5 -o moon.csg.json FAIL "unknown scene 'moon'")
 vtkcsg_add_cli_test(SceneNoSize ARGS scene city -o city.csg.json FAIL "--size N or --variant")
 vtkcsg_add_cli_test(SceneBadVariant ARGS scene city --variant d -o city.csg.json FAIL "a, b or c")

@@ -1,13 +1,28 @@
 # cmake -DVTKCSG=<exe> -DARGS=<a^^b^^...> [-DFAIL=<text>] [-DSTATS=<json> [-DVOLUME=<min^^max>]]
-#       [-DKEYS=<k^^...>] [-DFILES=<f^^...>] -P RunVtkcsg.cmake
+#       [-DKEYS=<k^^...>] [-DFILES=<f^^...>] [-DSTDOUT=<regex^^...>]
+#       [-DCOMPARE=<vtkcsgCompareImages> [-DBUFFERS=<test.vti^^reference.vti>]
+#        [-DBASELINE=<image.png^^baseline.png>]] -P RunVtkcsg.cmake
 # KEYS: the statistics keys to check instead of the boolean's figures (VOLUME still checks
 # `volume`). FILES: outputs that must exist, non-empty, after the run (removed before it,
-# so none is left from a last run).
+# so none is left from a last run; so are the compared test images). STDOUT: regular
+# expressions that stdout must match. BUFFERS, BASELINE: vtkcsgCompareImages after the run.
 string(REPLACE "^^" ";" args "${ARGS}")
 string(REPLACE "^^" ";" keys "${KEYS}")
 string(REPLACE "^^" ";" files "${FILES}")
-if (files)
-  file(REMOVE ${files})
+string(REPLACE "^^" ";" stdout_patterns "${STDOUT}")
+string(REPLACE "^^" ";" buffers "${BUFFERS}")
+string(REPLACE "^^" ";" baseline "${BASELINE}")
+set(outputs ${files})
+if (buffers)
+  list(GET buffers 0 test_buffers)
+  list(APPEND outputs "${test_buffers}")
+endif ()
+if (baseline)
+  list(GET baseline 0 test_image)
+  list(APPEND outputs "${test_image}")
+endif ()
+if (outputs)
+  file(REMOVE ${outputs})
 endif ()
 execute_process(
   COMMAND "${VTKCSG}" ${args}
@@ -34,12 +49,36 @@ endif ()
 if (NOT status EQUAL 0)
   message(FATAL_ERROR "expected exit 0")
 endif ()
-foreach (output IN LISTS files)
+foreach (output IN LISTS outputs)
+  if (NOT EXISTS "${output}")
+    message(FATAL_ERROR "${output} was not written")
+  endif ()
   file(SIZE "${output}" size)
   if (NOT size GREATER 0)
     message(FATAL_ERROR "${output} is empty")
   endif ()
 endforeach ()
+foreach (pattern IN LISTS stdout_patterns)
+  if (NOT out MATCHES "${pattern}")
+    message(FATAL_ERROR "stdout does not match '${pattern}'")
+  endif ()
+endforeach ()
+
+# One backend's buffers against the other's; an image against its committed baseline.
+function (compare)
+  execute_process(COMMAND "${COMPARE}" ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out
+    ERROR_VARIABLE err)
+  message(STATUS "vtkcsgCompareImages ${ARGN}\n${out}${err}")
+  if (NOT status EQUAL 0)
+    message(FATAL_ERROR "vtkcsgCompareImages ${ARGN}: failed")
+  endif ()
+endfunction ()
+if (buffers)
+  compare(buffers ${buffers} 0.995 1e-4)
+endif ()
+if (baseline)
+  compare(image ${baseline} 0.001 "${test_image}.diff.png")
+endif ()
 if (NOT STATS)
   return ()
 endif ()
