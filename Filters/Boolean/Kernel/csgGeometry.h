@@ -26,9 +26,15 @@ struct Vec3
     , z(p[2])
   {
   }
-  double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
-  double& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+  double operator[](int i) const;
+  double& operator[](int i);
 };
+
+// Indexing through member pointers: one load where a chain of compares would test the axis
+// (the split and clipping loops index by axis).
+inline constexpr double Vec3::*Vec3Coordinates[3] = { &Vec3::x, &Vec3::y, &Vec3::z };
+inline double Vec3::operator[](int i) const { return this->*Vec3Coordinates[i]; }
+inline double& Vec3::operator[](int i) { return this->*Vec3Coordinates[i]; }
 
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }
@@ -77,19 +83,13 @@ struct Box
 
   void Add(const Vec3& p)
   {
-    for (int i = 0; i < 3; ++i)
-    {
-      lo[i] = std::min(lo[i], p[i]);
-      hi[i] = std::max(hi[i], p[i]);
-    }
+    lo = Vec3(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
+    hi = Vec3(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
   }
   void Add(const Box& b)
   {
-    for (int i = 0; i < 3; ++i)
-    {
-      lo[i] = std::min(lo[i], b.lo[i]);
-      hi[i] = std::max(hi[i], b.hi[i]);
-    }
+    lo = Vec3(std::min(lo.x, b.lo.x), std::min(lo.y, b.lo.y), std::min(lo.z, b.lo.z));
+    hi = Vec3(std::max(hi.x, b.hi.x), std::max(hi.y, b.hi.y), std::max(hi.z, b.hi.z));
   }
   bool Empty() const { return !(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z); }
   bool Overlaps(const Box& b) const
@@ -100,17 +100,18 @@ struct Box
   Box Intersection(const Box& b) const
   {
     Box r;
-    for (int i = 0; i < 3; ++i)
-    {
-      r.lo[i] = std::max(lo[i], b.lo[i]);
-      r.hi[i] = std::min(hi[i], b.hi[i]);
-    }
+    r.lo = Vec3(std::max(lo.x, b.lo.x), std::max(lo.y, b.lo.y), std::max(lo.z, b.lo.z));
+    r.hi = Vec3(std::min(hi.x, b.hi.x), std::min(hi.y, b.hi.y), std::min(hi.z, b.hi.z));
     return r;
   }
   bool Contains(const Box& b) const
   {
     return lo.x <= b.lo.x && b.hi.x <= hi.x && lo.y <= b.lo.y && b.hi.y <= hi.y && lo.z <= b.lo.z &&
       b.hi.z <= hi.z;
+  }
+  bool Contains(const Vec3& p) const
+  {
+    return lo.x <= p.x && p.x <= hi.x && lo.y <= p.y && p.y <= hi.y && lo.z <= p.z && p.z <= hi.z;
   }
   Vec3 Center() const { return 0.5 * (lo + hi); }
   double Diagonal() const { return Empty() ? 0.0 : Norm(hi - lo); }

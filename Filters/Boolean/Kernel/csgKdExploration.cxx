@@ -41,6 +41,20 @@ Side Classify(const Topology& t, int32_t f, const Box& region, int axis, double 
   {
     return Side::Both;
   }
+  // Corners inside the region survive the cropping unchanged: one on each side decides.
+  int corners = 0;
+  for (int32_t k = t.Begin(f); k < t.End(f) && corners != 3; ++k)
+  {
+    const Vec3& p = t.Points[t.FacetPoints[k]];
+    if (region.Contains(p))
+    {
+      corners |= p[axis] < s ? 1 : 2;
+    }
+  }
+  if (corners == 3)
+  {
+    return Side::Both;
+  }
   ClipFacet(t, f, region, polygon);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Vec3& p : polygon)
@@ -181,7 +195,7 @@ private:
       // Top levels: too few tasks exist yet, so the split pass itself runs in parallel.
       tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 4096),
         [&](const tbb::blocked_range<size_t>& r) {
-          std::vector<Vec3> polygon;
+          thread_local std::vector<Vec3> polygon;
           for (size_t k = r.begin(); k < r.end(); ++k)
           {
             sides[k] = static_cast<uint8_t>(
@@ -191,7 +205,7 @@ private:
     }
     else
     {
-      std::vector<Vec3> polygon;
+      thread_local std::vector<Vec3> polygon; // scratch: one split after another
       for (size_t k = 0; k < count; ++k)
       {
         sides[k] = static_cast<uint8_t>(Classify(this->T, cell.Facets[k], cell.Region, axis, s, polygon));
@@ -199,6 +213,14 @@ private:
     }
     Box facetBounds[2];
     std::vector<RayTarget> targets(this->T.NumberOfMeshes); // shared by both children
+    size_t sizes[2] = { 0, 0 };
+    for (size_t k = 0; k < count; ++k)
+    {
+      sizes[0] += sides[k] & 1;
+      sizes[1] += sides[k] >> 1;
+    }
+    children[0].Facets.reserve(sizes[0]);
+    children[1].Facets.reserve(sizes[1]);
     for (size_t k = 0; k < count; ++k)
     {
       const int32_t f = cell.Facets[k];
@@ -240,7 +262,7 @@ private:
           {
             targets[m] = FindRayTarget(this->T, cell.Facets, cell.Region, m);
           }
-          child.Indicator.Value.Set(m, IsInside(this->T, cell.Facets, m, targets[m], probe));
+          child.Indicator.Value.Set(m, IsInside(this->T, targets[m], probe));
         }
       }
     }

@@ -14,18 +14,27 @@ struct Ray
   int8_t Sign; // along LineDirection(facet, Line)
 };
 
-/** A direction strictly inside the sector swept counter-clockwise (around unit `n`) from `from`
- * to `to`; the whole turn when they coincide. */
+/**
+ * A direction strictly inside the sector swept counter-clockwise (around unit `n`) from `from`
+ * to `to`; the whole turn when they coincide. With `to` at angle a in (0, 2 pi] from `from`,
+ * the half-angle formulas give the bisector without trigonometry: along (sin a, 1 - cos a),
+ * or along -+(1 + cos a, sin a) near a whole turn, where the first one vanishes.
+ */
 Vec3 SectorMiddle(const Vec3& n, const Vec3& from, const Vec3& to)
 {
   const Vec3 u = Normalized(from - Dot(from, n) * n);
   const Vec3 v = Cross(n, u);
-  double angle = std::atan2(Dot(to, v), Dot(to, u));
-  if (angle <= 0)
+  const double x = Dot(to, u), y = Dot(to, v), r = std::sqrt(x * x + y * y);
+  if (x < 0)
   {
-    angle += 6.283185307179586;
+    return y * u + (r - x) * v;
   }
-  return std::cos(0.5 * angle) * u + std::sin(0.5 * angle) * v;
+  if (y == 0)
+  {
+    return -u; // the whole turn
+  }
+  const double sign = y > 0 ? 1.0 : -1.0;
+  return (sign * (r + x)) * u + (sign * y) * v;
 }
 
 /** Ray along the edge of `slot` of facet `f` from `from` toward point `toward`. */
@@ -44,12 +53,13 @@ Ray CrossingRay(const Topology& t, int32_t f, int32_t g, const Vec3& side)
 /**
  * Emits the looplets of facet `f` at the vertex from its rays in counter-clockwise order.
  * `cyclic`: the vertex is inside the facet and the rays go all around; otherwise the sectors
- * run from rays[0] to rays.back() and the rest is outside the facet. `classify(w)` sets the
- * bits of the vertex's other inputs for a point in direction w.
+ * run from rays[0] to rays.back() and the rest is outside the facet. `classify(middle)` sets the
+ * bits of the vertex's other inputs for a point in direction middle(), a sector's middle that
+ * is only computed where some input's side depends on it.
  */
 template <class Classify>
-void EmitFacetLooplets(const Topology& t, const BooleanFunction& fn, int32_t f, const Ray* rays,
-  int count, bool cyclic, IndicatorVector& indicator, Classify&& classify, int32_t vertexIndex,
+void EmitFacetLooplets(const Topology& t, int32_t f, const Ray* rays, int count, bool cyclic,
+  LocalFunction& fn, Classify&& classify, int32_t vertexIndex,
   LoopletList& out)
 {
   const int mesh = t.FacetMesh[f];
@@ -57,11 +67,13 @@ void EmitFacetLooplets(const Topology& t, const BooleanFunction& fn, int32_t f, 
   int8_t state[4]; // +1 kept as F^+, -1 kept as F^-, 0 not on the output surface
   for (int s = 0; s < sectors; ++s)
   {
-    classify(SectorMiddle(t.Planes[f].n, rays[s].Direction, rays[(s + 1) % count].Direction));
-    indicator.Set(mesh, false);
-    const bool above = fn.Evaluate(indicator);
-    indicator.Set(mesh, true);
-    const bool below = fn.Evaluate(indicator);
+    classify([&] {
+      return SectorMiddle(t.Planes[f].n, rays[s].Direction, rays[(s + 1) % count].Direction);
+    });
+    fn.Set(mesh, false);
+    const bool above = fn.Evaluate();
+    fn.Set(mesh, true);
+    const bool below = fn.Evaluate();
     state[s] = (!above && below) ? 1 : ((above && !below) ? -1 : 0);
   }
   for (int8_t orientation : { int8_t(1), int8_t(-1) })
@@ -148,8 +160,8 @@ Vec3 LineDirection(const Topology& t, int32_t f, int32_t g)
   return Cross(t.Planes[f].n, t.Planes[g].n);
 }
 
-void GenerateLooplets(const Topology& t, const BooleanFunction& fn, const OutputVertex& v,
-  int32_t vertexIndex, IndicatorVector& indicator, LoopletList& out)
+void GenerateLooplets(const Topology& t, const OutputVertex& v, int32_t vertexIndex,
+  LocalFunction& fn, LoopletList& out)
 {
   if (v.Order == 1)
   {
@@ -166,7 +178,7 @@ void GenerateLooplets(const Topology& t, const BooleanFunction& fn, const Output
       const int32_t prevSlot = slot > t.Begin(f) ? slot - 1 : t.End(f) - 1;
       const Ray rays[2] = { EdgeRay(t, slot, p, t.SlotEnd(f, slot)),
         EdgeRay(t, prevSlot, p, t.FacetPoints[prevSlot]) };
-      EmitFacetLooplets(t, fn, f, rays, 2, false, indicator, [](const Vec3&) {}, vertexIndex, out);
+      EmitFacetLooplets(t, f, rays, 2, false, fn, [](auto) {}, vertexIndex, out);
     }
     return;
   }
@@ -184,22 +196,23 @@ void GenerateLooplets(const Topology& t, const BooleanFunction& fn, const Output
     const int32_t slot3 = t.EdgeSlot(f3, f1);
 
     // The facets of the edge: a half-disk cut by the crossing facet f2.
-    auto sideOfF2 = [&](const Vec3& w) { indicator.Set(facetMesh, Dot(w, n2) < 0); };
+    auto sideOfF2 = [&](auto middle) { fn.Set(facetMesh, Dot(middle(), n2) < 0); };
     const Ray rays1[3] = { EdgeRay(t, slot, a, b), CrossingRay(t, f1, f2, into1),
       EdgeRay(t, slot, b, a) };
-    EmitFacetLooplets(t, fn, f1, rays1, 3, false, indicator, sideOfF2, vertexIndex, out);
+    EmitFacetLooplets(t, f1, rays1, 3, false, fn, sideOfF2, vertexIndex, out);
     const Ray rays3[3] = { EdgeRay(t, slot3, b, a), CrossingRay(t, f3, f2, into3),
       EdgeRay(t, slot3, a, b) };
-    EmitFacetLooplets(t, fn, f3, rays3, 3, false, indicator, sideOfF2, vertexIndex, out);
+    EmitFacetLooplets(t, f3, rays3, 3, false, fn, sideOfF2, vertexIndex, out);
 
     // The crossing facet: a disk cut by the two half-planes of the edge's facets.
-    auto insideEdge = [&](const Vec3& w) {
+    auto insideEdge = [&](auto middle) {
+      const Vec3 w = middle();
       const bool below1 = Dot(w, n1) < 0, below3 = Dot(w, n3) < 0;
-      indicator.Set(edgeMesh, convex ? (below1 && below3) : (below1 || below3));
+      fn.Set(edgeMesh, convex ? (below1 && below3) : (below1 || below3));
     };
     Ray rays2[2] = { CrossingRay(t, f2, f1, into1), CrossingRay(t, f2, f3, into3) };
     SortCounterClockwise(n2, rays2, 2);
-    EmitFacetLooplets(t, fn, f2, rays2, 2, true, indicator, insideEdge, vertexIndex, out);
+    EmitFacetLooplets(t, f2, rays2, 2, true, fn, insideEdge, vertexIndex, out);
     return;
   }
 
@@ -212,11 +225,12 @@ void GenerateLooplets(const Topology& t, const BooleanFunction& fn, const Output
     Ray rays[4] = { { cg, g, 1 }, { -cg, g, -1 }, { ch, h, 1 }, { -ch, h, -1 } };
     SortCounterClockwise(t.Planes[f].n, rays, 4);
     const int meshG = t.FacetMesh[g], meshH = t.FacetMesh[h];
-    auto sides = [&](const Vec3& w) {
-      indicator.Set(meshG, Dot(w, t.Planes[g].n) < 0);
-      indicator.Set(meshH, Dot(w, t.Planes[h].n) < 0);
+    auto sides = [&](auto middle) {
+      const Vec3 w = middle();
+      fn.Set(meshG, Dot(w, t.Planes[g].n) < 0);
+      fn.Set(meshH, Dot(w, t.Planes[h].n) < 0);
     };
-    EmitFacetLooplets(t, fn, f, rays, 4, true, indicator, sides, vertexIndex, out);
+    EmitFacetLooplets(t, f, rays, 4, true, fn, sides, vertexIndex, out);
   }
 }
 }

@@ -3,7 +3,8 @@
 
 #include "csgTessellation.h"
 
-#include <tbb/parallel_sort.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <map>
@@ -35,27 +36,70 @@ Plane FacetPlane(const Vec3* points, const int32_t* ids, int32_t count)
 }
 
 // Planar within round-off and every corner turning the same way (collinear corners allowed).
-bool IsPlanarConvex(const Vec3* points, const int64_t* ids, int64_t count)
+bool IsPlanarConvex(const Vec3* points, const std::vector<int32_t>& loop)
 {
-  std::vector<int32_t> loop(ids, ids + count);
-  const Plane plane = FacetPlane(points, loop.data(), static_cast<int32_t>(count));
+  const int32_t count = static_cast<int32_t>(loop.size());
+  const Plane plane = FacetPlane(points, loop.data(), count);
   Box box;
-  for (int64_t k = 0; k < count; ++k)
+  for (int32_t id : loop)
   {
-    box.Add(points[ids[k]]);
+    box.Add(points[id]);
   }
   const double tolerance = 1e-12 * box.Diagonal();
-  for (int64_t k = 0; k < count; ++k)
+  for (int32_t k = 0; k < count; ++k)
   {
-    const Vec3& a = points[ids[k]];
-    const Vec3& b = points[ids[(k + 1) % count]];
-    const Vec3& c = points[ids[(k + 2) % count]];
+    const Vec3& a = points[loop[k]];
+    const Vec3& b = points[loop[(k + 1) % count]];
+    const Vec3& c = points[loop[(k + 2) % count]];
     if (std::fabs(plane.Eval(a)) > tolerance || Dot(Cross(b - a, c - b), plane.n) < -tolerance * Norm(b - a))
     {
       return false;
     }
   }
   return true;
+}
+
+bool ValidPoint(const Mesh& mesh, int64_t id)
+{
+  return id >= 0 && id < mesh.GetNumberOfPoints();
+}
+
+enum class FacetStatus : uint8_t
+{
+  TooFewPoints,
+  MissingPoint,
+  Convex,        // a triangle, or planar and convex: kept as it is
+  ToTriangulate
+};
+
+/** What the facets of `mesh` are, in parallel; the pass that follows reports errors in order. */
+std::vector<FacetStatus> ClassifyFacets(const Mesh& mesh, const Vec3* points)
+{
+  std::vector<FacetStatus> status(mesh.GetNumberOfFacets());
+  tbb::parallel_for(tbb::blocked_range<int64_t>(0, mesh.GetNumberOfFacets(), 1024),
+    [&](const tbb::blocked_range<int64_t>& r) {
+      std::vector<int32_t> loop;
+      for (int64_t f = r.begin(); f < r.end(); ++f)
+      {
+        const auto begin = mesh.FacetVertices.begin() + mesh.FacetOffsets[f];
+        const auto end = mesh.FacetVertices.begin() + mesh.FacetOffsets[f + 1];
+        if (end - begin < 3)
+        {
+          status[f] = FacetStatus::TooFewPoints;
+        }
+        else if (!std::all_of(begin, end, [&](int64_t id) { return ValidPoint(mesh, id); }))
+        {
+          status[f] = FacetStatus::MissingPoint;
+        }
+        else
+        {
+          loop.assign(begin, end);
+          const bool convex = loop.size() == 3 || IsPlanarConvex(points, loop);
+          status[f] = convex ? FacetStatus::Convex : FacetStatus::ToTriangulate;
+        }
+      }
+    });
+  return status;
 }
 
 /** The triangles tile the polygon: each turns the polygon's way and their areas add up to its
@@ -94,26 +138,32 @@ void AbsorbSlivers(Topology& t)
   const int32_t count = t.GetNumberOfFacets();
   auto at = [&](int32_t id) -> const Vec3& { return t.OriginalPoints[id]; };
   // Without area: Newell's normal vanishes next to the longest edge.
-  auto collinear = [&](const std::vector<int32_t>& loop) {
+  auto collinear = [&](const int32_t* loop, size_t size) {
     Vec3 n;
     double longest = 0;
-    for (size_t k = 0; k < loop.size(); ++k)
+    for (size_t k = 0; k < size; ++k)
     {
-      const Vec3 d = at(loop[(k + 1) % loop.size()]) - at(loop[k]);
+      const Vec3 d = at(loop[(k + 1) % size]) - at(loop[k]);
       longest = std::max(longest, Dot(d, d));
-      if (k > 0 && k + 1 < loop.size())
+      if (k > 0 && k + 1 < size)
       {
         n = n + Cross(at(loop[k]) - at(loop[0]), at(loop[k + 1]) - at(loop[0]));
       }
     }
     return Norm(n) <= 1e-12 * longest;
   };
-  std::vector<std::vector<int32_t>> loops(count);
+  std::vector<uint8_t> sliver(count, 0);
+  tbb::parallel_for(
+    tbb::blocked_range<int32_t>(0, count, 4096), [&](const tbb::blocked_range<int32_t>& r) {
+      for (int32_t f = r.begin(); f < r.end(); ++f)
+      {
+        sliver[f] = collinear(&t.FacetPoints[t.Begin(f)], t.Size(f));
+      }
+    });
   std::vector<int32_t> work;
   for (int32_t f = 0; f < count; ++f)
   {
-    loops[f].assign(t.FacetPoints.begin() + t.Begin(f), t.FacetPoints.begin() + t.End(f));
-    if (collinear(loops[f]))
+    if (sliver[f])
     {
       work.push_back(f);
     }
@@ -121,6 +171,11 @@ void AbsorbSlivers(Topology& t)
   if (work.empty())
   {
     return;
+  }
+  std::vector<std::vector<int32_t>> loops(count);
+  for (int32_t f = 0; f < count; ++f)
+  {
+    loops[f].assign(t.FacetPoints.begin() + t.Begin(f), t.FacetPoints.begin() + t.End(f));
   }
   std::map<std::pair<int32_t, int32_t>, int32_t> owner; // directed edge -> facet
   for (int32_t f = 0; f < count; ++f)
@@ -136,7 +191,7 @@ void AbsorbSlivers(Topology& t)
     const int32_t f = work[i];
     const std::vector<int32_t> loop = loops[f];
     const size_t n = loop.size();
-    if (removed[f] || !collinear(loop))
+    if (removed[f] || !collinear(loop.data(), n))
     {
       continue;
     }
@@ -228,6 +283,13 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   // Points, validated, in the input frame.
   Box inputBounds;
   std::vector<int32_t> pointBegin(n + 1, 0);
+  size_t pointCount = 0;
+  for (const Mesh& mesh : inputs)
+  {
+    pointCount += mesh.GetNumberOfPoints();
+  }
+  topology.OriginalPoints.reserve(pointCount);
+  topology.PointMesh.reserve(pointCount);
   for (int m = 0; m < n; ++m)
   {
     const Mesh& mesh = inputs[m];
@@ -262,25 +324,39 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   Tessellator tessellator;
   std::vector<int32_t> loopOffsets, loopPoints, triangles;
   topology.MeshFacetBegin.assign(1, 0);
+  size_t facetCount = 0, cornerCount = 0; // before triangulation: what most inputs keep
+  for (const Mesh& mesh : inputs)
+  {
+    facetCount += mesh.GetNumberOfFacets();
+    cornerCount += mesh.FacetVertices.size();
+  }
+  topology.FacetPoints.reserve(cornerCount);
+  topology.FacetOffsets.reserve(facetCount + 1);
+  topology.FacetMesh.reserve(facetCount);
+  topology.FacetInputCell.reserve(facetCount);
+  std::vector<std::vector<FacetStatus>> statuses(n);
+  tbb::parallel_for(0, n, [&](int m) {
+    statuses[m] = ClassifyFacets(inputs[m], topology.OriginalPoints.data() + pointBegin[m]);
+  });
   for (int m = 0; m < n; ++m)
   {
     const Mesh& mesh = inputs[m];
+    const std::vector<FacetStatus>& status = statuses[m];
     for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
     {
       const int64_t begin = mesh.FacetOffsets[f], count = mesh.FacetOffsets[f + 1] - begin;
-      if (count < 3)
+      if (status[f] == FacetStatus::TooFewPoints)
       {
         error << "input " << m << " cell " << f << " has fewer than 3 points";
         return error.str();
       }
-      for (int64_t k = 0; k < count; ++k)
+      if (status[f] == FacetStatus::MissingPoint)
       {
-        const int64_t id = mesh.FacetVertices[begin + k];
-        if (id < 0 || id >= mesh.GetNumberOfPoints())
-        {
-          error << "input " << m << " cell " << f << " refers to missing point " << id;
-          return error.str();
-        }
+        const auto corners = mesh.FacetVertices.begin() + begin;
+        const int64_t id = *std::find_if(
+          corners, corners + count, [&](int64_t i) { return !ValidPoint(mesh, i); });
+        error << "input " << m << " cell " << f << " refers to missing point " << id;
+        return error.str();
       }
       auto addFacet = [&](const int32_t* ids, int32_t size) {
         for (int32_t k = 0; k < size; ++k)
@@ -292,15 +368,14 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
         topology.FacetInputCell.push_back(f);
       };
       const Vec3* points = topology.OriginalPoints.data() + pointBegin[m];
-      if (count == 3 || IsPlanarConvex(points, &mesh.FacetVertices[begin], count))
+      loopPoints.assign(
+        mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
+      if (status[f] == FacetStatus::Convex)
       {
-        std::vector<int32_t> ids(mesh.FacetVertices.begin() + begin,
-          mesh.FacetVertices.begin() + begin + count);
-        addFacet(ids.data(), static_cast<int32_t>(count));
+        addFacet(loopPoints.data(), static_cast<int32_t>(count));
         continue;
       }
       loopOffsets = { 0, static_cast<int32_t>(count) };
-      loopPoints.assign(mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
       const Plane plane = FacetPlane(points, loopPoints.data(), static_cast<int32_t>(count));
       if (Dot(plane.n, plane.n) < 0.5)
       {
@@ -329,42 +404,69 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   AbsorbSlivers(topology);
   const int32_t facets = topology.GetNumberOfFacets();
 
-  // Planes and bounds; a facet without area has no orientation to classify with.
+  // Planes and bounds, in parallel; a facet without area has no orientation to classify with.
   topology.Planes.resize(facets);
   topology.OriginalPlanes.resize(facets);
   topology.FacetBounds.resize(facets);
-  for (int32_t f = 0; f < facets; ++f)
+  std::vector<uint8_t> degenerate(facets, 0);
+  tbb::parallel_for(
+    tbb::blocked_range<int32_t>(0, facets, 4096), [&](const tbb::blocked_range<int32_t>& r) {
+      for (int32_t f = r.begin(); f < r.end(); ++f)
+      {
+        const int32_t* ids = &topology.FacetPoints[topology.Begin(f)];
+        const int32_t size = topology.Size(f);
+        topology.Planes[f] = FacetPlane(topology.Points.data(), ids, size);
+        topology.OriginalPlanes[f] = FacetPlane(topology.OriginalPoints.data(), ids, size);
+        degenerate[f] = Dot(topology.Planes[f].n, topology.Planes[f].n) < 0.5;
+        for (int32_t k = 0; k < size; ++k)
+        {
+          topology.FacetBounds[f].Add(topology.Points[ids[k]]);
+        }
+      }
+    });
+  const auto first = std::find(degenerate.begin(), degenerate.end(), 1);
+  if (first != degenerate.end())
   {
-    const int32_t* ids = &topology.FacetPoints[topology.Begin(f)];
-    topology.Planes[f] = FacetPlane(topology.Points.data(), ids, topology.Size(f));
-    topology.OriginalPlanes[f] = FacetPlane(topology.OriginalPoints.data(), ids, topology.Size(f));
-    if (Dot(topology.Planes[f].n, topology.Planes[f].n) < 0.5)
-    {
-      error << "input " << topology.FacetMesh[f] << " cell " << topology.FacetInputCell[f]
-            << " is degenerate (zero area)";
-      return error.str();
-    }
-    for (int32_t k = 0; k < topology.Size(f); ++k)
-    {
-      topology.FacetBounds[f].Add(topology.Points[ids[k]]);
-    }
+    const int32_t f = static_cast<int32_t>(first - degenerate.begin());
+    error << "input " << topology.FacetMesh[f] << " cell " << topology.FacetInputCell[f]
+          << " is degenerate (zero area)";
+    return error.str();
   }
 
-  // Edge adjacency: each undirected edge used exactly twice, once in each direction.
-  std::vector<DirectedEdge> edges(topology.FacetPoints.size());
-  std::vector<int32_t> slotFacet(topology.FacetPoints.size());
+  // Edge adjacency: each undirected edge used exactly twice, once in each direction. The edges
+  // are ordered by (lo, hi, slot): a counting sort on lo, then a sort of each point's few.
+  const size_t slots = topology.FacetPoints.size();
+  std::vector<int32_t> slotFacet(slots);
+  std::vector<int32_t> group(topology.Points.size() + 1, 0); // edges by lo: offsets
+  for (int32_t f = 0; f < facets; ++f)
+  {
+    for (int32_t s = topology.Begin(f); s < topology.End(f); ++s)
+    {
+      ++group[std::min(topology.FacetPoints[s], topology.SlotEnd(f, s)) + 1];
+      slotFacet[s] = f;
+    }
+  }
+  for (size_t p = 1; p < group.size(); ++p)
+  {
+    group[p] += group[p - 1];
+  }
+  std::vector<DirectedEdge> edges(slots);
+  std::vector<int32_t> place(group.begin(), group.end() - 1);
   for (int32_t f = 0; f < facets; ++f)
   {
     for (int32_t s = topology.Begin(f); s < topology.End(f); ++s)
     {
       const int32_t a = topology.FacetPoints[s], b = topology.SlotEnd(f, s);
-      edges[s] = { std::min(a, b), std::max(a, b), s, a < b };
-      slotFacet[s] = f;
+      edges[place[std::min(a, b)]++] = { std::min(a, b), std::max(a, b), s, a < b };
     }
   }
-  tbb::parallel_sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
-    return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.slot < y.slot);
-  });
+  for (size_t p = 0; p + 1 < group.size(); ++p)
+  {
+    std::sort(edges.begin() + group[p], edges.begin() + group[p + 1],
+      [](const DirectedEdge& x, const DirectedEdge& y) {
+        return x.hi != y.hi ? x.hi < y.hi : x.slot < y.slot;
+      });
+  }
   topology.FacetNeighbors.assign(topology.FacetPoints.size(), -1);
   for (size_t e = 0; e < edges.size();)
   {

@@ -76,8 +76,9 @@ struct Classifier
   const KdCell& Cell;
   ExplorationBuffers& Out;
   IndicatorVector Indicator;
-  std::vector<int> Undecided;
-  std::vector<RayTarget> Targets; // per undecided input, found on first use
+  // Scratch kept per thread from one leaf to the next.
+  std::vector<int>& Undecided;
+  std::vector<RayTarget>& Targets; // per undecided input, found on first use
 
   Classifier(const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
     : T(t)
@@ -85,7 +86,10 @@ struct Classifier
     , Cell(cell)
     , Out(out)
     , Indicator(cell.Indicator.Value)
+    , Undecided(ThreadScratch<int>())
+    , Targets(ThreadScratch<RayTarget>())
   {
+    this->Undecided.clear();
     for (int m = 0; m < t.NumberOfMeshes; ++m)
     {
       if (!cell.Indicator.Known.Get(m))
@@ -93,97 +97,95 @@ struct Classifier
         this->Undecided.push_back(m);
       }
     }
-    this->Targets.resize(this->Undecided.size());
+    this->Targets.assign(this->Undecided.size(), RayTarget());
   }
 
-  /** Sets the bits of the undecided inputs other than the vertex's own. */
-  void LocalIndicator(const Vec3& x, int m1, int m2, int m3)
+  template <class Item>
+  static std::vector<Item>& ThreadScratch()
+  {
+    thread_local std::vector<Item> scratch;
+    return scratch;
+  }
+
+  /** Sets the bits of the undecided inputs other than the vertex's own `inputs`. */
+  void LocalIndicator(const Vec3& x, const int* inputs, int count)
   {
     for (size_t k = 0; k < this->Undecided.size(); ++k)
     {
       const int m = this->Undecided[k];
-      if (m != m1 && m != m2 && m != m3)
+      if (std::find(inputs, inputs + count, m) == inputs + count)
       {
         if (this->Targets[k].Facet < 0)
         {
           this->Targets[k] = FindRayTarget(this->T, this->Cell.Facets, this->Cell.Region, m);
         }
-        this->Indicator.Set(m, IsInside(this->T, this->Cell.Facets, m, this->Targets[k], x));
+        this->Indicator.Set(m, IsInside(this->T, this->Targets[k], x));
       }
     }
   }
 
-  void Keep(const OutputVertex& v)
+  /** f over the bits of own `inputs`, the others as Indicator has them (LocalFunction's table). */
+  uint8_t Table(const int* inputs, int count)
+  {
+    uint8_t values = 0;
+    for (int code = 0; code < (1 << count); ++code)
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        this->Indicator.Set(inputs[k], (code >> k) & 1);
+      }
+      values = static_cast<uint8_t>(values | this->F.Evaluate(this->Indicator) << code);
+    }
+    return values;
+  }
+
+  void Keep(const OutputVertex& v, LocalFunction local)
   {
     const int32_t index = static_cast<int32_t>(this->Out.Vertices.size());
     this->Out.Vertices.push_back(v);
-    GenerateLooplets(this->T, this->F, v, index, this->Indicator, this->Out.Looplets);
+    GenerateLooplets(this->T, v, index, local, this->Out.Looplets);
   }
 
-  // isFinal1: crossing the input's surface changes f.
-  void Order1(int32_t p)
+  /**
+   * isFinal1, isFinal2 (eq. 8), isFinal3 (eq. 10) alike: near the vertex, with the other bits
+   * of its indicator vector, f changes along each of its `count` own inputs somewhere (no
+   * symmetry of b along any of them).
+   */
+  void Consider(const OutputVertex& v, const int* inputs, int count)
   {
-    const int m = this->T.PointMesh[p];
-    this->LocalIndicator(this->T.Points[p], m, -1, -1);
-    this->Indicator.Set(m, false);
-    const bool b0 = this->F.Evaluate(this->Indicator);
-    this->Indicator.Set(m, true);
-    if (b0 != this->F.Evaluate(this->Indicator))
-    {
-      this->Keep(OutputVertex{ this->T.Points[p], 1, p });
-    }
-  }
-
-  // isFinal2 (eq. 8): no symmetry of b along either input.
-  void Order2(const Vec3& x, int32_t owner, int32_t slot, int32_t f2)
-  {
-    const int mi = this->T.FacetMesh[owner], mj = this->T.FacetMesh[f2];
-    this->LocalIndicator(x, mi, mj, -1);
-    bool b[2][2];
-    for (int i = 0; i < 2; ++i)
-    {
-      for (int j = 0; j < 2; ++j)
-      {
-        this->Indicator.Set(mi, i);
-        this->Indicator.Set(mj, j);
-        b[i][j] = this->F.Evaluate(this->Indicator);
-      }
-    }
-    const bool alongI = b[0][0] != b[1][0] || b[0][1] != b[1][1];
-    const bool alongJ = b[0][0] != b[0][1] || b[1][0] != b[1][1];
-    if (alongI && alongJ)
-    {
-      this->Keep(OutputVertex{ x, 2, owner, slot, f2 });
-    }
-  }
-
-  // isFinal3 (eq. 10): no symmetry of b along any of the three inputs.
-  void Order3(const Vec3& x, int32_t fa, int32_t fb, int32_t fc)
-  {
-    const int m[3] = { this->T.FacetMesh[fa], this->T.FacetMesh[fb], this->T.FacetMesh[fc] };
-    this->LocalIndicator(x, m[0], m[1], m[2]);
-    bool b[8];
-    for (int code = 0; code < 8; ++code)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        this->Indicator.Set(m[k], (code >> k) & 1);
-      }
-      b[code] = this->F.Evaluate(this->Indicator);
-    }
-    for (int k = 0; k < 3; ++k)
+    this->LocalIndicator(v.Position, inputs, count);
+    const uint8_t values = this->Table(inputs, count);
+    for (int k = 0; k < count; ++k)
     {
       bool along = false;
-      for (int code = 0; code < 8 && !along; ++code)
+      for (int code = 0; code < (1 << count) && !along; ++code)
       {
-        along = !((code >> k) & 1) && b[code] != b[code | (1 << k)];
+        along = !((code >> k) & 1) && ((values >> code) & 1) != ((values >> (code | (1 << k))) & 1);
       }
       if (!along)
       {
         return;
       }
     }
-    this->Keep(OutputVertex{ x, 3, fa, fb, fc });
+    this->Keep(v, LocalFunction(inputs, count, values));
+  }
+
+  void Order1(int32_t p)
+  {
+    const int m = this->T.PointMesh[p];
+    this->Consider(OutputVertex{ this->T.Points[p], 1, p }, &m, 1);
+  }
+
+  void Order2(const Vec3& x, int32_t owner, int32_t slot, int32_t f2)
+  {
+    const int m[2] = { this->T.FacetMesh[owner], this->T.FacetMesh[f2] };
+    this->Consider(OutputVertex{ x, 2, owner, slot, f2 }, m, 2);
+  }
+
+  void Order3(const Vec3& x, int32_t fa, int32_t fb, int32_t fc)
+  {
+    const int m[3] = { this->T.FacetMesh[fa], this->T.FacetMesh[fb], this->T.FacetMesh[fc] };
+    this->Consider(OutputVertex{ x, 3, fa, fb, fc }, m, 3);
   }
 };
 
@@ -208,60 +210,159 @@ void OwnedPoints(const Topology& t, const KdCell& cell, std::vector<int32_t>& po
 bool Straddles(const Topology& t, int32_t f, const Plane& plane)
 {
   bool below = false, above = false;
-  for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+  for (int32_t s = t.Begin(f); s < t.End(f) && !(below && above); ++s)
   {
     (plane.Eval(t.Points[t.FacetPoints[s]]) < 0 ? below : above) = true;
   }
   return below && above;
 }
+
+/**
+ * Which facets of a leaf may cut which: bit j of row i is set when leaf facets i and j belong
+ * to different inputs, their bounds overlap, and facet j has corners on both sides of facet
+ * i's plane. Order 2 walks one row per crossed facet and order 3 intersects two rows, so each
+ * side test runs once per pair instead of once per candidate.
+ */
+class CrossingTable
+{
+public:
+  void Build(const Topology& t, const FacetList& facets)
+  {
+    const size_t n = facets.size();
+    this->Words = (n + 63) / 64;
+    this->Bits.assign(n * this->Words, 0);
+    this->Runs.resize(n);
+    for (size_t i = 0, begin = 0, end = 0; i < n; ++i)
+    {
+      const int32_t fi = facets[i];
+      // The facets are ascending, so each input's facets are a contiguous run [begin, end).
+      if (i == end)
+      {
+        begin = i;
+        while (end < n && t.FacetMesh[facets[end]] == t.FacetMesh[fi])
+        {
+          ++end;
+        }
+      }
+      this->Runs[i] = static_cast<uint32_t>(begin);
+      for (size_t j = end; j < n; ++j)
+      {
+        const int32_t fj = facets[j];
+        if (!t.FacetBounds[fi].Overlaps(t.FacetBounds[fj]))
+        {
+          continue;
+        }
+        if (Straddles(t, fj, t.Planes[fi]))
+        {
+          this->Set(i, j);
+        }
+        if (Straddles(t, fi, t.Planes[fj]))
+        {
+          this->Set(j, i);
+        }
+      }
+    }
+  }
+
+  bool Get(size_t i, size_t j) const { return (this->Row(i)[j >> 6] >> (j & 63)) & 1; }
+
+  /** Where the run of facet i's input starts among the leaf facets. */
+  size_t RunBegin(size_t i) const { return this->Runs[i]; }
+
+  /** Calls visit(k) for each k > after set in row i and, with `other` >= 0, in row `other`. */
+  template <class Visit>
+  void ForEach(size_t i, std::ptrdiff_t other, std::ptrdiff_t after, Visit&& visit) const
+  {
+    const uint64_t* a = this->Row(i);
+    const uint64_t* b = other >= 0 ? this->Row(static_cast<size_t>(other)) : a;
+    const size_t first = static_cast<size_t>(after + 1);
+    for (size_t w = first >> 6; w < this->Words; ++w)
+    {
+      uint64_t bits = a[w] & b[w];
+      if (w == first >> 6)
+      {
+        bits &= ~uint64_t(0) << (first & 63);
+      }
+      for (; bits; bits &= bits - 1)
+      {
+        visit(w * 64 + static_cast<size_t>(__builtin_ctzll(bits)));
+      }
+    }
+  }
+
+private:
+  size_t Words = 0;
+  std::vector<uint64_t> Bits;
+  std::vector<uint32_t> Runs;
+
+  const uint64_t* Row(size_t i) const { return this->Bits.data() + i * this->Words; }
+  void Set(size_t i, size_t j)
+  {
+    this->Bits[i * this->Words + (j >> 6)] |= uint64_t(1) << (j & 63);
+  }
+};
 }
 
 void ClipFacet(const Topology& t, int32_t f, const Box& box, std::vector<Vec3>& polygon)
 {
-  polygon.clear();
-  for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+  // Two buffers written by index and never shrunk (clipping runs in the hottest loop of SPLIT):
+  // a pass emits at most two corners per corner it reads.
+  thread_local std::vector<Vec3> buffers[2];
+  std::vector<Vec3>* from = &buffers[0];
+  std::vector<Vec3>* to = &buffers[1];
+  size_t count = static_cast<size_t>(t.Size(f));
+  from->resize(std::max(from->size(), count));
+  for (size_t k = 0; k < count; ++k)
   {
-    polygon.push_back(t.Points[t.FacetPoints[s]]);
+    (*from)[k] = t.Points[t.FacetPoints[t.Begin(f) + k]];
   }
-  thread_local std::vector<Vec3> next; // scratch: clipping runs in the hottest loop of SPLIT
-  for (int axis = 0; axis < 3 && !polygon.empty(); ++axis)
+  const Box& b = t.FacetBounds[f];
+  for (int axis = 0; axis < 3 && count > 0; ++axis)
   {
-    for (int side = 0; side < 2 && !polygon.empty(); ++side)
+    for (int side = 0; side < 2 && count > 0; ++side)
     {
       // Only the sides of the box that the facet's bounds cross can cut it.
       const double bound = side == 0 ? box.lo[axis] : box.hi[axis];
-      const Box& b = t.FacetBounds[f];
       if (side == 0 ? bound <= b.lo[axis] : bound >= b.hi[axis])
       {
         continue;
       }
       // Sutherland-Hodgman against one side: keep the part with sign * (p - bound) >= 0.
       const double sign = side == 0 ? 1.0 : -1.0;
-      next.clear();
-      for (size_t k = 0; k < polygon.size(); ++k)
+      to->resize(std::max(to->size(), 2 * count));
+      size_t kept = 0;
+      const Vec3* p = &(*from)[count - 1];
+      double dp = sign * ((*p)[axis] - bound);
+      for (size_t k = 0; k < count; ++k)
       {
-        const Vec3& p = polygon[k];
-        const Vec3& q = polygon[(k + 1) % polygon.size()];
-        const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
-        if (dp >= 0)
-        {
-          next.push_back(p);
-        }
+        const Vec3& q = (*from)[k];
+        const double dq = sign * (q[axis] - bound);
         if ((dp >= 0) != (dq >= 0))
         {
-          Vec3 r = p + (dp / (dp - dq)) * (q - p);
+          Vec3& r = (*to)[kept++];
+          r = *p + (dp / (dp - dq)) * (q - *p);
           r[axis] = bound;
-          next.push_back(r);
         }
+        if (dq >= 0)
+        {
+          (*to)[kept++] = q;
+        }
+        p = &q;
+        dp = dq;
       }
-      polygon.swap(next);
+      std::swap(from, to);
+      count = kept;
     }
   }
+  polygon.assign(from->begin(), from->begin() + count);
 }
 
 RayTarget FindRayTarget(const Topology& t, const FacetList& facets, const Box& region, int mesh)
 {
   const auto range = MeshRange(t, facets, mesh);
+  RayTarget target;
+  target.Begin = range.first;
+  target.End = range.second;
   thread_local std::vector<Vec3> polygon;
   for (const int32_t* f = range.first; f != range.second; ++f)
   {
@@ -279,7 +380,6 @@ RayTarget FindRayTarget(const Topology& t, const FacetList& facets, const Box& r
     }
     if (!polygon.empty())
     {
-      RayTarget target;
       for (const Vec3& p : polygon)
       {
         target.Aim = target.Aim + p;
@@ -290,7 +390,6 @@ RayTarget FindRayTarget(const Topology& t, const FacetList& facets, const Box& r
     }
   }
   // Round-off kept a facet that only touches the region: aim at its centroid.
-  RayTarget target;
   target.Facet = *range.first;
   for (int32_t s = t.Begin(target.Facet); s < t.End(target.Facet); ++s)
   {
@@ -300,10 +399,8 @@ RayTarget FindRayTarget(const Topology& t, const FacetList& facets, const Box& r
   return target;
 }
 
-bool IsInside(const Topology& t, const FacetList& facets, int mesh,
-  const RayTarget& target, const Vec3& x)
+bool IsInside(const Topology& t, const RayTarget& target, const Vec3& x)
 {
-  const auto range = MeshRange(t, facets, mesh);
   const Vec3 direction = target.Aim - x;
   // Nearest crossing of the segment x -> aim; the target facet itself is crossed at its end.
   double nearest = 2.0;
@@ -311,7 +408,7 @@ bool IsInside(const Topology& t, const FacetList& facets, int mesh,
   Box segment;
   segment.Add(x);
   segment.Add(target.Aim);
-  for (const int32_t* f = range.first; f != range.second; ++f)
+  for (const int32_t* f = target.Begin; f != target.End; ++f)
   {
     if (!segment.Overlaps(t.FacetBounds[*f]))
     {
@@ -339,11 +436,13 @@ bool IsInside(const Topology& t, const FacetList& facets, int mesh,
 void CopyVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
 {
   Classifier classifier(t, f, cell, out);
+  const int m = classifier.Undecided.front();
+  const uint8_t values = classifier.Table(&m, 1);
   thread_local std::vector<int32_t> points; // scratch: one leaf after another
   OwnedPoints(t, cell, points);
   for (int32_t p : points)
   {
-    classifier.Keep(OutputVertex{ t.Points[p], 1, p });
+    classifier.Keep(OutputVertex{ t.Points[p], 1, p }, LocalFunction(&m, 1, values));
   }
 }
 
@@ -360,30 +459,41 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
     classifier.Order1(p);
   }
 
+  thread_local CrossingTable crossing; // scratch: one leaf after another
+  crossing.Build(t, facets);
+
   // Order 2: input edges crossing facets of other inputs. An edge is taken from the lower of
   // its two facets when both are in the cell.
-  for (int32_t f2 : facets)
+  for (size_t i = 0; i < facets.size(); ++i)
   {
+    const int32_t f2 = facets[i];
     const Plane& plane = t.Planes[f2];
-    const int mj = t.FacetMesh[f2];
-    for (int32_t f1 : facets)
-    {
-      if (t.FacetMesh[f1] == mj || !t.FacetBounds[f1].Overlaps(t.FacetBounds[f2]) ||
-        !Straddles(t, f1, plane))
+    crossing.ForEach(i, -1, -1, [&](size_t j) {
+      const int32_t f1 = facets[j], begin = t.Begin(f1), end = t.End(f1);
+      // Each corner's side of f2's plane once, carried along the edges around f1.
+      int32_t a = t.FacetPoints[begin];
+      const double first = plane.Eval(t.Points[a]);
+      double sa = first;
+      for (int32_t slot = begin; slot < end; ++slot)
       {
-        continue;
-      }
-      for (int32_t slot = t.Begin(f1); slot < t.End(f1); ++slot)
-      {
-        const int32_t f3 = t.FacetNeighbors[slot];
-        if (f3 < f1 && std::binary_search(facets.begin(), facets.end(), f3))
+        const int32_t b = slot + 1 < end ? t.FacetPoints[slot + 1] : t.FacetPoints[begin];
+        const double sb = slot + 1 < end ? plane.Eval(t.Points[b]) : first;
+        const int32_t from = a;
+        const double sFrom = sa;
+        a = b;
+        sa = sb;
+        if ((sFrom < 0) == (sb < 0))
         {
           continue;
         }
-        const int32_t lo = std::min(t.FacetPoints[slot], t.SlotEnd(f1, slot));
-        const int32_t hi = std::max(t.FacetPoints[slot], t.SlotEnd(f1, slot));
-        const double sLo = plane.Eval(t.Points[lo]), sHi = plane.Eval(t.Points[hi]);
-        if ((sLo < 0) == (sHi < 0) || !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
+        const bool forward = from < b;
+        const int32_t lo = forward ? from : b, hi = forward ? b : from;
+        const double sLo = forward ? sFrom : sb, sHi = forward ? sb : sFrom;
+        // f3 is of f1's input: if in the cell, among the facets just below f1.
+        const int32_t f3 = t.FacetNeighbors[slot];
+        const auto below = facets.begin() + crossing.RunBegin(j);
+        if ((f3 < f1 && std::binary_search(below, facets.begin() + j, f3)) ||
+          !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
         {
           continue;
         }
@@ -394,40 +504,29 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
           classifier.Order2(x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2);
         }
       }
-    }
+    });
   }
 
-  // Order 3: three facets of three inputs, tried only where the first two intersect.
+  // Order 3: three facets of three inputs, each cutting the planes of the other two.
   for (size_t i = 0; i < facets.size(); ++i)
   {
-    const int32_t fa = facets[i];
-    for (size_t j = i + 1; j < facets.size(); ++j)
-    {
-      const int32_t fb = facets[j];
-      if (t.FacetMesh[fb] == t.FacetMesh[fa] || !t.FacetBounds[fa].Overlaps(t.FacetBounds[fb]) ||
-        !Straddles(t, fa, t.Planes[fb]) || !Straddles(t, fb, t.Planes[fa]))
+    crossing.ForEach(i, -1, static_cast<std::ptrdiff_t>(i), [&](size_t j) {
+      if (!crossing.Get(j, i))
       {
-        continue;
+        return;
       }
-      for (size_t k = j + 1; k < facets.size(); ++k)
-      {
+      const int32_t fa = facets[i], fb = facets[j];
+      const auto after = static_cast<std::ptrdiff_t>(j);
+      crossing.ForEach(i, after, after, [&](size_t k) {
         const int32_t fc = facets[k];
-        const int mc = t.FacetMesh[fc];
-        if (mc == t.FacetMesh[fa] || mc == t.FacetMesh[fb] ||
-          !t.FacetBounds[fc].Overlaps(t.FacetBounds[fa]) ||
-          !t.FacetBounds[fc].Overlaps(t.FacetBounds[fb]) || !Straddles(t, fc, t.Planes[fa]) ||
-          !Straddles(t, fc, t.Planes[fb]))
-        {
-          continue;
-        }
         Vec3 x;
         if (IntersectPlanes(t.Planes[fa], t.Planes[fb], t.Planes[fc], x) && cell.Owns(x) &&
           InsideConvexFacet(t, fa, x) && InsideConvexFacet(t, fb, x) && InsideConvexFacet(t, fc, x))
         {
           classifier.Order3(x, fa, fb, fc);
         }
-      }
-    }
+      });
+    });
   }
 }
 }
