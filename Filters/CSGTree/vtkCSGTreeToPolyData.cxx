@@ -22,8 +22,6 @@
 #include "csgTreeToMesh.h"
 
 #include <algorithm>
-#include <map>
-#include <tuple>
 
 vtkStandardNewMacro(vtkCSGTreeToPolyData);
 
@@ -64,34 +62,6 @@ int64_t ExpectedBooleans(const csg::Scene& s, int g)
     }
   }
   return booleans + (meshes[s.Root] > 1 ? 1 : 0);
-}
-
-/**
- * OpenSCAD's rule with the $fn/$fa/$fs most curved primitives use, since the kernel takes
- * one setting per tree (boxes carry OpenSCAD's defaults but are never cut). Returns false
- * when curved primitives disagree.
- */
-bool SetOpenSCADRule(
-  const csg::Scene& scene, const std::vector<csg::OpenSCADFacets>& facets, csg::TessellationOptions& t)
-{
-  std::map<std::tuple<double, double, double>, size_t> uses;
-  for (size_t p = 0; p < facets.size() && p < scene.Primitives.size(); ++p)
-  {
-    const csg::PrimitiveType type = scene.Primitives[p].Type;
-    if (type != csg::PrimitiveType::Box && type != csg::PrimitiveType::Halfspace)
-    {
-      ++uses[{ facets[p].Fn, facets[p].Fa, facets[p].Fs }];
-    }
-  }
-  t.OpenSCADFragments = true;
-  if (uses.empty())
-  {
-    return true;
-  }
-  const auto most = std::max_element(uses.begin(), uses.end(),
-    [](const auto& a, const auto& b) { return a.second < b.second; });
-  std::tie(t.Fn, t.Fa, t.Fs) = most->first;
-  return uses.size() == 1;
 }
 
 template <class ArrayType, class Value>
@@ -188,13 +158,18 @@ int vtkCSGTreeToPolyData::RequestData(
   csg::TreeToMeshOptions options;
   options.Tessellation.Resolution = this->Resolution;
   options.Tessellation.ChordTolerance = this->ChordTolerance;
-  const std::vector<csg::OpenSCADFacets>& facets = input->GetOpenSCADFacets();
-  if (this->UseOpenSCADFacets && !facets.empty() &&
-    !SetOpenSCADRule(scene, facets, options.Tessellation))
+  if (this->UseOpenSCADFacets)
   {
-    vtkWarningMacro("The curved primitives carry different $fn/$fa/$fs; all are tessellated with $fn = "
-      << options.Tessellation.Fn << ", $fa = " << options.Tessellation.Fa
-      << ", $fs = " << options.Tessellation.Fs << ", which most of them use.");
+    // Each primitive with its own $fn/$fa/$fs, under OpenSCAD's rule.
+    for (const csg::OpenSCADFacets& facets : input->GetOpenSCADFacets())
+    {
+      csg::TessellationOptions own;
+      own.OpenSCADFragments = true;
+      own.Fn = facets.Fn;
+      own.Fa = facets.Fa;
+      own.Fs = facets.Fs;
+      options.PrimitiveTessellation.push_back(own);
+    }
   }
   options.GroupingFactor = this->GroupingFactor;
   options.Boolean.NumberOfThreads = this->NumberOfThreads;

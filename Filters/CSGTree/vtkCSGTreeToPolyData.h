@@ -12,9 +12,9 @@
  *
  * Curved primitives get Resolution segments per full circle, or, with
  * ChordTolerance > 0, as many as keep every chord within that distance of its
- * arc. Trees read from OpenSCAD's `.csg` carry $fn, $fa and $fs
+ * arc. Trees read from OpenSCAD's `.csg` carry $fn, $fa and $fs per primitive
  * (vtkCSGTree::GetOpenSCADFacets); with UseOpenSCADFacets on (the default)
- * they replace both, so meshes match OpenSCAD's.
+ * each primitive is tessellated with its own, so meshes match OpenSCAD's.
  *
  * Output cell data: `PrimitiveId` and `FaceId` (int), the ray tracer's ids of
  * the primitive face each facet lies on, so a pixel picked in the preview maps
@@ -28,10 +28,6 @@
  * AbortExecute from an observer stops the kernel and leaves the output empty.
  * An empty tree or a failing boolean is reported with vtkErrorMacro and gives
  * an empty output.
- *
- * @warning The kernel tessellates with one setting for the whole tree: when the
- * curved primitives of an OpenSCAD file carry different $fn/$fa/$fs, the
- * setting most of them use applies to all, with a warning.
  *
  * @sa vtkCSGTree vtkNaryBooleanPolyDataFilter vtkCSGReferenceRenderer
  */

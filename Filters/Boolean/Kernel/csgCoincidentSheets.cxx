@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <tuple>
 
 namespace csg
 {
@@ -73,12 +75,22 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
       keys.push_back({ p, sign, f });
     }
   }
-  std::sort(keys.begin(), keys.end(), [](const PlaneKey& a, const PlaneKey& b) {
-    const Plane &p = a.Canonical, &q = b.Canonical;
-    return p.n.x != q.n.x ? p.n.x < q.n.x
-                          : (p.n.y != q.n.y ? p.n.y < q.n.y : (p.n.z != q.n.z ? p.n.z < q.n.z : p.d < q.d));
-  });
-  const double distance = 1e-10 * t.Bounds.Diagonal();
+  // Offsets carry the rounding of coordinates far from the origin, not of the model's size.
+  double magnitude = t.Bounds.Diagonal();
+  for (const Vec3& q : t.OriginalPoints)
+  {
+    magnitude = std::max({ magnitude, std::fabs(q.x), std::fabs(q.y), std::fabs(q.z) });
+  }
+  const double distance = 1e-10 * magnitude;
+  // Sorted on a grid ten times coarser than the tolerance, so that planes equal up to rounding
+  // sit next to each other: an exact order could put the opposite face of a prism (the same
+  // normal up to an ulp, another offset) between them.
+  auto cell = [&](const Plane& p) {
+    return std::make_tuple(std::llround(p.n.x * 1e9), std::llround(p.n.y * 1e9),
+      std::llround(p.n.z * 1e9), std::llround(p.d / (10 * distance)));
+  };
+  std::sort(keys.begin(), keys.end(),
+    [&](const PlaneKey& a, const PlaneKey& b) { return cell(a.Canonical) < cell(b.Canonical); });
   std::vector<int32_t> facetGroup(t.GetNumberOfFacets(), -1);
   std::vector<int8_t> facetSign(t.GetNumberOfFacets(), 0);
   std::vector<Vec3> groupNormal;
@@ -320,5 +332,165 @@ void DropDanglingSlivers(OutputPolygons& p, double tinyArea)
     }
   }
   p = std::move(kept);
+}
+
+int64_t CloseTJunctions(OutputPolygons& p, double tolerance)
+{
+  const int64_t count = static_cast<int64_t>(p.Facet.size());
+  struct Walk
+  {
+    int64_t From, To, Corner;
+    bool operator<(const Walk& o) const { return From != o.From ? From < o.From : To < o.To; }
+  };
+  std::vector<Walk> walks;
+  for (int64_t k = 0; k < count; ++k)
+  {
+    for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
+    {
+      const int64_t next = c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k];
+      walks.push_back({ p.Ids[c], p.Ids[next], c });
+    }
+  }
+  std::sort(walks.begin(), walks.end());
+  auto find = [&](int64_t from, int64_t to) {
+    const auto it = std::lower_bound(walks.begin(), walks.end(), Walk{ from, to, 0 });
+    return it != walks.end() && it->From == from && it->To == to ? it : walks.end();
+  };
+  std::vector<Walk> open; // sorted like walks: edges walked one way only
+  for (const Walk& w : walks)
+  {
+    if (find(w.To, w.From) == walks.end())
+    {
+      open.push_back(w);
+    }
+  }
+  if (open.empty())
+  {
+    return 0;
+  }
+  std::vector<uint8_t> used(open.size(), 0);
+  std::vector<std::vector<int64_t>> inserted(p.Ids.size()); // per corner: points after it
+  int64_t split = 0;
+  std::vector<size_t> chain;
+  for (size_t e = 0; e < open.size(); ++e)
+  {
+    if (used[e])
+    {
+      continue;
+    }
+    // Back from To to From along open edges, each step nearer From, close to the segment.
+    const Vec3 a = Point(p, open[e].From), b = Point(p, open[e].To);
+    const Vec3 ab = b - a;
+    const double length2 = Dot(ab, ab);
+    chain.clear();
+    int64_t at = open[e].To;
+    double along = 1;
+    while (at != open[e].From && chain.size() < 16)
+    {
+      size_t step = open.size();
+      auto it = std::lower_bound(open.begin(), open.end(), Walk{ at, INT64_MIN, 0 });
+      for (; it != open.end() && it->From == at; ++it)
+      {
+        const size_t i = static_cast<size_t>(it - open.begin());
+        if (used[i] || i == e)
+        {
+          continue;
+        }
+        if (it->To == open[e].From)
+        {
+          step = i;
+          break;
+        }
+        const Vec3 x = Point(p, it->To) - a;
+        const double u = Dot(x, ab) / length2;
+        if (u > 0 && u < along && Norm(x - u * ab) <= tolerance)
+        {
+          step = i;
+          along = u;
+          break;
+        }
+      }
+      if (step == open.size())
+      {
+        break;
+      }
+      chain.push_back(step);
+      at = open[step].To;
+    }
+    if (at != open[e].From || chain.size() < 2)
+    {
+      continue;
+    }
+    used[e] = 1;
+    std::vector<int64_t>& points = inserted[open[e].Corner];
+    for (size_t k = chain.size() - 1; k > 0; --k)
+    {
+      used[chain[k]] = 1;
+      points.push_back(open[chain[k]].From);
+    }
+    used[chain[0]] = 1;
+    ++split;
+  }
+  if (split == 0)
+  {
+    return 0;
+  }
+
+  OutputPolygons out;
+  out.Points = std::move(p.Points);
+  Tessellator tessellator;
+  std::vector<int32_t> loopOffsets, loop, triangles;
+  std::vector<Vec3> corners;
+  for (int64_t k = 0; k < count; ++k)
+  {
+    std::vector<int64_t> ids;
+    for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
+    {
+      ids.push_back(p.Ids[c]);
+      ids.insert(ids.end(), inserted[c].begin(), inserted[c].end());
+    }
+    auto add = [&](const int64_t* first, size_t n) {
+      out.Ids.insert(out.Ids.end(), first, first + n);
+      out.Offsets.push_back(static_cast<int64_t>(out.Ids.size()));
+      out.Facet.push_back(p.Facet[k]);
+      out.Flipped.push_back(p.Flipped[k]);
+    };
+    const int64_t size = p.Offsets[k + 1] - p.Offsets[k];
+    if (size != 3 || ids.size() == 3)
+    {
+      add(ids.data(), ids.size());
+      continue;
+    }
+    // A split triangle stays triangles (its corners keep their plane's orientation).
+    corners.clear();
+    loop.clear();
+    for (int64_t id : ids)
+    {
+      loop.push_back(static_cast<int32_t>(corners.size()));
+      corners.push_back(Vec3(&out.Points[3 * id]));
+    }
+    const int64_t* corner = &p.Ids[p.Offsets[k]];
+    const Vec3 first(&out.Points[3 * corner[0]]);
+    const Vec3 normal = Normalized(Cross(
+      Vec3(&out.Points[3 * corner[1]]) - first, Vec3(&out.Points[3 * corner[2]]) - first));
+    loopOffsets = { 0, static_cast<int32_t>(loop.size()) };
+    triangles.clear();
+    if (!tessellator.Tessellate(loopOffsets, loop, corners.data(), normal, triangles))
+    {
+      // A sliver without area has no ears: a fan keeps it closed, its triangles as flat as it
+      // was (the topology pass absorbs flat triangles).
+      for (int32_t k = 1; k + 1 < static_cast<int32_t>(loop.size()); ++k)
+      {
+        triangles.insert(triangles.end(), { 0, k, k + 1 });
+      }
+    }
+    for (size_t t = 0; t < triangles.size(); t += 3)
+    {
+      const int64_t triangle[3] = { ids[triangles[t]], ids[triangles[t + 1]], ids[triangles[t + 2]] };
+      add(triangle, 3);
+    }
+  }
+  p = std::move(out);
+  return split;
 }
 }

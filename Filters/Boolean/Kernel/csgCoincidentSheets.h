@@ -35,6 +35,16 @@ bool CancelCoincidentSheets(const Topology& topology, OutputPolygons& polygons);
  * repeatedly. `tinyArea` is what counts as no area.
  */
 void DropDanglingSlivers(OutputPolygons& polygons, double tinyArea);
+
+/**
+ * T-junctions the jitter leaves where an edge of one input lies in a facet of another (the
+ * equators of two spheres on one axis: an input edge crosses the other's plane at an
+ * arbitrary point, which one facet along the edge has and the other lacks): an edge walked
+ * one way only, with a chain of such edges back along it through points within `tolerance`
+ * of it, gets those points. Triangles that do are tessellated again. Returns the number of
+ * edges split.
+ */
+int64_t CloseTJunctions(OutputPolygons& polygons, double tolerance);
 }
 
 #endif

@@ -3,7 +3,11 @@
 
 #include <GL/glu.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
 
 #ifndef CALLBACK
 #define CALLBACK
@@ -19,10 +23,13 @@ struct Tessellator::Internal
   bool Failed = false;
   std::vector<Vec3>* Created = nullptr; // where crossings may add points (Overlay only)
   int32_t FirstCreated = 0;
+  bool Snap = false; // a crossing takes its nearest loop point instead of failing
   std::vector<int32_t>* BoundaryOffsets = nullptr; // set in boundary-only mode
 
   bool Run(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
     const Vec3* points, const Vec3& normal, GLenum winding, std::vector<int32_t>& triangles);
+  bool RunSnapped(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
+    const Vec3* points, const Vec3& normal, std::vector<int32_t>& triangles);
 };
 
 namespace
@@ -46,7 +53,8 @@ void CALLBACK OnVertex(void* vertex, void* data)
 void CALLBACK OnEdgeFlag(GLboolean, void*) {}
 // Called where contours meet: fine when they only share a point (pieces of one facet touching
 // at a vertex), a failure when GLU would need a new point, unless the caller lets it create one.
-void CALLBACK OnCombine(GLdouble coordinates[3], void* neighbors[4], GLfloat[4], void** out, void* data)
+void CALLBACK OnCombine(
+  GLdouble coordinates[3], void* neighbors[4], GLfloat weights[4], void** out, void* data)
 {
   auto* impl = static_cast<Internal*>(data);
   *out = neighbors[0];
@@ -54,6 +62,11 @@ void CALLBACK OnCombine(GLdouble coordinates[3], void* neighbors[4], GLfloat[4],
   {
     if (neighbors[k] && neighbors[k] != neighbors[0])
     {
+      if (impl->Snap)
+      {
+        *out = neighbors[std::max_element(weights, weights + 4) - weights];
+        return;
+      }
       if (!impl->Created)
       {
         impl->Failed = true;
@@ -74,6 +87,122 @@ void CALLBACK OnError(GLenum, void* data)
 
 using Callback = void(CALLBACK*)();
 
+/** Coordinates in the plane of the dominant axis of `normal`, counter-clockwise around it. */
+struct Projection
+{
+  int Axis, UAxis, VAxis;
+  double Sign;
+  explicit Projection(const Vec3& normal)
+  {
+    this->Axis = std::fabs(normal.x) > std::fabs(normal.y)
+      ? (std::fabs(normal.x) > std::fabs(normal.z) ? 0 : 2)
+      : (std::fabs(normal.y) > std::fabs(normal.z) ? 1 : 2);
+    this->UAxis = (this->Axis + 1) % 3;
+    this->VAxis = (this->Axis + 2) % 3;
+    this->Sign = normal[this->Axis] < 0 ? -1.0 : 1.0;
+  }
+  double U(const Vec3& p) const { return p[this->UAxis]; }
+  double V(const Vec3& p) const { return this->Sign * p[this->VAxis]; }
+};
+
+/**
+ * Lawson flips towards the constrained Delaunay triangulation of the loops: a sweep or ear
+ * clipping leaves fans of long slivers (a plate face with many holes: triangles from its
+ * corners across many rims), where later booleans cut nearly flat triangles whose predicates
+ * the jitter cannot decide. An edge shared by two triangles is flipped when the two angles
+ * facing it sum to more than pi, which maximises the smallest angle; loop edges stay.
+ */
+void FlipToDelaunay(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
+  const Vec3* points, const Vec3& normal, int32_t* triangles, size_t count)
+{
+  if (count < 2)
+  {
+    return;
+  }
+  const Projection plane(normal);
+  auto key = [](int32_t a, int32_t b) {
+    return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+  };
+  std::unordered_set<uint64_t> constrained;
+  for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
+  {
+    for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
+    {
+      const int32_t a = loopPoints[k], b = loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]];
+      constrained.insert(key(a, b));
+      constrained.insert(key(b, a));
+    }
+  }
+  // Directed edge -> 3 * triangle + corner where it starts.
+  std::unordered_map<uint64_t, size_t> edges;
+  edges.reserve(3 * count);
+  std::vector<uint64_t> pending;
+  for (size_t c = 0; c < 3 * count; ++c)
+  {
+    const size_t next = c % 3 == 2 ? c - 2 : c + 1;
+    edges[key(triangles[c], triangles[next])] = c;
+    if (!constrained.count(key(triangles[c], triangles[next])))
+    {
+      pending.push_back(key(triangles[c], triangles[next]));
+    }
+  }
+  auto u = [&](int32_t p) { return plane.U(points[p]); };
+  auto v = [&](int32_t p) { return plane.V(points[p]); };
+  auto orient = [&](int32_t a, int32_t b, int32_t c) {
+    return (u(b) - u(a)) * (v(c) - v(a)) - (v(b) - v(a)) * (u(c) - u(a));
+  };
+  // sin of the angle at c of (a, b, c) plus the one at d of (b, a, d), both counter-clockwise:
+  // negative when they sum to more than pi (d inside the circle through a, b and c).
+  auto opposedSine = [&](int32_t a, int32_t b, int32_t c, int32_t d) {
+    const double cax = u(a) - u(c), cay = v(a) - v(c), cbx = u(b) - u(c), cby = v(b) - v(c);
+    const double dax = u(a) - u(d), day = v(a) - v(d), dbx = u(b) - u(d), dby = v(b) - v(d);
+    const double sinC = cax * cby - cay * cbx, cosC = cax * cbx + cay * cby;
+    const double sinD = dbx * day - dby * dax, cosD = dbx * dax + dby * day;
+    const double lengths = std::sqrt((cax * cax + cay * cay) * (cbx * cbx + cby * cby) *
+      (dax * dax + day * day) * (dbx * dbx + dby * dby));
+    return (sinC * cosD + cosC * sinD) / lengths;
+  };
+  // Each flip raises the sorted angle vector, so this ends; the cap guards rounding cycles.
+  for (size_t flips = 0; !pending.empty() && flips < 20 * count;)
+  {
+    const uint64_t e = pending.back();
+    pending.pop_back();
+    const auto ab = edges.find(e);
+    const auto ba = edges.find((e << 32) | (e >> 32));
+    if (ab == edges.end() || ba == edges.end())
+    {
+      continue;
+    }
+    int32_t* t1 = triangles + ab->second / 3 * 3;
+    int32_t* t2 = triangles + ba->second / 3 * 3;
+    const int32_t a = triangles[ab->second], b = triangles[ba->second];
+    const int32_t c = t1[(ab->second % 3 + 2) % 3], d = t2[(ba->second % 3 + 2) % 3];
+    if (c == d || edges.count(key(c, d)) || !(opposedSine(a, b, c, d) < -1e-9) ||
+      !(orient(d, b, c) > 0) || !(orient(c, a, d) > 0))
+    {
+      continue;
+    }
+    edges.erase(ab);
+    edges.erase(ba);
+    const size_t i1 = static_cast<size_t>(t1 - triangles), i2 = static_cast<size_t>(t2 - triangles);
+    t1[0] = d, t1[1] = b, t1[2] = c;
+    t2[0] = c, t2[1] = a, t2[2] = d;
+    for (size_t k = 0; k < 3; ++k)
+    {
+      edges[key(t1[k], t1[(k + 1) % 3])] = i1 + k;
+      edges[key(t2[k], t2[(k + 1) % 3])] = i2 + k;
+    }
+    for (const uint64_t outer : { key(b, c), key(c, a), key(a, d), key(d, b) })
+    {
+      if (!constrained.count(outer))
+      {
+        pending.push_back(outer);
+      }
+    }
+    ++flips;
+  }
+}
+
 /**
  * Ear clipping of one simple loop, projected on the plane of its dominant normal axis: most
  * output loops are small (an input facet cut once or twice), where this is far cheaper than a
@@ -82,18 +211,14 @@ using Callback = void(CALLBACK*)();
 bool ClipEars(const int32_t* loop, int32_t count, const Vec3* points, const Vec3& normal,
   std::vector<int32_t>& triangles)
 {
-  const int axis = std::fabs(normal.x) > std::fabs(normal.y)
-    ? (std::fabs(normal.x) > std::fabs(normal.z) ? 0 : 2)
-    : (std::fabs(normal.y) > std::fabs(normal.z) ? 1 : 2);
-  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  const double flip = normal[axis] < 0 ? -1.0 : 1.0; // counter-clockwise around `normal`
+  const Projection plane(normal);
   int32_t ring[64];
   double x[64], y[64];
   for (int32_t k = 0; k < count; ++k)
   {
     ring[k] = k;
-    x[k] = points[loop[k]][u];
-    y[k] = flip * points[loop[k]][v];
+    x[k] = plane.U(points[loop[k]]);
+    y[k] = plane.V(points[loop[k]]);
   }
   auto cross = [&](int32_t a, int32_t b, int32_t c) {
     return (x[b] - x[a]) * (y[c] - y[a]) - (y[b] - y[a]) * (x[c] - x[a]);
@@ -168,14 +293,19 @@ bool Tessellator::Tessellate(const std::vector<int32_t>& loopOffsets,
   const std::vector<int32_t>& loopPoints, const Vec3* points, const Vec3& normal,
   std::vector<int32_t>& triangles)
 {
+  const size_t before = triangles.size();
   const int32_t count = loopOffsets.size() == 2 ? loopOffsets[1] - loopOffsets[0] : 0;
-  if (count >= 3 && count <= 64 &&
-    ClipEars(&loopPoints[loopOffsets[0]], count, points, normal, triangles))
-  {
-    return true;
-  }
   this->Impl->Created = nullptr;
-  return this->Impl->Run(loopOffsets, loopPoints, points, normal, GLU_TESS_WINDING_POSITIVE, triangles);
+  if (!(count >= 3 && count <= 64 &&
+        ClipEars(&loopPoints[loopOffsets[0]], count, points, normal, triangles)) &&
+    !this->Impl->Run(loopOffsets, loopPoints, points, normal, GLU_TESS_WINDING_POSITIVE, triangles) &&
+    !this->Impl->RunSnapped(loopOffsets, loopPoints, points, normal, triangles))
+  {
+    return false;
+  }
+  FlipToDelaunay(loopOffsets, loopPoints, points, normal, triangles.data() + before,
+    (triangles.size() - before) / 3);
+  return true;
 }
 
 bool Tessellator::Overlay(const std::vector<int32_t>& loopOffsets,
@@ -235,5 +365,286 @@ bool Tessellator::Internal::Run(const std::vector<int32_t>& loopOffsets,
     return false;
   }
   return true;
+}
+
+/**
+ * Loops that cross by a rounding error (the working frame's positions of nearly coincident
+ * points) make GLU ask for a new point, which an output facet cannot have: the crossing then
+ * takes the nearest loop point, triangles that lose their area are dropped, and the result
+ * stands only if it covers the loops' area with triangles of one orientation.
+ */
+bool Tessellator::Internal::RunSnapped(const std::vector<int32_t>& loopOffsets,
+  const std::vector<int32_t>& loopPoints, const Vec3* points, const Vec3& normal,
+  std::vector<int32_t>& triangles)
+{
+  const size_t before = triangles.size();
+  this->Snap = true;
+  const bool ok = this->Run(loopOffsets, loopPoints, points, normal, GLU_TESS_WINDING_POSITIVE, triangles);
+  this->Snap = false;
+  if (!ok)
+  {
+    return false;
+  }
+  double loops = 0, covered = 0;
+  for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
+  {
+    const Vec3& a = points[loopPoints[loopOffsets[l]]];
+    for (int32_t k = loopOffsets[l] + 1; k + 1 < loopOffsets[l + 1]; ++k)
+    {
+      loops += Dot(Cross(points[loopPoints[k]] - a, points[loopPoints[k + 1]] - a), normal);
+    }
+  }
+  size_t kept = before;
+  for (size_t t = before; t < triangles.size(); t += 3)
+  {
+    const int32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
+    if (a == b || b == c || c == a)
+    {
+      continue;
+    }
+    const double doubled = Dot(Cross(points[b] - points[a], points[c] - points[a]), normal);
+    if (doubled < 0)
+    {
+      triangles.resize(before);
+      return false;
+    }
+    covered += doubled;
+    triangles[kept++] = a;
+    triangles[kept++] = b;
+    triangles[kept++] = c;
+  }
+  triangles.resize(kept);
+  if (!(std::fabs(covered - loops) <= 1e-9 * std::fabs(loops)))
+  {
+    triangles.resize(before);
+    return false;
+  }
+  return true;
+}
+
+namespace
+{
+/**
+ * The boundary of facets `group` of `mesh` as loops over local point ids (`local` maps them
+ * back): the directed edges whose reverse the group does not use. False when they do not
+ * chain into closed loops.
+ */
+bool RegionLoops(const Mesh& mesh, const int64_t* group, size_t count, std::vector<int64_t>& local,
+  std::vector<int32_t>& loopOffsets, std::vector<int32_t>& loopPoints)
+{
+  struct Edge
+  {
+    int64_t Lo, Hi;
+    int Direction; // +1 walked Lo -> Hi, -1 Hi -> Lo
+  };
+  std::vector<Edge> edges;
+  for (size_t g = 0; g < count; ++g)
+  {
+    const int64_t begin = mesh.FacetOffsets[group[g]], end = mesh.FacetOffsets[group[g] + 1];
+    for (int64_t k = begin; k < end; ++k)
+    {
+      const int64_t a = mesh.FacetVertices[k], b = mesh.FacetVertices[k + 1 < end ? k + 1 : begin];
+      edges.push_back({ std::min(a, b), std::max(a, b), a < b ? 1 : -1 });
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+    [](const Edge& x, const Edge& y) { return x.Lo != y.Lo ? x.Lo < y.Lo : x.Hi < y.Hi; });
+  std::vector<std::pair<int64_t, int64_t>> boundary; // (from, to), sorted by from
+  for (size_t i = 0; i < edges.size();)
+  {
+    size_t j = i;
+    int net = 0;
+    for (; j < edges.size() && edges[j].Lo == edges[i].Lo && edges[j].Hi == edges[i].Hi; ++j)
+    {
+      net += edges[j].Direction;
+    }
+    for (; net > 0; --net)
+    {
+      boundary.emplace_back(edges[i].Lo, edges[i].Hi);
+    }
+    for (; net < 0; ++net)
+    {
+      boundary.emplace_back(edges[i].Hi, edges[i].Lo);
+    }
+    i = j;
+  }
+  std::sort(boundary.begin(), boundary.end());
+  std::vector<uint8_t> used(boundary.size(), 0);
+  local.clear();
+  loopOffsets.assign(1, 0);
+  loopPoints.clear();
+  std::unordered_map<int64_t, int32_t> ids;
+  auto localId = [&](int64_t point) {
+    const auto inserted = ids.emplace(point, static_cast<int32_t>(local.size()));
+    if (inserted.second)
+    {
+      local.push_back(point);
+    }
+    return inserted.first->second;
+  };
+  for (size_t start = 0; start < boundary.size(); ++start)
+  {
+    // Where loops touch at a point, any unused way out gives loops of the same region.
+    for (size_t e = start; !used[e];)
+    {
+      used[e] = 1;
+      loopPoints.push_back(localId(boundary[e].first));
+      const int64_t to = boundary[e].second;
+      auto next = std::lower_bound(boundary.begin(), boundary.end(), std::make_pair(to, INT64_MIN));
+      while (next != boundary.end() && next->first == to && used[next - boundary.begin()])
+      {
+        ++next;
+      }
+      if (next == boundary.end() || next->first != to)
+      {
+        if (to != boundary[start].first)
+        {
+          return false;
+        }
+        break;
+      }
+      e = static_cast<size_t>(next - boundary.begin());
+    }
+    if (static_cast<int32_t>(loopPoints.size()) > loopOffsets.back())
+    {
+      loopOffsets.push_back(static_cast<int32_t>(loopPoints.size()));
+    }
+  }
+  for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
+  {
+    if (loopOffsets[l + 1] - loopOffsets[l] < 3)
+    {
+      return false;
+    }
+  }
+  return loopOffsets.size() > 1;
+}
+}
+
+/** Whether the triangles' edges are the loops' edges once each, and the others pairs of
+ * opposite edges: a tessellation may not leave out a loop point where the loop runs straight. */
+bool BoundedByLoops(const std::vector<int32_t>& triangles, const std::vector<int32_t>& loopOffsets,
+  const std::vector<int32_t>& loopPoints)
+{
+  std::vector<std::pair<int32_t, int32_t>> open, loops;
+  for (size_t t = 0; t < triangles.size(); t += 3)
+  {
+    for (size_t k = 0; k < 3; ++k)
+    {
+      open.emplace_back(triangles[t + k], triangles[t + (k + 1) % 3]);
+    }
+  }
+  std::sort(open.begin(), open.end());
+  std::vector<std::pair<int32_t, int32_t>> unpaired;
+  for (const auto& e : open)
+  {
+    if (!std::binary_search(open.begin(), open.end(), std::make_pair(e.second, e.first)))
+    {
+      unpaired.push_back(e);
+    }
+  }
+  for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
+  {
+    for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
+    {
+      loops.emplace_back(loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]);
+    }
+  }
+  std::sort(loops.begin(), loops.end());
+  return unpaired == loops;
+}
+
+std::vector<int64_t> RetessellateRegions(Mesh& mesh, const std::vector<int64_t>& labels)
+{
+  const int64_t facets = mesh.GetNumberOfFacets();
+  std::vector<int64_t> order(facets);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int64_t a, int64_t b) { return labels[a] < labels[b]; });
+
+  Mesh out;
+  out.Points = mesh.Points;
+  std::vector<int64_t> from;
+  auto copyFacet = [&](int64_t f) {
+    out.AddFacet(mesh.FacetVertices.begin() + mesh.FacetOffsets[f],
+      mesh.FacetVertices.begin() + mesh.FacetOffsets[f + 1]);
+    from.push_back(f);
+  };
+  Tessellator tessellator;
+  std::vector<int64_t> local;
+  std::vector<int32_t> loopOffsets, loopPoints, triangles;
+  std::vector<Vec3> points;
+  for (int64_t i = 0; i < facets;)
+  {
+    int64_t j = i + 1;
+    while (j < facets && labels[order[j]] == labels[order[i]])
+    {
+      ++j;
+    }
+    const int64_t* group = &order[i];
+    const size_t count = static_cast<size_t>(j - i);
+    i = j;
+    if (count == 1 || !RegionLoops(mesh, group, count, local, loopOffsets, loopPoints))
+    {
+      std::for_each(group, group + count, copyFacet);
+      continue;
+    }
+    points.resize(local.size());
+    for (size_t p = 0; p < local.size(); ++p)
+    {
+      points[p] = Vec3(&mesh.Points[3 * local[p]]);
+    }
+    // The region's normal and area from its facets (Newell), which the new ones must cover.
+    Vec3 normal;
+    for (size_t g = 0; g < count; ++g)
+    {
+      const int64_t begin = mesh.FacetOffsets[group[g]], end = mesh.FacetOffsets[group[g] + 1];
+      const Vec3 a(&mesh.Points[3 * mesh.FacetVertices[begin]]);
+      for (int64_t k = begin + 1; k + 1 < end; ++k)
+      {
+        normal = normal + Cross(Vec3(&mesh.Points[3 * mesh.FacetVertices[k]]) - a,
+                            Vec3(&mesh.Points[3 * mesh.FacetVertices[k + 1]]) - a);
+      }
+    }
+    const double area = Norm(normal);
+    normal = Normalized(normal);
+    triangles.clear();
+    bool covers = area > 0 && tessellator.Tessellate(loopOffsets, loopPoints, points.data(), normal, triangles);
+    double sum = 0;
+    for (size_t t = 0; covers && t < triangles.size(); t += 3)
+    {
+      const Vec3& a = points[triangles[t]];
+      const double doubled =
+        Dot(Cross(points[triangles[t + 1]] - a, points[triangles[t + 2]] - a), normal);
+      covers = doubled >= 0;
+      sum += doubled;
+    }
+    if (!covers || std::fabs(sum - area) > 1e-9 * area ||
+      !BoundedByLoops(triangles, loopOffsets, loopPoints))
+    {
+      std::for_each(group, group + count, copyFacet);
+      continue;
+    }
+    for (size_t t = 0; t < triangles.size(); t += 3)
+    {
+      out.AddFacet({ local[triangles[t]], local[triangles[t + 1]], local[triangles[t + 2]] });
+      from.push_back(group[0]);
+    }
+  }
+
+  // Points inside merged regions are no longer used.
+  std::vector<int64_t> renumber(mesh.GetNumberOfPoints(), -1);
+  mesh.Points.clear();
+  for (int64_t& id : out.FacetVertices)
+  {
+    if (renumber[id] < 0)
+    {
+      renumber[id] = mesh.GetNumberOfPoints();
+      mesh.Points.insert(mesh.Points.end(), out.Points.begin() + 3 * id, out.Points.begin() + 3 * id + 3);
+    }
+    id = renumber[id];
+  }
+  mesh.FacetOffsets = std::move(out.FacetOffsets);
+  mesh.FacetVertices = std::move(out.FacetVertices);
+  return from;
 }
 }

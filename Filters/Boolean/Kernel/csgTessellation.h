@@ -3,6 +3,7 @@
 #define csgTessellation_h
 
 #include "csgGeometry.h"
+#include "csgMesh.h"
 
 #include <cstdint>
 #include <vector>
@@ -23,8 +24,10 @@ public:
   Tessellator& operator=(const Tessellator&) = delete;
 
   /** Appends triangles (three point ids each, counter-clockwise around `normal`) of the loops
-   * `loopPoints[loopOffsets[l] .. loopOffsets[l+1])`. False when the loops cross each other
-   * (the tessellator would have to create points) or GLU reports an error. */
+   * `loopPoints[loopOffsets[l] .. loopOffsets[l+1])`, flipped towards the constrained
+   * Delaunay triangulation (no fans of slivers). Loops that cross by a rounding error are
+   * retried with each crossing snapped to its nearest loop point. False when they still
+   * cross (the tessellator would have to create points) or GLU reports an error. */
   bool Tessellate(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
     const Vec3* points, const Vec3& normal, std::vector<int32_t>& triangles);
 
@@ -42,6 +45,16 @@ public:
 private:
   Internal* Impl;
 };
+
+/**
+ * Facets of `mesh` with the same label (one plane each: the pieces that booleans left of one
+ * facet of a primitive) merged into one polygon with holes and tessellated again as a whole,
+ * so that a cascade of booleans does not pile the slivers of each step's tessellation onto
+ * the next one. Points only merged facets used are dropped. A region whose boundary does not
+ * close into loops, or whose tessellation does not cover it, keeps its facets. Returns, per
+ * facet of the new mesh, the old facet it comes from (one of its region for a merged one).
+ */
+std::vector<int64_t> RetessellateRegions(Mesh& mesh, const std::vector<int64_t>& labels);
 }
 
 #endif

@@ -213,9 +213,10 @@ Mesh TessellatePrimitive(const Primitive& p, const TessellationOptions& options,
   std::vector<int32_t>& faceIds)
 {
   Builder b(faceIds);
-  // Curved primitives are sized by their world-space radius where a transform scales them.
+  // Curved primitives are sized by their world-space radius where a transform scales them;
+  // OpenSCAD's rule takes the radius as written, before the enclosing multmatrix.
   double scale = 1;
-  if (p.HasTransform)
+  if (p.HasTransform && !options.OpenSCADFragments)
   {
     const double* m = p.Transform;
     scale = std::cbrt(std::fabs(m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +

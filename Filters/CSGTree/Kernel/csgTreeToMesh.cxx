@@ -1,20 +1,50 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgTreeToMesh.h"
 
+#include "csgTessellation.h"
+
 #include <chrono>
 #include <limits>
+#include <numeric>
 
 namespace csg
 {
 namespace
 {
-/** A mesh with the ray tracer's ids of its facets. */
+/** A mesh with the ray tracer's ids of its facets, and the facet of the primitive's
+ * tessellation each lies on. */
 struct Solid
 {
   Mesh Surface;
-  std::vector<int32_t> PrimitiveId, FaceId;
+  std::vector<int32_t> PrimitiveId, FaceId, SourceFacet;
   std::vector<uint8_t> Flipped;
 };
+
+/**
+ * The pieces of each primitive facet as one polygon with holes, tessellated again: each
+ * boolean only tessellates the pieces of its input facets, so a cascade would otherwise
+ * cut the previous steps' slivers into ever thinner ones.
+ */
+void MergeFacetPieces(Solid& solid)
+{
+  std::vector<int64_t> labels(solid.PrimitiveId.size());
+  for (size_t f = 0; f < labels.size(); ++f)
+  {
+    labels[f] = (static_cast<int64_t>(solid.PrimitiveId[f]) << 33) |
+      (static_cast<int64_t>(static_cast<uint32_t>(solid.SourceFacet[f])) << 1) | solid.Flipped[f];
+  }
+  const std::vector<int64_t> from = RetessellateRegions(solid.Surface, labels);
+  Solid merged;
+  for (int64_t f : from)
+  {
+    merged.PrimitiveId.push_back(solid.PrimitiveId[f]);
+    merged.FaceId.push_back(solid.FaceId[f]);
+    merged.SourceFacet.push_back(solid.SourceFacet[f]);
+    merged.Flipped.push_back(solid.Flipped[f]);
+  }
+  merged.Surface = std::move(solid.Surface);
+  solid = std::move(merged);
+}
 
 // Expression tokens: mesh indices are >= 0.
 enum Token : int32_t
@@ -74,10 +104,14 @@ public:
   Partial Leaf(int32_t node)
   {
     const int32_t primitive = this->S.Nodes[node].Primitive;
+    const std::vector<TessellationOptions>& own = this->Options.PrimitiveTessellation;
     Solid solid;
-    solid.Surface = TessellatePrimitive(
-      this->S.Primitives[primitive], this->Options.Tessellation, this->FiniteBounds, solid.FaceId);
+    solid.Surface = TessellatePrimitive(this->S.Primitives[primitive],
+      primitive < static_cast<int32_t>(own.size()) ? own[primitive] : this->Options.Tessellation,
+      this->FiniteBounds, solid.FaceId);
     solid.PrimitiveId.assign(solid.FaceId.size(), primitive);
+    solid.SourceFacet.resize(solid.FaceId.size());
+    std::iota(solid.SourceFacet.begin(), solid.SourceFacet.end(), 0);
     solid.Flipped.assign(solid.FaceId.size(), 0);
     this->Pool.push_back(std::move(solid));
     Partial p;
@@ -174,8 +208,10 @@ public:
       const int64_t cell = r.InputCellId[k];
       solid.PrimitiveId.push_back(from.PrimitiveId[cell]);
       solid.FaceId.push_back(from.FaceId[cell]);
+      solid.SourceFacet.push_back(from.SourceFacet[cell]);
       solid.Flipped.push_back(static_cast<uint8_t>(from.Flipped[cell] ^ r.Flipped[k]));
     }
+    MergeFacetPieces(solid);
     for (int32_t s : p.Solids)
     {
       this->Pool[s] = Solid(); // consumed: keep memory to what is still needed

@@ -15,6 +15,9 @@ namespace csg
 struct TreeToMeshOptions
 {
   TessellationOptions Tessellation;
+  /** Per primitive (by id), where given: replaces Tessellation for it (an OpenSCAD file's
+   * $fn/$fa/$fs, which may differ from one primitive to the next). */
+  std::vector<TessellationOptions> PrimitiveTessellation;
   /** The QuickCSG paper's grouping factor G (§9.2): going up the tree, a node whose subtrees
    * hold G meshes or more is computed at once; 2 is binary evaluation, 0 means infinity (the
    * whole tree as one n-ary function). The paper's optimum on OpenSCAD models is 8. */
@@ -39,7 +42,9 @@ struct TreeToMeshResult
  * One CSG model, both ways: the tree that the ray tracer previews, as its exact mesh. Each
  * leaf becomes a closed polyhedron; the tree becomes n-ary expressions over them, evaluated
  * bottom-up with grouping factor G (iterative: trees may be deep). Empty intermediate results
- * are folded symbolically (A | {} = A, A & {} = {}, ...).
+ * are folded symbolically (A | {} = A, A & {} = {}, ...). After each boolean, the pieces of
+ * each primitive facet are merged and tessellated again as one region, so that the next one
+ * does not cut the slivers of the last one's tessellation.
  */
 TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options);
 }

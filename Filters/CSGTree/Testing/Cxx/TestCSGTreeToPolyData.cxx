@@ -3,8 +3,8 @@
 // exact volume (the boxes' coordinates cut space into cells that are wholly in or out) for
 // every grouping factor; outputs are closed and consistently oriented; a pixel picked in
 // the reference renderer maps, by PrimitiveId and FaceId, to facets whose plane holds the
-// hit point; OpenSCAD's $fn reaches the tessellation through the reader and the
-// optimizer; errors, warnings and abort.
+// hit point; OpenSCAD's $fn/$fa/$fs reach each primitive's tessellation through the reader
+// and the optimizer; errors and abort.
 #include "vtkCSGReferenceRenderer.h"
 #include "vtkCSGTreeOptimizer.h"
 #include "vtkCSGTreeReader.h"
@@ -295,9 +295,17 @@ bool TestOpenSCADFacets()
   std::ofstream("facets.csg")
     << "union() {\n  sphere($fn = 12, $fa = 12, $fs = 2, r = 1);\n"
        "  multmatrix([[1, 0, 0, 3], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = 1);\n}\n";
-  std::ofstream("mixed.csg") << "union() {\n  sphere($fn = 12, $fa = 12, $fs = 2, r = 1);\n"
-                                "  sphere($fn = 12, $fa = 12, $fs = 2, r = 0.5);\n"
-                                "  sphere($fn = 40, $fa = 12, $fs = 2, r = 2);\n}\n";
+  // Disjoint spheres, each with its own controls: $fn = 12, $fn = 40, $fa = 6 with $fs = 0.5,
+  // which OpenSCAD's rule makes ceil(min(360 / 6, 2 pi / 0.5)) = 13 fragments, and the
+  // defaults on r = 1 scaled by 3: OpenSCAD sizes by the radius as written, max(5, 2 pi / 2).
+  std::ofstream("mixed.csg")
+    << "union() {\n  sphere($fn = 12, $fa = 12, $fs = 2, r = 1);\n"
+       "  multmatrix([[1, 0, 0, 3], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n"
+       "    sphere($fn = 40, $fa = 12, $fs = 2, r = 1);\n"
+       "  multmatrix([[1, 0, 0, 6], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n"
+       "    sphere($fn = 0, $fa = 6, $fs = 0.5, r = 1);\n"
+       "  multmatrix([[3, 0, 0, 12], [0, 3, 0, 0], [0, 0, 3, 0], [0, 0, 0, 1]])\n"
+       "    sphere($fn = 0, $fa = 12, $fs = 2, r = 1);\n}\n";
   vtkNew<vtkCSGTreeReader> reader;
   reader->SetFileName("facets.csg");
   vtkNew<vtkCSGTreeOptimizer> optimizer;
@@ -333,9 +341,25 @@ bool TestOpenSCADFacets()
   mesher->UseOpenSCADFacetsOn();
   mesher->AddObserver(vtkCommand::WarningEvent, countWarnings);
   mesher->Update();
-  ok &= Check(warnings == 1 && mesher->GetOutput()->GetNumberOfCells() > 0,
-    "mixed facets: one warning and a mesh");
-  return ok;
+  // Points of each primitive's facets: rings of fragments, (fragments + 1) / 2 of them.
+  vtkPolyData* out = mesher->GetOutput();
+  vtkDataArray* primitiveIds = out->GetCellData()->GetArray("PrimitiveId");
+  std::map<int, std::set<vtkIdType>> points;
+  for (vtkIdType c = 0; primitiveIds && c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    out->GetCellPoints(c, n, ids);
+    points[static_cast<int>(primitiveIds->GetTuple1(c))].insert(ids, ids + n);
+  }
+  const size_t expected[4] = { 6 * 12, 20 * 40, 7 * 13, 3 * 5 };
+  for (int p = 0; p < 4; ++p)
+  {
+    ok &= Check(points[p].size() == expected[p],
+      "mixed facets: primitive " + std::to_string(p) + " has " + std::to_string(points[p].size()) +
+        " points, not " + std::to_string(expected[p]));
+  }
+  return ok && Check(warnings == 0, "mixed facets: no warning");
 }
 
 bool TestErrorsAndAbort()
