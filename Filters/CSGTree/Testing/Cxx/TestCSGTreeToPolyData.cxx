@@ -10,6 +10,7 @@
 #include "vtkCSGTreeReader.h"
 #include "vtkCSGTreeTestUtilities.h"
 #include "vtkCSGTreeToPolyData.h"
+#include "vtkCSGMeshChecks.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -17,11 +18,9 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
-#include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkTriangleFilter.h"
 
 #include "csgSceneOpenSCAD.h"
 
@@ -35,6 +34,7 @@
 namespace
 {
 using csg::Vec3;
+using vtkCSGTesting::Volume;
 using vtkCSGTreeTest::Check;
 
 vtkSmartPointer<vtkPolyData> Mesh(vtkCSGTree* tree, int grouping, int resolution = 32)
@@ -45,16 +45,6 @@ vtkSmartPointer<vtkPolyData> Mesh(vtkCSGTree* tree, int grouping, int resolution
   mesher->SetResolution(resolution);
   mesher->Update();
   return mesher->GetOutput();
-}
-
-double Volume(vtkPolyData* mesh)
-{
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(mesh);
-  vtkNew<vtkMassProperties> mass;
-  mass->SetInputConnection(triangles->GetOutputPort());
-  mass->Update();
-  return mass->GetVolume();
 }
 
 double Figure(vtkPolyData* mesh, const char* name)
