@@ -4,9 +4,9 @@
 #include "csgTessellation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <tuple>
 
 namespace csg
 {
@@ -17,6 +17,7 @@ struct PlaneKey
   Plane Canonical; // normal with its largest component positive
   int8_t Sign;     // the facet's orientation relative to it
   int32_t Facet;
+  std::array<int64_t, 4> Cell; // of the sorting grid
 };
 
 Vec3 Point(const OutputPolygons& p, int64_t id)
@@ -72,7 +73,7 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
         p.n = -p.n;
         p.d = -p.d;
       }
-      keys.push_back({ p, sign, f });
+      keys.push_back({ p, sign, f, {} });
     }
   }
   // Offsets carry the rounding of coordinates far from the origin, not of the model's size.
@@ -85,12 +86,14 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   // Sorted on a grid ten times coarser than the tolerance, so that planes equal up to rounding
   // sit next to each other: an exact order could put the opposite face of a prism (the same
   // normal up to an ulp, another offset) between them.
-  auto cell = [&](const Plane& p) {
-    return std::make_tuple(std::llround(p.n.x * 1e9), std::llround(p.n.y * 1e9),
-      std::llround(p.n.z * 1e9), std::llround(p.d / (10 * distance)));
-  };
+  for (PlaneKey& key : keys)
+  {
+    const Plane& p = key.Canonical;
+    key.Cell = { std::llround(p.n.x * 1e9), std::llround(p.n.y * 1e9), std::llround(p.n.z * 1e9),
+      std::llround(p.d / (10 * distance)) };
+  }
   std::sort(keys.begin(), keys.end(),
-    [&](const PlaneKey& a, const PlaneKey& b) { return cell(a.Canonical) < cell(b.Canonical); });
+    [](const PlaneKey& a, const PlaneKey& b) { return a.Cell < b.Cell; });
   std::vector<int32_t> facetGroup(t.GetNumberOfFacets(), -1);
   std::vector<int8_t> facetSign(t.GetNumberOfFacets(), 0);
   std::vector<Vec3> groupNormal;
