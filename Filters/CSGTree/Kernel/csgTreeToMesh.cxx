@@ -2,6 +2,7 @@
 #include "csgTreeToMesh.h"
 
 #include "csgTessellation.h"
+#include "csgTreeOptimizer.h"
 
 #include <chrono>
 #include <limits>
@@ -243,16 +244,30 @@ TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options
     result.ErrorMessage = "the scene has no root or is not finalized";
     return result;
   }
-  Evaluator evaluator(scene, options, result);
+  // An OpenSCAD difference of 1000 holes is a chain 1000 deep: grouped as it stands, each
+  // step would cut the chain's whole, growing result once more. Runs of one operation are
+  // rebalanced first (the optimizer's positive form, SAH treelets and associativity, without
+  // the type-2 transformations that copy subtrees), so that groups hold nearby solids and the
+  // large result is cut once. Point membership and primitive ids are unchanged.
+  const bool rebalance = options.Rebalance && options.GroupingFactor > 0;
+  Scene balanced;
+  if (rebalance)
+  {
+    TreeOptimizerOptions associativeOnly;
+    associativeOnly.MaxDuplicatedLeavesPerLeaf = 0;
+    balanced = OptimizeTree(scene, associativeOnly);
+  }
+  const Scene& tree = rebalance ? balanced : scene;
+  Evaluator evaluator(tree, options, result);
 
   // Post-order with an explicit stack; partial results wait on a second stack.
-  std::vector<std::pair<int32_t, bool>> stack{ { scene.Root, false } };
+  std::vector<std::pair<int32_t, bool>> stack{ { tree.Root, false } };
   std::vector<Partial> done;
   while (!stack.empty())
   {
     const auto [node, childrenDone] = stack.back();
     stack.pop_back();
-    const Node& n = scene.Nodes[node];
+    const Node& n = tree.Nodes[node];
     if (n.Type == NodeType::Primitive)
     {
       done.push_back(evaluator.Leaf(node));

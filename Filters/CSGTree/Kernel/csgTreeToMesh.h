@@ -22,6 +22,10 @@ struct TreeToMeshOptions
    * hold G meshes or more is computed at once; 2 is binary evaluation, 0 means infinity (the
    * whole tree as one n-ary function). The paper's optimum on OpenSCAD models is 8. */
   int GroupingFactor = 8;
+  /** Rebalance runs of one operation before grouping (with G > 0): a chain such as an
+   * OpenSCAD difference of many holes then cuts its large result once instead of at every
+   * step. Off evaluates the tree in the order it was written. */
+  bool Rebalance = true;
   NaryBooleanOptions Boolean;
 };
 

@@ -4,7 +4,8 @@
 // of its input facets, so the plate's faces became fans of slivers from its corners across
 // the rims; an edge of one passing a few jitter lengths from a new hole's edge gave a folded
 // result that the next boolean rejected ("edge used 4 times", at the 24th hole). The mesh must
-// stay a closed 2-manifold with the analytic volume at every grouping factor.
+// stay a closed 2-manifold with the analytic volume at every grouping factor, evaluated hole
+// after hole as written and with the chain rebalanced.
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
 #include "csgTreeToMesh.h"
@@ -40,22 +41,27 @@ int main()
   const double expected =
     200.0 * 200 * 5 - Holes * 5 * 0.5 * Segments * radius * radius * std::sin(2 * Pi / Segments);
 
-  for (int g : { 2, 8, 0 })
+  for (bool rebalance : { false, true })
   {
-    csg::TreeToMeshOptions options;
-    options.GroupingFactor = g;
-    options.Tessellation.Resolution = Segments;
-    const csg::TreeToMeshResult r = csg::TreeToMesh(scene, options);
-    CSG_CHECK(r.Ok && r.Errors == 0, "G = %d: %s, %lld errors", g, r.ErrorMessage.c_str(),
-      static_cast<long long>(r.Errors));
-    const csgtest::TopologyReport t =
-      csgtest::CheckTopology(r.Surface.Points, r.Surface.FacetOffsets, r.Surface.FacetVertices);
-    CSG_CHECK(t.IsClosedManifold() && t.EulerCharacteristic() == 2 - 2 * Holes,
-      "G = %d: closed 2-manifold of genus %d (Euler characteristic %lld)", g, Holes,
-      static_cast<long long>(t.EulerCharacteristic()));
-    const double volume = csg::MeshVolume(r.Surface);
-    CSG_CHECK(std::fabs(volume - expected) <= 1e-9 * expected, "G = %d: volume %.12g, expected %.12g",
-      g, volume, expected);
+    for (int g : { 2, 8, 0 })
+    {
+      csg::TreeToMeshOptions options;
+      options.GroupingFactor = g;
+      options.Rebalance = rebalance;
+      options.Tessellation.Resolution = Segments;
+      const char* order = rebalance ? "rebalanced" : "as written";
+      const csg::TreeToMeshResult r = csg::TreeToMesh(scene, options);
+      CSG_CHECK(r.Ok && r.Errors == 0, "G = %d, %s: %s, %lld errors", g, order,
+        r.ErrorMessage.c_str(), static_cast<long long>(r.Errors));
+      const csgtest::TopologyReport t =
+        csgtest::CheckTopology(r.Surface.Points, r.Surface.FacetOffsets, r.Surface.FacetVertices);
+      CSG_CHECK(t.IsClosedManifold() && t.EulerCharacteristic() == 2 - 2 * Holes,
+        "G = %d, %s: closed 2-manifold of genus %d (Euler characteristic %lld)", g, order, Holes,
+        static_cast<long long>(t.EulerCharacteristic()));
+      const double volume = csg::MeshVolume(r.Surface);
+      CSG_CHECK(std::fabs(volume - expected) <= 1e-9 * expected,
+        "G = %d, %s: volume %.12g, expected %.12g", g, order, volume, expected);
+    }
   }
   return csgtest::Finish("TestDrilledPlateCascade");
 }
