@@ -46,35 +46,6 @@ struct PixelCamera
   }
 };
 
-/**
- * The bounds to frame: the root's, with each unbounded side (halfspaces) replaced by the
- * finite primitives' bounds. False when nothing finite is left to frame.
- */
-bool FramingBounds(const csg::Scene& scene, csg::Box& box)
-{
-  box = scene.Bounds[scene.Root];
-  csg::Box finite;
-  for (const csg::Primitive& primitive : scene.Primitives)
-  {
-    if (primitive.Type != csg::PrimitiveType::Halfspace)
-    {
-      finite.Add(csg::PrimitiveBounds(primitive));
-    }
-  }
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    if (!std::isfinite(box.lo[axis]))
-    {
-      box.lo[axis] = finite.lo[axis];
-    }
-    if (!std::isfinite(box.hi[axis]))
-    {
-      box.hi[axis] = finite.hi[axis];
-    }
-  }
-  return !box.Empty() && std::isfinite(csg::Norm(box.hi - box.lo));
-}
-
 /** Headlight shading: ambient + Lambert diffuse in the primitive colour, white highlight. */
 void Shade(const csg::Primitive& primitive, const Vec3& normal, const Vec3& direction, unsigned char rgb[3])
 {
@@ -245,7 +216,7 @@ int vtkCSGReferenceRenderer::RequestData(
   const double aspect = static_cast<double>(this->Width) / this->Height;
   const double angle = vtkMath::RadiansFromDegrees(this->ViewAngle);
   csg::Box box;
-  if (this->ResetCamera && FramingBounds(scene, box))
+  if (this->ResetCamera && csg::FramingBounds(scene, box))
   {
     const double diagonal = csg::Norm(box.hi - box.lo);
     const double radius = diagonal > 0 ? 0.5 * diagonal : 0.5;

@@ -104,24 +104,14 @@ GLScene::~GLScene() = default;
 
 void GLScene::PlaceCamera(const std::vector<double>& camera, vtkCSGTree* tree)
 {
-  // The root's bounds; an unbounded side (a halfspace) takes the finite primitives'.
-  const csg::Scene& scene = tree->GetScene();
-  const csg::Box& root = scene.Bounds[scene.Root];
-  csg::Box finite;
-  for (const csg::Primitive& primitive : scene.Primitives)
-  {
-    if (primitive.Type != csg::PrimitiveType::Halfspace)
-    {
-      finite.Add(csg::PrimitiveBounds(primitive));
-    }
-  }
+  // Framed as the CPU reference frames it.
+  csg::Box box;
+  const bool framed = csg::FramingBounds(tree->GetScene(), box);
   double bounds[6];
-  bool framed = !root.Empty();
   for (int axis = 0; axis < 3; ++axis)
   {
-    bounds[2 * axis] = std::isfinite(root.lo[axis]) ? root.lo[axis] : finite.lo[axis];
-    bounds[2 * axis + 1] = std::isfinite(root.hi[axis]) ? root.hi[axis] : finite.hi[axis];
-    framed = framed && std::isfinite(bounds[2 * axis]) && std::isfinite(bounds[2 * axis + 1]);
+    bounds[2 * axis] = box.lo[axis];
+    bounds[2 * axis + 1] = box.hi[axis];
   }
 
   vtkCamera* active = this->Renderer->GetActiveCamera();

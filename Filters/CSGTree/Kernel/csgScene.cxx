@@ -560,4 +560,30 @@ int32_t Scene::Height() const
   }
   return height;
 }
+
+//------------------------------------------------------------------------------
+bool FramingBounds(const Scene& scene, Box& box)
+{
+  box = scene.Bounds[scene.Root];
+  Box finite;
+  for (const Primitive& primitive : scene.Primitives)
+  {
+    if (primitive.Type != PrimitiveType::Halfspace)
+    {
+      finite.Add(PrimitiveBounds(primitive));
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!std::isfinite(box.lo[axis]))
+    {
+      box.lo[axis] = finite.lo[axis];
+    }
+    if (!std::isfinite(box.hi[axis]))
+    {
+      box.hi[axis] = finite.hi[axis];
+    }
+  }
+  return !box.Empty() && std::isfinite(Norm(box.hi - box.lo));
+}
 }

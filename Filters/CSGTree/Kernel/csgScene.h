@@ -148,6 +148,13 @@ struct Scene
   /** Longest root-to-leaf path in edges (0 for a single leaf). Requires Finalize(). */
   int32_t Height() const;
 };
+
+/**
+ * The bounds a camera frames the finalized scene by: the root's, with each unbounded side
+ * (halfspaces) replaced by the finite primitives' bounds. False when nothing finite is left.
+ * The CPU reference tracer and the GPU views frame alike through it.
+ */
+bool FramingBounds(const Scene& scene, Box& box);
 }
 
 #endif
