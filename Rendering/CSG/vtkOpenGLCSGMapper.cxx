@@ -171,11 +171,13 @@ struct vtkOpenGLCSGMapper::Internals
   vtkOpenGLRenderWindow* Context = nullptr;
 
   // The program is specific to the stack sizes, built for ProgramHeight levels, to the
-  // mode and to shadows; the shader cache owns it.
+  // mode, to shadows and to tori; the shader cache owns it.
   vtkShaderProgram* Program = nullptr;
   int ProgramHeight = -1;
   bool ProgramSatellites = false;
   bool ProgramShadows = false;
+  bool ProgramTorus = false;
+  bool HasTorus = false; // of the uploaded layout
 
   // The proxy: a box, or a viewport quad when Box is false.
   vtkNew<vtkOpenGLBufferObject> Proxy;
@@ -431,6 +433,7 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
     impl.BVHRoot = layout.BVHRoot;
     impl.InstanceFirst = layout.InstanceFirst;
     impl.PrimitiveCount = layout.GlobalPrimitiveCount;
+    impl.HasTorus = layout.HasTorus;
     const double* bounds = this->GetBounds();
     const std::vector<float> proxy = ProxyTriangles(bounds);
     if (!impl.Proxy->Upload(proxy, vtkOpenGLBufferObject::ArrayBuffer))
@@ -451,7 +454,8 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
   const int stackHeight = 8 * std::max(1, (height + 7) / 8);
   vtkOpenGLShaderCache* cache = context->GetShaderCache();
   if (!impl.Program || impl.ProgramHeight != stackHeight ||
-    impl.ProgramSatellites != satellites || impl.ProgramShadows != this->Shadows)
+    impl.ProgramSatellites != satellites || impl.ProgramShadows != this->Shadows ||
+    impl.ProgramTorus != impl.HasTorus)
   {
     const csg::GpuStackSizes sizes = csg::StackSizesForHeight(stackHeight);
     std::string fs = vtkCSGTraversalFS;
@@ -459,12 +463,14 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
       "#define CSG_ACTION_STACK " + std::to_string(sizes.Actions) + "\n#define CSG_HIT_STACK " +
         std::to_string(sizes.Hits) + "\n#define CSG_TIME_STACK " + std::to_string(sizes.Times) +
         (satellites ? "\n#define CSG_SATELLITES" : "") +
-        (this->Shadows ? "\n#define CSG_SHADOWS" : ""));
+        (this->Shadows ? "\n#define CSG_SHADOWS" : "") +
+        (impl.HasTorus ? "\n#define CSG_HAS_TORUS" : ""));
     vtkShaderProgram::Substitute(fs, "//VTK::CSGPrimitives::Dec", vtkCSGPrimitives);
     impl.Program = cache->ReadyShaderProgram(vtkCSGProxyVS, fs.c_str(), "");
     impl.ProgramHeight = stackHeight;
     impl.ProgramSatellites = satellites;
     impl.ProgramShadows = this->Shadows;
+    impl.ProgramTorus = impl.HasTorus;
   }
   if (!impl.Program || !impl.Program->GetCompiled())
   {

@@ -55,6 +55,8 @@ struct GpuLayout
   int32_t Height = 0;
 
   int64_t GlobalPrimitiveCount = 0; // the scene's, or over all instances
+  /** Whether a primitive is a torus: the shader compiles its quartic in only then. */
+  bool HasTorus = false;
 
   // Satellites only; InstanceCount 0 otherwise.
   int32_t InstanceCount = 0;

@@ -48,6 +48,10 @@ target_link_libraries(csgEglBenchmark PRIVATE csgGLTraversal OpenGL::EGL)
 if (BUILD_TESTING)
   add_test(NAME RenderingCSG.EglBenchmarkCheck
     COMMAND csgEglBenchmark --paper cheese --count 40 --size 64x48 --check)
+  # Unoptimized, thousands of steps on some rays: llvmpipe's 65535 loop iterations per
+  # fragment (all loops together) must outlast them (csgEnterBox in vtkCSGTraversalFS.glsl).
+  add_test(NAME RenderingCSG.EglBenchmarkCheckLongTraversal
+    COMMAND csgEglBenchmark --paper cheese --count 300 --no-optimize --size 96x72 --check)
   # A scene file with the primitives the paper scenes lack: a torus and a cone, a cylinder cut.
   set(scene "${CMAKE_CURRENT_BINARY_DIR}/standalone.csg.json")
   file(WRITE "${scene}"

@@ -36,17 +36,18 @@ void Replace(std::string& text, const std::string& tag, const std::string& with)
 
 /**
  * The fragment shader as vtkOpenGLCSGMapper::Prepare substitutes it (stack sizes for the
- * height rounded up to 8, the primitives) and as vtkOpenGLShaderCache finishes it (version,
- * one output in place of gl_FragData[0]).
+ * height rounded up to 8, the torus code where the layout has one, the primitives) and as
+ * vtkOpenGLShaderCache finishes it (version, one output in place of gl_FragData[0]).
  */
-std::string TraversalFragmentShader(int32_t height)
+std::string TraversalFragmentShader(const GpuLayout& layout)
 {
-  const GpuStackSizes sizes = StackSizesForHeight(8 * std::max(1, (height + 7) / 8));
+  const GpuStackSizes sizes = StackSizesForHeight(8 * std::max(1, (layout.Height + 7) / 8));
   std::string fs = vtkCSGTraversalFS;
   Replace(fs, "//VTK::System::Dec", "#version 150");
   Replace(fs, "//VTK::CSGStack::Dec",
     "#define CSG_ACTION_STACK " + std::to_string(sizes.Actions) + "\n#define CSG_HIT_STACK " +
-      std::to_string(sizes.Hits) + "\n#define CSG_TIME_STACK " + std::to_string(sizes.Times));
+      std::to_string(sizes.Hits) + "\n#define CSG_TIME_STACK " + std::to_string(sizes.Times) +
+      (layout.HasTorus ? "\n#define CSG_HAS_TORUS" : ""));
   Replace(fs, "//VTK::CSGPrimitives::Dec", vtkCSGPrimitives);
   Replace(fs, "//VTK::Output::Dec", "out vec4 fragOutput0;");
   Replace(fs, "gl_FragData[0]", "fragOutput0");
@@ -126,7 +127,7 @@ bool GLTraversal::Build(const GpuLayout& layout, int width, int height, std::str
 
   GLuint vs = glCreateShader(GL_VERTEX_SHADER), fs = glCreateShader(GL_FRAGMENT_SHADER);
   const bool compiled =
-    Compile(vs, QuadVS, error) && Compile(fs, TraversalFragmentShader(layout.Height), error);
+    Compile(vs, QuadVS, error) && Compile(fs, TraversalFragmentShader(layout), error);
   this->Program = glCreateProgram();
   glAttachShader(this->Program, vs);
   glAttachShader(this->Program, fs);

@@ -97,38 +97,43 @@ vec3 csgBoxNormal(int face)
   return n;
 }
 
+// One slab of csgIntersectBox along axis i (o, d: the ray's components): the entry is the
+// latest near plane, the exit the earliest far plane; false where the ray parallel to the
+// slab is outside it.
+bool csgBoxSlab(int i, float lo, float hi, float o, float d, inout float tIn, inout float tOut,
+  inout int faceIn, inout int faceOut)
+{
+  if (d == 0.0)
+  {
+    return lo < o && o < hi;
+  }
+  float tLo = (lo - o) / d;
+  float tHi = (hi - o) / d;
+  bool forward = d > 0.0;
+  float tNear = forward ? tLo : tHi, tFar = forward ? tHi : tLo;
+  if (tNear > tIn)
+  {
+    tIn = tNear;
+    faceIn = 2 * i + (forward ? 0 : 1);
+  }
+  if (tFar < tOut)
+  {
+    tOut = tFar;
+    faceOut = 2 * i + (forward ? 1 : 0);
+  }
+  return true;
+}
+
+// Slabs, the axes spelled out: a traversal step iterates no loop (csgEnterBox).
 int csgIntersectBox(vec3 lo, vec3 hi, vec3 o, vec3 d, out CsgInterval iv)
 {
-  // Slabs: the entry is the latest near plane, the exit the earliest far plane.
   float tIn = -CSG_INF, tOut = CSG_INF;
   int faceIn = 0, faceOut = 0;
   iv = CsgInterval(csgAt(0.0, vec3(0.0), 0), csgAt(0.0, vec3(0.0), 0));
-  for (int i = 0; i < 3; ++i)
-  {
-    if (d[i] == 0.0)
-    {
-      if (!(lo[i] < o[i] && o[i] < hi[i]))
-      {
-        return 0;
-      }
-      continue;
-    }
-    float tLo = (lo[i] - o[i]) / d[i];
-    float tHi = (hi[i] - o[i]) / d[i];
-    bool forward = d[i] > 0.0;
-    float tNear = forward ? tLo : tHi, tFar = forward ? tHi : tLo;
-    if (tNear > tIn)
-    {
-      tIn = tNear;
-      faceIn = 2 * i + (forward ? 0 : 1);
-    }
-    if (tFar < tOut)
-    {
-      tOut = tFar;
-      faceOut = 2 * i + (forward ? 1 : 0);
-    }
-  }
-  if (!(tIn < tOut))
+  if (!(csgBoxSlab(0, lo.x, hi.x, o.x, d.x, tIn, tOut, faceIn, faceOut) &&
+        csgBoxSlab(1, lo.y, hi.y, o.y, d.y, tIn, tOut, faceIn, faceOut) &&
+        csgBoxSlab(2, lo.z, hi.z, o.z, d.z, tIn, tOut, faceIn, faceOut)) ||
+    !(tIn < tOut))
   {
     return 0;
   }
@@ -240,6 +245,10 @@ int csgIntersectFrustum(vec3 p0, vec3 p1, float R0, float R1, vec3 o, vec3 d,
   return 1;
 }
 
+// The torus's quartic needs loops, which llvmpipe runs (masked) on every traversal step
+// even where no torus is hit (csgEnterBox): its code is compiled in only for the scenes
+// that have one, where the mapper defines CSG_HAS_TORUS.
+#ifdef CSG_HAS_TORUS
 // Polynomial c[base] + c[base + 1] x + ... + c[base + n] x^n (Horner).
 float csgEvaluate(float c[20], int base, int n, float x)
 {
@@ -397,6 +406,8 @@ int csgIntersectTorus(vec3 center, vec3 axisIn, float major, float minor, vec3 o
   return intervals;
 }
 
+#endif
+
 int csgIntersectHalfspace(vec3 point, vec3 normal, vec3 o, vec3 d, out CsgInterval iv)
 {
   float f = dot(o - point, normal), fd = dot(d, normal);
@@ -416,6 +427,15 @@ int csgIntersectHalfspace(vec3 point, vec3 normal, vec3 o, vec3 d, out CsgInterv
     iv.exit = csgAt(t, n, 0);
   }
   return 1;
+}
+
+// An interval of the object-space ray back on the world ray (shifted by shift, see below).
+void csgToWorld(inout CsgInterval iv, float shift, mat3 normalMatrix)
+{
+  iv.entry.t += shift;
+  iv.exit.t += shift;
+  iv.entry.normal = csgNormalized(normalMatrix * iv.entry.normal);
+  iv.exit.normal = csgNormalized(normalMatrix * iv.exit.normal);
 }
 
 // The intervals of the whole line inside primitive `id`, in increasing t. Object space
@@ -452,22 +472,20 @@ int csgIntersectPrimitive(int id, vec3 origin, vec3 direction, out CsgInterval i
   {
     n = csgIntersectFrustum(A, B, header.y, header.z, o, d, iv[0]);
   }
+#ifdef CSG_HAS_TORUS
   else if (type == CSG_TORUS)
   {
     n = csgIntersectTorus(A, B, header.y, header.z, o, d, iv);
   }
-  else
+#endif
+  else if (type == CSG_HALFSPACE)
   {
     n = csgIntersectHalfspace(A, B, o, d, iv[0]);
   }
-  // The transpose of the object-from-world matrix (mat3 takes its rows as columns).
+  // The transpose of the object-from-world matrix (mat3 takes its rows as columns). Both
+  // intervals, without a loop (csgEnterBox): an unused one stays unused.
   mat3 normalMatrix = mat3(row0.xyz, row1.xyz, row2.xyz);
-  for (int i = 0; i < n; ++i)
-  {
-    iv[i].entry.t += shift;
-    iv[i].exit.t += shift;
-    iv[i].entry.normal = csgNormalized(normalMatrix * iv[i].entry.normal);
-    iv[i].exit.normal = csgNormalized(normalMatrix * iv[i].exit.normal);
-  }
+  csgToWorld(iv[0], shift, normalMatrix);
+  csgToWorld(iv[1], shift, normalMatrix);
   return n;
 }

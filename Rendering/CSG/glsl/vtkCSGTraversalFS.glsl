@@ -157,26 +157,31 @@ int csgLeftOf(int node)
   return node == CSG_VIRTUAL_ROOT ? csgTreeRoot : texelFetch(csgNodes, node).y;
 }
 
+// One slab of csgEnterBox: narrows [t0, t1] to where the ray is between lo and hi along an
+// axis (o, d: the ray's components); false where it never is.
+bool csgEnterSlab(float lo, float hi, float o, float d, inout float t0, inout float t1)
+{
+  if (d == 0.0)
+  {
+    return !(o < lo || o > hi);
+  }
+  float tLo = (lo - o) / d, tHi = (hi - o) / d;
+  t0 = max(t0, d > 0.0 ? tLo : tHi);
+  t1 = min(t1, d > 0.0 ? tHi : tLo);
+  return true;
+}
+
 // Where the ray enters box (lo, hi) within (tMin, tMax), or CSG_INF where it does not;
-// inclusive, so touching counts.
+// inclusive, so touching counts. The axes are spelled out rather than looped over: llvmpipe
+// caps the loop iterations of a fragment, all loops together, at 65535 (gallivm's
+// LP_MAX_TGSI_LOOP_ITERATIONS) and silently stops there, so a traversal step must not
+// iterate anything but the main loop of csgTraverse.
 float csgEnterBox(vec3 lo, vec3 hi, vec3 o, vec3 d, float tMin, float tMax)
 {
   float t0 = tMin, t1 = tMax;
-  for (int i = 0; i < 3; ++i)
-  {
-    if (d[i] == 0.0)
-    {
-      if (o[i] < lo[i] || o[i] > hi[i])
-      {
-        return CSG_INF;
-      }
-      continue;
-    }
-    float tLo = (lo[i] - o[i]) / d[i], tHi = (hi[i] - o[i]) / d[i];
-    t0 = max(t0, d[i] > 0.0 ? tLo : tHi);
-    t1 = min(t1, d[i] > 0.0 ? tHi : tLo);
-  }
-  return t0 <= t1 ? t0 : CSG_INF;
+  bool inside = csgEnterSlab(lo.x, hi.x, o.x, d.x, t0, t1) &&
+    csgEnterSlab(lo.y, hi.y, o.y, d.y, t0, t1) && csgEnterSlab(lo.z, hi.z, o.z, d.z, t0, t1);
+  return inside && t0 <= t1 ? t0 : CSG_INF;
 }
 
 // Ray against a node's bounds over (tMin, +inf).
@@ -186,21 +191,30 @@ bool csgIntersectBounds(int node, float tMin)
            csgOrigin, csgDirection, tMin, CSG_INF) < CSG_INF;
 }
 
-// INTERSECT of a leaf: the first crossing of its primitive after tMin, classified.
+// INTERSECT of a leaf: the first crossing of its primitive after tMin, classified. The
+// (at most two) intervals are spelled out, without a loop (csgEnterBox).
+bool csgFirstCrossing(CsgInterval iv, int primitive, float tMin, inout CsgHit hit)
+{
+  bool enter = iv.entry.t > tMin;
+  if (enter || iv.exit.t > tMin)
+  {
+    CsgCrossing c = enter ? iv.entry : iv.exit;
+    hit = CsgHit(c.t, c.normal, primitive, c.face, enter ? CSG_ENTER : CSG_EXIT);
+    return true;
+  }
+  return false;
+}
+
 CsgHit csgIntersectLeaf(int primitive, float tMin)
 {
   CsgInterval intervals[2];
   int n = csgIntersectPrimitive(primitive, csgOrigin, csgDirection, intervals);
-  for (int i = 0; i < n; ++i)
+  CsgHit hit = csgNoHit();
+  if (n > 0 && !csgFirstCrossing(intervals[0], primitive, tMin, hit) && n > 1)
   {
-    bool enter = intervals[i].entry.t > tMin;
-    if (enter || intervals[i].exit.t > tMin)
-    {
-      CsgCrossing c = enter ? intervals[i].entry : intervals[i].exit;
-      return CsgHit(c.t, c.normal, primitive, c.face, enter ? CSG_ENTER : CSG_EXIT);
-    }
+    csgFirstCrossing(intervals[1], primitive, tMin, hit);
   }
-  return csgNoHit();
+  return hit;
 }
 
 // GOTOPARENT with the sub-tree's result: it lands in the parent's register for the side it

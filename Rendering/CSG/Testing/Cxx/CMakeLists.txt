@@ -4,6 +4,7 @@ set(tests
   TestCSGHardwareSelection
   TestCSGMapperBoxProxy
   TestCSGMapperDepthCompositing
+  TestCSGMapperLongTraversal
   TestCSGMapperReference
   TestCSGMapperSatellites
   TestCSGMapperShadows
