@@ -7,6 +7,7 @@
 #include "csgGpuLayout.h"
 #include "csgRandomScene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +40,9 @@ int main()
     const csg::Scene s = csgtest::RandomScene(rng, 1 + trial, csgtest::TreeShape::Random, 0.3);
     const csg::GpuLayout g = csg::FlattenForGpu(s);
     ok &= Check(g.Root == s.Root && g.Height == s.Height(), "root and height");
+    const bool torus = std::any_of(s.Primitives.begin(), s.Primitives.end(),
+      [](const csg::Primitive& p) { return p.Type == csg::PrimitiveType::Torus; });
+    ok &= Check(g.HasTorus == torus, "HasTorus, which compiles the torus code in");
     ok &= Check(g.Nodes.size() == 4 * s.Nodes.size() && g.Bounds.size() == 8 * s.Nodes.size() &&
         g.Primitives.size() == 4 * csg::GpuPrimitiveTexels * s.Primitives.size(),
       "texel counts");
