@@ -3,6 +3,8 @@
 // with (+) the tree optimizer, drawn three ways in one run:
 //   cpu      the C++ reference traversal, threaded (steps per pixel, frame time);
 //   glsl     vtkOpenGLCSGMapper's traversal shader (csgGLTraversal) in a GLX context;
+//            Satellites in its satellites mode as the paper times them: objects under a
+//            top-level BVH, the orbits advanced, the BVH rebuilt and uploaded every frame;
 //   opencsg  the peer, OpenCSG 1.5 (OpenSCAD's preview renderer) drawing the tree's sum of
 //            products (csgSumOfProducts), skipped when the products exceed a cap.
 // Printed next to the paper's GTX 680 frame rates, with the GL renderer string. A program,
@@ -155,19 +157,49 @@ double TimeFrames(const csg::Box& bounds, int frames, double budget, DrawFrame d
   return 1e3 * Seconds(start) / timed;
 }
 
-/** The GLSL traversal's ms per frame, and its ids at the first camera; 0 if it failed. */
+/**
+ * The GLSL traversal's ms per frame, and its ids at the first camera; 0 if it failed. With
+ * satellites, in satellites mode (their objects, bounds as the scene's): each frame first
+ * advances the orbits and re-uploads the instances (*updateMs: their share), the ids are
+ * at time 0, as the scene.
+ */
 double TimeTraversal(const csg::Scene& scene, int frames, double budget, std::vector<int>* ids,
-  const std::string& image)
+  const std::string& image, csg::SatelliteScene* satellites = nullptr, double* updateMs = nullptr)
 {
   csg::GLTraversal gl;
   std::string error;
-  if (!gl.Build(csg::FlattenForGpu(scene), Width, Height, &error))
+  if (!gl.Build(satellites ? csg::FlattenObjectSceneForGpu(*satellites) : csg::FlattenForGpu(scene),
+        Width, Height, &error))
   {
     std::fprintf(stderr, "glsl: %s\n", error.c_str());
     return 0;
   }
+  int drawn = 0; // the untimed first frame (time 0, as built) included
+  double updateSeconds = 0;
+  const auto moveTo = [&](double time) {
+    const auto start = Clock::now();
+    satellites->SetTime(time);
+    if (!gl.UpdateInstances(csg::FlattenObjectSceneForGpu(*satellites)))
+    {
+      std::fprintf(stderr, "glsl: the instances could not be updated\n");
+    }
+    glFinish();
+    updateSeconds += Seconds(start);
+  };
   const csg::Box& bounds = scene.Bounds[scene.Root];
-  const double ms = TimeFrames(bounds, frames, budget, [&](const csg::ViewCamera& c) { gl.DrawColour(c); });
+  const double ms = TimeFrames(bounds, frames, budget, [&](const csg::ViewCamera& c) {
+    if (satellites && drawn > 0)
+    {
+      moveTo(csg::SatellitesTimePerFrame * drawn);
+    }
+    ++drawn;
+    gl.DrawColour(c);
+  });
+  if (satellites)
+  {
+    *updateMs = 1e3 * updateSeconds / std::max(1, drawn - 1);
+    moveTo(0);
+  }
   if (!image.empty())
   {
     gl.DrawColour(csg::FrameBounds(bounds, 0));
@@ -245,12 +277,15 @@ void PrintUsage(const char* program)
 {
   std::printf("usage: %s [--budget SECONDS] [--frames N] [--no-cpu] [--no-gl] [--max-products N]\n"
               "          [--max-literals N] [--resolution SEGMENTS] [--algorithm 0|1|2]\n"
-              "          [--depth-complexity 0|1|2] [--size WxH] [--count N] [--images PREFIX] [CASE...]\n"
+              "          [--depth-complexity 0|1|2] [--size WxH] [--count N] [--images PREFIX]\n"
+              "          [--flatten-satellites] [CASE...]\n"
               "CASE: city-a city-b city-c cheese-a cheese-b cheese-c satellites-a satellites-b.\n"
               "--size (default 1280x720) and --count (the scene size instead of the paper's) are for\n"
               "smoke runs. --budget: seconds per figure (CPU stride, GL frames; default 3).\n"
               "--algorithm, --depth-complexity: OpenCSG's settings (default 0 0: automatic, none).\n"
               "--images writes PREFIX<case>-glsl.ppm and PREFIX<case>-opencsg.ppm (first frame).\n"
+              "Satellites: glsl in satellites mode, orbits advanced each frame (the update: top-level\n"
+              "BVH rebuilt, instances uploaded); --flatten-satellites: one static tree, as cpu.\n"
               "The GL columns need an X display (xvfb-run -a -s \"-screen 0 1280x1024x24\").\n",
     program);
 }
@@ -260,7 +295,7 @@ int main(int argc, char* argv[])
 {
   double budget = 3;
   int frames = 5, count = 0;
-  bool cpu = true, gl = true;
+  bool cpu = true, gl = true, flattenSatellites = false;
   PeerOptions peerOptions;
   std::string images;
   std::vector<std::string> only;
@@ -315,6 +350,10 @@ int main(int argc, char* argv[])
     {
       cpu = false;
     }
+    else if (!std::strcmp(argv[i], "--flatten-satellites"))
+    {
+      flattenSatellites = true;
+    }
     else if (!std::strcmp(argv[i], "--no-gl"))
     {
       gl = false;
@@ -350,8 +389,9 @@ int main(int argc, char* argv[])
       window.reset();
     }
   }
-  std::printf("%dx%d; cpu: reference traversal, %s; satellites flattened (no top-level BVH)\n", Width, Height,
-    "frame times extrapolated from the traced stride");
+  std::printf("%dx%d; cpu: reference traversal, %s; satellites: cpu and opencsg flattened, glsl %s\n", Width,
+    Height, "frame times extrapolated from the traced stride",
+    flattenSatellites ? "flattened (no top-level BVH, static)" : "in satellites mode (top-level BVH, animated)");
   if (window)
   {
     std::printf("gl_renderer %s; %d frames per figure, opencsg circles in %d segments\n",
@@ -367,9 +407,23 @@ int main(int argc, char* argv[])
       continue;
     }
     const int size = count > 0 ? count : csg::PaperSceneSize(c.Scene, c.Variant);
+    const bool animated = c.Scene == csg::PaperScene::Satellites && !flattenSatellites;
+    csg::SatelliteScene satellites, optimizedSatellites;
+    if (c.Scene == csg::PaperScene::Satellites)
+    {
+      satellites = csg::MakeSatellites(size);
+    }
     const csg::Scene scene = c.Scene == csg::PaperScene::City ? csg::MakeCity(size)
       : c.Scene == csg::PaperScene::Cheese                    ? csg::MakeCheese(size)
-                                                              : csg::MakeSatellites(size).Flatten();
+                                                              : satellites.Flatten();
+    if (animated)
+    {
+      optimizedSatellites = satellites;
+      for (csg::Scene& object : optimizedSatellites.Objects)
+      {
+        object = csg::OptimizeTree(object);
+      }
+    }
     const auto optimizeStart = Clock::now();
     csg::TreeOptimizerStatistics stats;
     const csg::Scene optimized = csg::OptimizeTree(scene, csg::TreeOptimizerOptions(), &stats);
@@ -387,14 +441,15 @@ int main(int argc, char* argv[])
       msPlus = 1e3 * plus.Seconds * stridePlus * stridePlus;
       stepsPlus = plus.StepsPerRay;
     }
-    double glMinus = 0, glPlus = 0;
+    double glMinus = 0, glPlus = 0, updateMinus = 0, updatePlus = 0;
     PeerResult peer;
     if (window)
     {
       std::vector<int> ids;
       const std::string prefix = images.empty() ? "" : images + c.Name;
-      glMinus = TimeTraversal(scene, frames, budget, nullptr, "");
-      glPlus = TimeTraversal(optimized, frames, budget, &ids, prefix.empty() ? "" : prefix + "-glsl.ppm");
+      glMinus = TimeTraversal(scene, frames, budget, nullptr, "", animated ? &satellites : nullptr, &updateMinus);
+      glPlus = TimeTraversal(optimized, frames, budget, &ids, prefix.empty() ? "" : prefix + "-glsl.ppm",
+        animated ? &optimizedSatellites : nullptr, &updatePlus);
       peerOptions.Image = prefix.empty() ? "" : prefix + "-opencsg.ppm";
       peer = TimeOpenCSG(scene, ids, frames, budget, peerOptions);
     }
@@ -416,6 +471,12 @@ int main(int argc, char* argv[])
       msPlus, glMinus, glPlus, opencsg, ratio, paper, versus);
     std::printf("%-13s cpu strides %d / %d; opencsg: %s; peak %.0f MiB\n", "", strideMinus, stridePlus,
       peer.Note.empty() ? "not run" : peer.Note.c_str(), PeakMiB());
+    if (animated && window)
+    {
+      std::printf("%-13s glsl in satellites mode (top-level BVH, animated): update (BVH rebuild, upload) "
+                  "%.2f / %.2f ms of the frame\n",
+        "", updateMinus, updatePlus);
+    }
     std::fflush(stdout);
   }
   return 0;

@@ -52,6 +52,12 @@ if (BUILD_TESTING)
   # fragment (all loops together) must outlast them (csgEnterBox in vtkCSGTraversalFS.glsl).
   add_test(NAME RenderingCSG.EglBenchmarkCheckLongTraversal
     COMMAND csgEglBenchmark --paper cheese --count 300 --no-optimize --size 96x72 --check)
+  # Satellites mode after two animated frames against the flattened scene at that time. The
+  # satellites are a few pixels each (under 1% of the frame): 320x240 and 1000 of them for
+  # about 80 pixels on them, where the check requires 90% agreement too, which stale or
+  # ignored instance transforms fail (0%) though the whole frame still agrees over 99.7%.
+  add_test(NAME RenderingCSG.EglBenchmarkCheckSatellites
+    COMMAND csgEglBenchmark --paper satellites --count 1000 --size 320x240 --frames 2 --check)
   # A scene file with the primitives the paper scenes lack: a torus and a cone, a cylinder cut.
   set(scene "${CMAKE_CURRENT_BINARY_DIR}/standalone.csg.json")
   file(WRITE "${scene}"

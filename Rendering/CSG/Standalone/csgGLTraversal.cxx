@@ -36,8 +36,9 @@ void Replace(std::string& text, const std::string& tag, const std::string& with)
 
 /**
  * The fragment shader as vtkOpenGLCSGMapper::Prepare substitutes it (stack sizes for the
- * height rounded up to 8, the torus code where the layout has one, the primitives) and as
- * vtkOpenGLShaderCache finishes it (version, one output in place of gl_FragData[0]).
+ * height rounded up to 8, satellites mode for instances, the torus code where the layout
+ * has one, the primitives) and as vtkOpenGLShaderCache finishes it (version, one output in
+ * place of gl_FragData[0]).
  */
 std::string TraversalFragmentShader(const GpuLayout& layout)
 {
@@ -47,6 +48,7 @@ std::string TraversalFragmentShader(const GpuLayout& layout)
   Replace(fs, "//VTK::CSGStack::Dec",
     "#define CSG_ACTION_STACK " + std::to_string(sizes.Actions) + "\n#define CSG_HIT_STACK " +
       std::to_string(sizes.Hits) + "\n#define CSG_TIME_STACK " + std::to_string(sizes.Times) +
+      (layout.InstanceCount > 0 ? "\n#define CSG_SATELLITES" : "") +
       (layout.HasTorus ? "\n#define CSG_HAS_TORUS" : ""));
   Replace(fs, "//VTK::CSGPrimitives::Dec", vtkCSGPrimitives);
   Replace(fs, "//VTK::Output::Dec", "out vec4 fragOutput0;");
@@ -101,6 +103,34 @@ void UploadTexels(GLuint buffer, GLuint texture, const std::vector<T>& texels, G
   glBindTexture(GL_TEXTURE_BUFFER, texture);
   glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
 }
+
+/** Uploads texels[from, end) in place when the buffer has their size, else all of them. */
+template <typename T>
+void UploadTexelsFrom(
+  GLuint buffer, GLuint texture, const std::vector<T>& texels, size_t from, GLenum format)
+{
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+  GLint bytes = 0;
+  glGetBufferParameteriv(GL_TEXTURE_BUFFER, GL_BUFFER_SIZE, &bytes);
+  if (static_cast<size_t>(bytes) != texels.size() * sizeof(T))
+  {
+    UploadTexels(buffer, texture, texels, format);
+    return;
+  }
+  glBufferSubData(GL_TEXTURE_BUFFER, static_cast<GLintptr>(from * sizeof(T)),
+    static_cast<GLsizeiptr>((texels.size() - from) * sizeof(T)), texels.data() + from);
+}
+}
+
+GpuLayout FlattenObjectSceneForGpu(const ObjectScene& scene)
+{
+  std::vector<const Scene*> objects;
+  for (const Scene& object : scene.Objects)
+  {
+    objects.push_back(&object);
+  }
+  return FlattenInstancesForGpu(
+    objects, scene.Instances, BuildTopLevelBVH(InstanceBounds(objects, scene.Instances)));
 }
 
 GLTraversal::~GLTraversal()
@@ -119,6 +149,10 @@ bool GLTraversal::Build(const GpuLayout& layout, int width, int height, std::str
   this->Width = width;
   this->Height = height;
   this->Root = layout.Root;
+  this->InstanceCount = layout.InstanceCount;
+  this->BVHRoot = layout.BVHRoot;
+  this->InstanceFirst = layout.InstanceFirst;
+  this->ObjectPrimitiveTexels = layout.Primitives.size();
   glGenBuffers(3, this->Buffers);
   glGenTextures(3, this->Textures);
   UploadTexels(this->Buffers[0], this->Textures[0], layout.Nodes, GL_RGBA32I);
@@ -171,6 +205,24 @@ bool GLTraversal::Build(const GpuLayout& layout, int width, int height, std::str
   return true;
 }
 
+bool GLTraversal::UpdateInstances(const GpuLayout& layout)
+{
+  if (this->InstanceCount == 0 || layout.InstanceCount == 0 || layout.BVHRoot != this->BVHRoot ||
+    layout.Primitives.size() != this->ObjectPrimitiveTexels)
+  {
+    return false;
+  }
+  // The objects' nodes and bounds come first and stay: 1 and 2 texels per node.
+  const size_t objectNodes = static_cast<size_t>(layout.BVHRoot);
+  UploadTexelsFrom(this->Buffers[0], this->Textures[0], layout.Nodes, 4 * objectNodes, GL_RGBA32I);
+  UploadTexelsFrom(this->Buffers[1], this->Textures[1], layout.Bounds, 8 * objectNodes, GL_RGBA32F);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  this->InstanceCount = layout.InstanceCount;
+  this->InstanceFirst = layout.InstanceFirst;
+  return true;
+}
+
 void GLTraversal::Draw(const ViewCamera& camera, bool ids)
 {
   glBindFramebuffer(GL_FRAMEBUFFER, this->Framebuffer);
@@ -198,6 +250,9 @@ void GLTraversal::Draw(const ViewCamera& camera, bool ids)
     glUniform1i(glGetUniformLocation(p, samplers[unit]), unit);
   }
   glUniform1i(glGetUniformLocation(p, "csgRoot"), this->Root);
+  glUniform1i(glGetUniformLocation(p, "csgInstanceCount"), this->InstanceCount);
+  glUniform1i(glGetUniformLocation(p, "csgBVHRoot"), this->BVHRoot);
+  glUniform1i(glGetUniformLocation(p, "csgInstanceFirst"), this->InstanceFirst);
 
   double wcdc[16], dcwc[16];
   camera.CompositeMatrix(static_cast<double>(this->Width) / this->Height, wcdc);

@@ -18,7 +18,8 @@ namespace csg
  * mapper and VTK's shader cache fill them, the same texture buffers (csgGpuLayout.h) and
  * uniforms, drawn as one full-viewport quad into an off-screen target of its own. Lit by
  * one headlight. GL objects are made by Build() and freed by the destructor, both with
- * the context current.
+ * the context current. A layout of FlattenInstancesForGpu draws in satellites mode (the
+ * mapper's CSG_SATELLITES), whose moving instances UpdateInstances() re-uploads.
  */
 class GLTraversal
 {
@@ -33,6 +34,13 @@ public:
    * False with *error set when the shader does not build or the target is incomplete.
    */
   bool Build(const GpuLayout& layout, int width, int height, std::string* error);
+
+  /**
+   * Satellites mode: takes the top-level BVH and the instance records of layout, made from
+   * the objects Build() had (moved instances), re-uploading only them (the buffers from
+   * BVHRoot on). False, nothing changed, when layout's objects part is not the built one.
+   */
+  bool UpdateInstances(const GpuLayout& layout);
 
   /** Shades the frame seen by camera into the target (unfinished: glFinish to time it). */
   void DrawColour(const ViewCamera& camera);
@@ -51,10 +59,25 @@ private:
 
   int Width = 0, Height = 0;
   int32_t Root = -1;
+  int32_t InstanceCount = 0, BVHRoot = -1, InstanceFirst = -1; // satellites mode's
+  size_t ObjectPrimitiveTexels = 0;                               // what UpdateInstances keeps
   unsigned int Program = 0, VertexArray = 0;
   unsigned int Buffers[3] = {}, Textures[3] = {}; // nodes, bounds, primitives
   unsigned int Framebuffer = 0, ColourTarget = 0, IdTarget = 0;
 };
+
+/**
+ * Satellites mode's layout of scene as it is now: its objects under a top-level BVH built
+ * over the instances' current transforms (rebuilt, not refitted: csgTopLevelBVH.h).
+ */
+GpuLayout FlattenObjectSceneForGpu(const ObjectScene& scene);
+
+/**
+ * Orbit time per frame of the benchmarks' animated Satellites (0.1 to 0.4 radians): a
+ * rebuild costs the same for any step, and a check after a frame or two then sees every
+ * satellite moved by pixels.
+ */
+constexpr double SatellitesTimePerFrame = 0.5;
 
 /** "GL_RENDERER | GL_VERSION" of the current context. */
 std::string GLRendererString();
