@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include <tbb/parallel_sort.h>
+
 namespace csg
 {
 namespace
@@ -57,11 +59,17 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   // Planes of the input facets the output keeps, in canonical form, sorted to find equal ones.
   std::vector<PlaneKey> keys;
   {
-    std::vector<int32_t> used(polygons.Facet);
-    std::sort(used.begin(), used.end());
-    used.erase(std::unique(used.begin(), used.end()), used.end());
-    for (int32_t f : used)
+    std::vector<uint8_t> used(t.GetNumberOfFacets(), 0);
+    for (int32_t f : polygons.Facet)
     {
+      used[f] = 1;
+    }
+    for (int32_t f = 0; f < t.GetNumberOfFacets(); ++f)
+    {
+      if (!used[f])
+      {
+        continue;
+      }
       Plane p = t.OriginalPlanes[f];
       const Vec3& n = p.n;
       const double largest = std::fabs(n.x) >= std::fabs(n.y) && std::fabs(n.x) >= std::fabs(n.z)
@@ -92,8 +100,8 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
     key.Cell = { std::llround(p.n.x * 1e9), std::llround(p.n.y * 1e9), std::llround(p.n.z * 1e9),
       std::llround(p.d / (10 * distance)) };
   }
-  std::sort(keys.begin(), keys.end(),
-    [](const PlaneKey& a, const PlaneKey& b) { return a.Cell < b.Cell; });
+  tbb::parallel_sort(keys.begin(), keys.end(),
+    [](const PlaneKey& a, const PlaneKey& b) { return a.Cell < b.Cell || (a.Cell == b.Cell && a.Facet < b.Facet); });
   std::vector<int32_t> facetGroup(t.GetNumberOfFacets(), -1);
   std::vector<int8_t> facetSign(t.GetNumberOfFacets(), 0);
   std::vector<Vec3> groupNormal;

@@ -235,21 +235,37 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
     }
   });
 
+  // Concatenated in group order, each group's share placed by a prefix sum and copied (and
+  // freed) in parallel; the output does not depend on the thread count.
   AssembledFacets result;
+  std::vector<int64_t> vertexStart(groupCount + 1, 0), polygonStart(groupCount + 1, 0);
   for (size_t g = 0; g < groupCount; ++g)
   {
     const FacetOutput& o = outputs[g];
     result.Loops += o.Loops;
     result.Errors += o.Errors;
-    const int64_t base = static_cast<int64_t>(result.Vertices.size());
-    result.Vertices.insert(result.Vertices.end(), o.Vertices.begin(), o.Vertices.end());
-    for (size_t p = 1; p < o.Offsets.size(); ++p)
-    {
-      result.Offsets.push_back(base + o.Offsets[p]);
-      result.Facet.push_back(looplets[groups[g]].Facet);
-      result.Flipped.push_back(looplets[groups[g]].Flipped);
-    }
+    vertexStart[g + 1] = vertexStart[g] + static_cast<int64_t>(o.Vertices.size());
+    polygonStart[g + 1] = polygonStart[g] + static_cast<int64_t>(o.Offsets.size()) - 1;
   }
+  result.Vertices.resize(vertexStart[groupCount]);
+  result.Offsets.resize(polygonStart[groupCount] + 1);
+  result.Facet.resize(polygonStart[groupCount]);
+  result.Flipped.resize(polygonStart[groupCount]);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, groupCount, 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t g = r.begin(); g < r.end(); ++g)
+    {
+      FacetOutput& o = outputs[g];
+      std::copy(o.Vertices.begin(), o.Vertices.end(), result.Vertices.begin() + vertexStart[g]);
+      for (size_t p = 1; p < o.Offsets.size(); ++p)
+      {
+        const int64_t polygon = polygonStart[g] + static_cast<int64_t>(p) - 1;
+        result.Offsets[polygon + 1] = vertexStart[g] + o.Offsets[p];
+        result.Facet[polygon] = looplets[groups[g]].Facet;
+        result.Flipped[polygon] = looplets[groups[g]].Flipped;
+      }
+      o = FacetOutput{ {}, {}, 0, 0 }; // freed here, in parallel, not one by one at the end
+    }
+  });
   return result;
 }
 }
