@@ -7,6 +7,7 @@
 #include "csgTopologyPass.h"
 #include "csgWeld.h"
 
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
@@ -194,17 +195,27 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
 
   // Only the vertices that polygons use, in the input frame.
   OutputPolygons output;
-  std::vector<int32_t> renumber(vertices.size(), -1);
+  // Numbered in order of first use (cheap, serial), placed back in the input frame in parallel.
+  std::vector<int32_t> renumber(vertices.size(), -1), used;
   for (int32_t& id : facets.Vertices)
   {
     if (renumber[id] < 0)
     {
-      renumber[id] = static_cast<int32_t>(output.Points.size() / 3);
-      const Vec3 x = InputFramePosition(topology, jitter, vertices[id]);
-      output.Points.insert(output.Points.end(), { x.x, x.y, x.z });
+      renumber[id] = static_cast<int32_t>(used.size());
+      used.push_back(id);
     }
     id = renumber[id];
   }
+  output.Points.resize(3 * used.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, used.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k < r.end(); ++k)
+    {
+      const Vec3 x = InputFramePosition(topology, jitter, vertices[used[k]]);
+      output.Points[3 * k] = x.x;
+      output.Points[3 * k + 1] = x.y;
+      output.Points[3 * k + 2] = x.z;
+    }
+  });
   std::vector<int64_t> ids(facets.Vertices.begin(), facets.Vertices.end());
   std::vector<uint8_t> keep;
   stats.CollapsedVertices =

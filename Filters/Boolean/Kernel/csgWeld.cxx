@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <tbb/parallel_sort.h>
+
 namespace csg
 {
 namespace
@@ -85,7 +87,10 @@ int64_t Weld(std::vector<double>& points, const std::vector<int64_t>& offsets,
   // Sweep along x: only points within `tolerance` in x can merge.
   std::vector<int64_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int64_t a, int64_t b) { return points[3 * a] < points[3 * b]; });
+  // A total order (ties by index), so the parallel sort does not depend on the thread count.
+  tbb::parallel_sort(order.begin(), order.end(), [&](int64_t a, int64_t b) {
+    return points[3 * a] < points[3 * b] || (points[3 * a] == points[3 * b] && a < b);
+  });
   std::vector<int64_t> target(n);
   std::iota(target.begin(), target.end(), 0);
   int64_t merged = 0;
