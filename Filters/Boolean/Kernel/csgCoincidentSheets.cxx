@@ -20,6 +20,7 @@ struct PlaneKey
   int8_t Sign;     // the facet's orientation relative to it
   int32_t Facet;
   std::array<int64_t, 4> Cell; // of the sorting grid
+  uint64_t Hash;               // of Cell, compared first
 };
 
 Vec3 Point(const OutputPolygons& p, int64_t id)
@@ -81,7 +82,7 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
         p.n = -p.n;
         p.d = -p.d;
       }
-      keys.push_back({ p, sign, f, {} });
+      keys.push_back({ p, sign, f, {}, 0 });
     }
   }
   // Offsets carry the rounding of coordinates far from the origin, not of the model's size.
@@ -91,17 +92,26 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
     magnitude = std::max({ magnitude, std::fabs(q.x), std::fabs(q.y), std::fabs(q.z) });
   }
   const double distance = 1e-10 * magnitude;
-  // Sorted on a grid ten times coarser than the tolerance, so that planes equal up to rounding
-  // sit next to each other: an exact order could put the opposite face of a prism (the same
-  // normal up to an ulp, another offset) between them.
+  // Sorted by their cell on a grid ten times coarser than the tolerance, so that planes equal
+  // up to rounding sit next to each other: an exact order could put the opposite face of a
+  // prism (the same normal up to an ulp, another offset) between them. Cells are compared by
+  // a hash first, which settles almost every comparison in one step.
   for (PlaneKey& key : keys)
   {
     const Plane& p = key.Canonical;
     key.Cell = { std::llround(p.n.x * 1e9), std::llround(p.n.y * 1e9), std::llround(p.n.z * 1e9),
       std::llround(p.d / (10 * distance)) };
+    key.Hash = 0;
+    for (int64_t c : key.Cell)
+    {
+      key.Hash = (key.Hash ^ (static_cast<uint64_t>(c) + 0x9e3779b97f4a7c15ull + (key.Hash << 6) +
+                    (key.Hash >> 2))) * 0xbf58476d1ce4e5b9ull;
+    }
   }
-  tbb::parallel_sort(keys.begin(), keys.end(),
-    [](const PlaneKey& a, const PlaneKey& b) { return a.Cell < b.Cell || (a.Cell == b.Cell && a.Facet < b.Facet); });
+  tbb::parallel_sort(keys.begin(), keys.end(), [](const PlaneKey& a, const PlaneKey& b) {
+    return a.Hash != b.Hash ? a.Hash < b.Hash
+                            : (a.Cell != b.Cell ? a.Cell < b.Cell : a.Facet < b.Facet);
+  });
   std::vector<int32_t> facetGroup(t.GetNumberOfFacets(), -1);
   std::vector<int8_t> facetSign(t.GetNumberOfFacets(), 0);
   std::vector<Vec3> groupNormal;
