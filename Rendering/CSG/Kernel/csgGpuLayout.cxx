@@ -2,6 +2,7 @@
 #include "csgGpuLayout.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace csg
 {
@@ -18,11 +19,23 @@ void AppendTexel(std::vector<float>& out, double x, double y, double z, double w
     { static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w) });
 }
 
+/** v as the nearest float on its outer side (down for a lower bound, up for an upper one):
+ * node bounds may only grow when they lose precision, or a ray through a primitive's extreme
+ * point could skip it. Clamped to +-GpuInfinity as Clamped. */
+float Outward(double v, bool up)
+{
+  const float f = Clamped(v);
+  const bool inward = up ? static_cast<double>(f) < v : static_cast<double>(f) > v;
+  return inward && std::fabs(f) < GpuInfinity
+    ? std::nextafter(f, up ? GpuInfinity : -GpuInfinity)
+    : f;
+}
+
 void AppendBox(std::vector<float>& out, const Box& b)
 {
   out.insert(out.end(),
-    { Clamped(b.lo.x), Clamped(b.lo.y), Clamped(b.lo.z), 0.f, Clamped(b.hi.x), Clamped(b.hi.y),
-      Clamped(b.hi.z), 0.f });
+    { Outward(b.lo.x, false), Outward(b.lo.y, false), Outward(b.lo.z, false), 0.f,
+      Outward(b.hi.x, true), Outward(b.hi.y, true), Outward(b.hi.z, true), 0.f });
 }
 
 /** Appends scene's nodes, bounds and primitives with ids shifted past what is there. */

@@ -25,9 +25,17 @@ bool Check(bool condition, const std::string& what)
   return condition;
 }
 
-float Expected(double v)
+/** Whether texel b is the nearest float to bound v on its outer side (below a lower bound, above
+ * an upper one), or +-GpuInfinity beyond it. */
+bool Outward(float b, double v, bool up)
 {
-  return std::isinf(v) ? (v > 0 ? csg::GpuInfinity : -csg::GpuInfinity) : static_cast<float>(v);
+  if (std::fabs(v) >= csg::GpuInfinity)
+  {
+    return b == (v > 0 ? csg::GpuInfinity : -csg::GpuInfinity);
+  }
+  const float inner = std::nextafter(b, up ? -csg::GpuInfinity : csg::GpuInfinity);
+  return up ? (static_cast<double>(b) >= v && static_cast<double>(inner) < v)
+            : (static_cast<double>(b) <= v && static_cast<double>(inner) > v);
 }
 }
 
@@ -57,8 +65,8 @@ int main()
       const float* b = &g.Bounds[8 * i];
       for (int k = 0; k < 3; ++k)
       {
-        ok &= Check(b[k] == Expected(s.Bounds[i].lo[k]) && b[4 + k] == Expected(s.Bounds[i].hi[k]),
-          "bounds texels " + std::to_string(i));
+        ok &= Check(Outward(b[k], s.Bounds[i].lo[k], false) && Outward(b[4 + k], s.Bounds[i].hi[k], true),
+          "bounds texels " + std::to_string(i) + ", rounded outward");
       }
     }
     for (size_t i = 0; i < s.Primitives.size(); ++i)
