@@ -17,7 +17,7 @@ endforeach ()
 find_program(XVFB_RUN xvfb-run)
 if (XVFB_RUN)
   add_test(NAME Examples.Python.scene_gl
-    COMMAND "${XVFB_RUN}" -a -s "-screen 0 640x480x24" "${CMAKE_COMMAND}"
+    COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 640x480x24" "${CMAKE_COMMAND}"
       "-DPYTHON=${Python3_EXECUTABLE}" "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/scene_gl.py"
       "-DOUTPUT=cheese_gl.png" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunExample.cmake"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

@@ -28,7 +28,7 @@ target_link_libraries(csgRayTracingBenchmark
 find_program(XVFB_RUN xvfb-run)
 if (BUILD_TESTING AND XVFB_RUN)
   add_test(NAME Benchmarks.RayTracingSmoke
-    COMMAND "${XVFB_RUN}" -a -s "-screen 0 640x480x24" $<TARGET_FILE:csgRayTracingBenchmark>
+    COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 640x480x24" $<TARGET_FILE:csgRayTracingBenchmark>
       --size 64x36 --count 40 --frames 1 --budget 1 city-a)
   set_tests_properties(Benchmarks.RayTracingSmoke
     PROPERTIES PASS_REGULAR_EXPRESSION "opencsg: [0-9]+ products.*coverage = glsl on (0\\.9[5-9]|1\\.000)")

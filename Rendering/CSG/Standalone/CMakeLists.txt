@@ -52,6 +52,9 @@ if (BUILD_TESTING)
   # fragment (all loops together) must outlast them (csgEnterBox in vtkCSGTraversalFS.glsl).
   add_test(NAME RenderingCSG.EglBenchmarkCheckLongTraversal
     COMMAND csgEglBenchmark --paper cheese --count 300 --no-optimize --size 96x72 --check)
+  # The paper's City, its trees as generated (boxes and cylinders, windows subtracted).
+  add_test(NAME RenderingCSG.EglBenchmarkCheckCity
+    COMMAND csgEglBenchmark --paper city --count 1000 --no-optimize --size 96x72 --check)
   # Satellites mode after two animated frames against the flattened scene at that time. The
   # satellites are a few pixels each (under 1% of the frame): 320x240 and 1000 of them for
   # about 80 pixels on them, where the check requires 90% agreement too, which stale or

@@ -34,7 +34,7 @@ function (vtkcsg_add_cli_test name)
   endforeach ()
   set(launcher)
   if (arg_DISPLAY)
-    set(launcher "${XVFB_RUN}" -a -s "-screen 0 640x480x24")
+    set(launcher "${XVFB_RUN}" -a -s "-noreset -screen 0 640x480x24")
   endif ()
   add_test(
     NAME CLI.${name}
@@ -236,7 +236,7 @@ vtkcsg_add_cli_test(Views
 # contain the sphere (volume 4.15 as tessellated, less a pixel of outline simplification) and,
 # from 8 views, exceed it by under 11%, which a wrong camera mapping would not give.
 add_test(NAME CLI.ViewsOffscreen
-  COMMAND xvfb-run -a -s "-screen 0 640x480x24" $<TARGET_FILE:vtkcsg>
+  COMMAND xvfb-run -a -s "-noreset -screen 0 640x480x24" $<TARGET_FILE:vtkcsg>
     views sphere --count 8 --size 128x128 -o views-vtk
   WORKING_DIRECTORY "${vtkcsg_cli_work}")
 set_tests_properties(CLI.ViewsOffscreen PROPERTIES FIXTURES_SETUP views-vtk)

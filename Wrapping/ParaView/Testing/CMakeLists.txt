@@ -19,7 +19,7 @@ set_tests_properties(paraview.TestPluginMPI2 PROPERTIES FIXTURES_REQUIRED paravi
 
 # The representation draws with OpenGL: under an X server of its own, shared by the ranks.
 find_program(VTKCSG_XVFB_RUN xvfb-run REQUIRED)
-set(xvfb "${VTKCSG_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+set(xvfb "${VTKCSG_XVFB_RUN}" -a -s "-noreset -screen 0 1280x1024x24")
 set(script "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestRepresentation.py")
 set(serial "${CMAKE_CURRENT_BINARY_DIR}/representation-serial.json")
 add_test(NAME paraview.TestRepresentation

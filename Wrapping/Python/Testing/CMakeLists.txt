@@ -10,7 +10,7 @@ endforeach ()
 find_program(XVFB_RUN xvfb-run)
 if (XVFB_RUN)
   add_test(NAME Python.TestCSGRenderPass
-    COMMAND "${XVFB_RUN}" -a -s "-screen 0 640x480x24"
+    COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 640x480x24"
       "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCSGRenderPass.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(Python.TestCSGRenderPass

@@ -41,7 +41,7 @@ find_program(XVFB_RUN xvfb-run)
 foreach (test IN LISTS tests)
   if (XVFB_RUN)
     add_test(NAME RenderingCSG.${test}
-      COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 1280x1024x24"
         $<TARGET_FILE:vtkCSGRenderingCSGCxxTests> ${test})
   else ()
     add_test(NAME RenderingCSG.${test} COMMAND vtkCSGRenderingCSGCxxTests ${test})
