@@ -78,59 +78,30 @@ void PrintUsage(std::ostream& os)
 bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
 {
   bool haveExpression = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "-e" || arg == "--expression")
-    {
-      args.Expression = value();
+  const bool parsed = CommandLine("boolean")
+    .AddOption({ "-e", "--expression" }, [&](const std::string&, const std::string& v) {
+      args.Expression = v;
       haveExpression = true;
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      args.Output = value();
-    }
-    else if (arg == "--case")
-    {
-      args.Case = value();
-    }
-    else if (arg == "--stats")
-    {
-      args.Stats = value();
-    }
-    else if (arg == "--threads")
-    {
-      args.Threads = static_cast<int>(ParseInteger(arg, value(), 0));
-    }
-    else if (arg == "--seed")
-    {
-      args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(arg, value(), 0));
-    }
-    else if (arg == "--leaf-size")
-    {
-      args.LeafSize = static_cast<int>(ParseInteger(arg, value(), 1));
-    }
-    else if (arg == "--no-jitter")
-    {
-      args.Jitter = false;
-    }
-    else if (arg == "--polygons")
-    {
-      args.Polygons = true;
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg + " (see vtkcsg boolean --help)");
-    }
-    else
-    {
-      args.Inputs.push_back(arg);
-    }
+    })
+    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+    .AddOption({ "--case" }, [&](const std::string&, const std::string& v) { args.Case = v; })
+    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+    .AddOption({ "--threads" }, [&](const std::string& o, const std::string& v) {
+      args.Threads = static_cast<int>(ParseInteger(o, v, 0));
+    })
+    .AddOption({ "--seed" }, [&](const std::string& o, const std::string& v) {
+      args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
+    })
+    .AddOption({ "--leaf-size" }, [&](const std::string& o, const std::string& v) {
+      args.LeafSize = static_cast<int>(ParseInteger(o, v, 1));
+    })
+    .AddFlag({ "--no-jitter" }, [&] { args.Jitter = false; })
+    .AddFlag({ "--polygons" }, [&] { args.Polygons = true; })
+    .OnWord([&](const std::string& word) { args.Inputs.push_back(word); })
+    .Parse(argc, argv);
+  if (!parsed)
+  {
+    return false;
   }
 
   if (args.Case.empty() == args.Inputs.empty())

@@ -51,46 +51,23 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], MeshArguments& args)
 {
-  for (int i = 1; i < argc; ++i)
+  const bool parsed = CommandLine("mesh")
+    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+    .AddOption({ "--resolution" }, [&](const std::string& o, const std::string& v) {
+      args.Resolution = static_cast<int>(ParseInteger(o, v, 3));
+    })
+    .AddOption({ "--grouping" }, [&](const std::string& o, const std::string& v) {
+      args.Grouping = static_cast<int>(ParseInteger(o, v, 0));
+    })
+    .AddOption({ "--threads" }, [&](const std::string& o, const std::string& v) {
+      args.Threads = static_cast<int>(ParseInteger(o, v, 0));
+    })
+    .OnWord(CommandLine::One(args.Input, "SCENE"))
+    .Parse(argc, argv);
+  if (!parsed)
   {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      args.Output = value();
-    }
-    else if (arg == "--stats")
-    {
-      args.Stats = value();
-    }
-    else if (arg == "--resolution")
-    {
-      args.Resolution = static_cast<int>(ParseInteger(arg, value(), 3));
-    }
-    else if (arg == "--grouping")
-    {
-      args.Grouping = static_cast<int>(ParseInteger(arg, value(), 0));
-    }
-    else if (arg == "--threads")
-    {
-      args.Threads = static_cast<int>(ParseInteger(arg, value(), 0));
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg + " (see vtkcsg mesh --help)");
-    }
-    else if (args.Input.empty())
-    {
-      args.Input = arg;
-    }
-    else
-    {
-      throw UsageError("one SCENE only, got '" + args.Input + "' and '" + arg + "'");
-    }
+    return false;
   }
   if (args.Input.empty())
   {

@@ -6,6 +6,7 @@
 #include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 
+#include <algorithm>
 #include <iostream>
 #include <regex>
 
@@ -98,13 +99,82 @@ void MessageWindow::ThrowIfError(const std::string& context)
   this->Warnings.clear();
 }
 
-std::string OptionValue(int argc, char* argv[], int& i)
+CommandLine::CommandLine(std::string command)
+  : Command(std::move(command))
 {
-  if (i + 1 >= argc)
+}
+
+CommandLine& CommandLine::AddFlag(std::initializer_list<std::string> names, Flag set)
+{
+  this->Entries.push_back({ names, std::move(set), nullptr });
+  return *this;
+}
+
+CommandLine& CommandLine::AddOption(std::initializer_list<std::string> names, Setter set)
+{
+  this->Entries.push_back({ names, nullptr, std::move(set) });
+  return *this;
+}
+
+CommandLine& CommandLine::OnWord(Word take)
+{
+  this->TakeWord = std::move(take);
+  return *this;
+}
+
+bool CommandLine::Parse(int argc, char* argv[]) const
+{
+  const std::string help = " (see vtkcsg " + this->Command + " --help)";
+  for (int i = 1; i < argc; ++i)
   {
-    throw UsageError(std::string(argv[i]) + " needs a value");
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help")
+    {
+      return false;
+    }
+    const auto entry = std::find_if(this->Entries.begin(), this->Entries.end(), [&](const Entry& e) {
+      return std::find(e.Names.begin(), e.Names.end(), arg) != e.Names.end();
+    });
+    if (entry != this->Entries.end())
+    {
+      if (entry->SetFlag)
+      {
+        entry->SetFlag();
+      }
+      else if (i + 1 < argc)
+      {
+        entry->SetValue(arg, argv[++i]);
+      }
+      else
+      {
+        throw UsageError(arg + " needs a value");
+      }
+    }
+    else if (arg.size() > 1 && arg[0] == '-')
+    {
+      throw UsageError("unknown option " + arg + help);
+    }
+    else if (this->TakeWord)
+    {
+      this->TakeWord(arg);
+    }
+    else
+    {
+      throw UsageError("unknown argument " + arg + help);
+    }
   }
-  return argv[++i];
+  return true;
+}
+
+CommandLine::Word CommandLine::One(std::string& slot, const std::string& what)
+{
+  return [&slot, what](const std::string& word) {
+    if (!slot.empty())
+    {
+      throw UsageError("one " + what + " only, got '" + slot + "' and '" + word + "'");
+    }
+    slot = word;
+  };
 }
 
 long long ParseInteger(const std::string& option, const std::string& text, long long minimum)

@@ -4,6 +4,8 @@
 
 #include "vtkOutputWindow.h"
 
+#include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -43,8 +45,45 @@ private:
   std::vector<std::string> Warnings;
 };
 
-/** The value after option argv[i], advancing i to it; a UsageError when there is none. */
-std::string OptionValue(int argc, char* argv[], int& i);
+/**
+ * A subcommand's command line as a table: each option's names and what it does, and what
+ * becomes of the words that are not options, in the order they come. Every subcommand
+ * parses through one, so they answer -h, unknown options and missing values alike.
+ */
+class CommandLine
+{
+public:
+  using Flag = std::function<void()>;
+  using Setter = std::function<void(const std::string& option, const std::string& value)>;
+  using Word = std::function<void(const std::string& word)>;
+
+  /** `command` is named in the errors: "(see vtkcsg <command> --help)". */
+  explicit CommandLine(std::string command);
+
+  CommandLine& AddFlag(std::initializer_list<std::string> names, Flag set);
+  CommandLine& AddOption(std::initializer_list<std::string> names, Setter set);
+  /** What a word that is not an option goes to; without it, a word is an error. */
+  CommandLine& OnWord(Word take);
+
+  /** Runs argv[1] to argv[argc - 1] through the table; false when -h or --help comes (the
+   * rest unread). Throws a UsageError for an unknown option, an option without its value,
+   * or a word with nowhere to go. */
+  bool Parse(int argc, char* argv[]) const;
+
+  /** A word handler taking one word into `slot`; a second is "one <what> only". */
+  static Word One(std::string& slot, const std::string& what);
+
+private:
+  struct Entry
+  {
+    std::vector<std::string> Names;
+    Flag SetFlag;    // a flag, or ...
+    Setter SetValue; // ... an option with a value
+  };
+  std::string Command;
+  std::vector<Entry> Entries;
+  Word TakeWord;
+};
 
 /** `text` as an integer of at least `minimum`; throws a UsageError naming `option`. */
 long long ParseInteger(const std::string& option, const std::string& text, long long minimum);

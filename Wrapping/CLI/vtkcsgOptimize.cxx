@@ -42,46 +42,17 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], OptimizeArguments& args)
 {
-  for (int i = 1; i < argc; ++i)
+  const bool parsed = CommandLine("optimize")
+    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+    .AddFlag({ "--no-positive-form" }, [&] { args.PositiveForm = false; })
+    .AddFlag({ "--no-spatial" }, [&] { args.SpatialOptimization = false; })
+    .AddFlag({ "--no-height" }, [&] { args.HeightMinimization = false; })
+    .OnWord(CommandLine::One(args.Input, "SCENE"))
+    .Parse(argc, argv);
+  if (!parsed)
   {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      args.Output = value();
-    }
-    else if (arg == "--stats")
-    {
-      args.Stats = value();
-    }
-    else if (arg == "--no-positive-form")
-    {
-      args.PositiveForm = false;
-    }
-    else if (arg == "--no-spatial")
-    {
-      args.SpatialOptimization = false;
-    }
-    else if (arg == "--no-height")
-    {
-      args.HeightMinimization = false;
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg + " (see vtkcsg optimize --help)");
-    }
-    else if (args.Input.empty())
-    {
-      args.Input = arg;
-    }
-    else
-    {
-      throw UsageError("one SCENE only, got '" + args.Input + "' and '" + arg + "'");
-    }
+    return false;
   }
   if (args.Input.empty())
   {

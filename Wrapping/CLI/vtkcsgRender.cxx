@@ -77,58 +77,24 @@ bool HasExtension(const std::string& path, const std::string& extension)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], RenderArguments& args)
 {
-  for (int i = 1; i < argc; ++i)
+  const bool parsed = CommandLine("render")
+    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+    .AddOption({ "--backend" }, [&](const std::string&, const std::string& v) { args.Backend = v; })
+    .AddOption({ "--size" }, [&](const std::string&, const std::string& v) {
+      ParseImageSize(v, args.Width, args.Height);
+    })
+    .AddOption({ "--frames" }, [&](const std::string& o, const std::string& v) {
+      args.Frames = static_cast<int>(ParseInteger(o, v, 1));
+    })
+    .AddOption({ "--camera" }, [&](const std::string&, const std::string& v) { args.Camera = ParseCamera(v); })
+    .AddFlag({ "--no-optimize" }, [&] { args.Optimize = false; })
+    .AddOption({ "--buffers" }, [&](const std::string&, const std::string& v) { args.Buffers = v; })
+    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+    .OnWord(CommandLine::One(args.Input, "SCENE"))
+    .Parse(argc, argv);
+  if (!parsed)
   {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      args.Output = value();
-    }
-    else if (arg == "--backend")
-    {
-      args.Backend = value();
-    }
-    else if (arg == "--size")
-    {
-      ParseImageSize(value(), args.Width, args.Height);
-    }
-    else if (arg == "--frames")
-    {
-      args.Frames = static_cast<int>(ParseInteger(arg, value(), 1));
-    }
-    else if (arg == "--camera")
-    {
-      args.Camera = ParseCamera(value());
-    }
-    else if (arg == "--no-optimize")
-    {
-      args.Optimize = false;
-    }
-    else if (arg == "--buffers")
-    {
-      args.Buffers = value();
-    }
-    else if (arg == "--stats")
-    {
-      args.Stats = value();
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg + " (see vtkcsg render --help)");
-    }
-    else if (args.Input.empty())
-    {
-      args.Input = arg;
-    }
-    else
-    {
-      throw UsageError("one SCENE only, got '" + args.Input + "' and '" + arg + "'");
-    }
+    return false;
   }
   if (args.Input.empty())
   {

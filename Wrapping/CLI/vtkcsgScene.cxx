@@ -45,51 +45,29 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], SceneArguments& args)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      args.Output = value();
-    }
-    else if (arg == "--size")
-    {
-      args.Size = static_cast<int>(ParseInteger(arg, value(), 1));
-    }
-    else if (arg == "--variant")
-    {
-      const std::string variant = value();
+  const bool parsed = CommandLine("scene")
+    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+    .AddOption({ "--size" }, [&](const std::string& o, const std::string& v) {
+      args.Size = static_cast<int>(ParseInteger(o, v, 1));
+    })
+    .AddOption({ "--variant" }, [&](const std::string&, const std::string& variant) {
       if (variant != "a" && variant != "b" && variant != "c")
       {
         throw UsageError("--variant needs a, b or c, not '" + variant + "'");
       }
       args.Variant = variant[0] - 'a';
-    }
-    else if (arg == "--seed")
-    {
-      args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(arg, value(), 0));
-    }
-    else if (arg == "--time")
-    {
-      args.Time = ParseNumbers(arg, value(), 1, ',')[0];
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg + " (see vtkcsg scene --help)");
-    }
-    else if (args.Name.empty())
-    {
-      args.Name = arg;
-    }
-    else
-    {
-      throw UsageError("one scene only, got '" + args.Name + "' and '" + arg + "'");
-    }
+    })
+    .AddOption({ "--seed" }, [&](const std::string& o, const std::string& v) {
+      args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
+    })
+    .AddOption({ "--time" }, [&](const std::string& o, const std::string& v) {
+      args.Time = ParseNumbers(o, v, 1, ',')[0];
+    })
+    .OnWord(CommandLine::One(args.Name, "scene"))
+    .Parse(argc, argv);
+  if (!parsed)
+  {
+    return false;
   }
   if (args.Name == "city")
   {

@@ -48,42 +48,18 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], ViewArguments& args)
 {
-  for (int i = 1; i < argc; ++i)
+  const bool parsed = CommandLine("view")
+    .AddOption({ "--size" }, [&](const std::string&, const std::string& v) {
+      ParseImageSize(v, args.Width, args.Height);
+    })
+    .AddOption({ "--camera" }, [&](const std::string&, const std::string& v) { args.Camera = ParseCamera(v); })
+    .AddFlag({ "--no-optimize" }, [&] { args.Optimize = false; })
+    .AddOption({ "--screenshot" }, [&](const std::string&, const std::string& v) { args.Screenshot = v; })
+    .OnWord(CommandLine::One(args.Input, "SCENE"))
+    .Parse(argc, argv);
+  if (!parsed)
   {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "--size")
-    {
-      ParseImageSize(value(), args.Width, args.Height);
-    }
-    else if (arg == "--camera")
-    {
-      args.Camera = ParseCamera(value());
-    }
-    else if (arg == "--no-optimize")
-    {
-      args.Optimize = false;
-    }
-    else if (arg == "--screenshot")
-    {
-      args.Screenshot = value();
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg + " (see vtkcsg view --help)");
-    }
-    else if (args.Input.empty())
-    {
-      args.Input = arg;
-    }
-    else
-    {
-      throw UsageError("one SCENE only, got '" + args.Input + "' and '" + arg + "'");
-    }
+    return false;
   }
   if (args.Input.empty())
   {

@@ -59,25 +59,12 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], ViewsArguments& args)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      args.Output = value();
-    }
-    else if (arg == "--count")
-    {
-      args.Count = static_cast<int>(ParseInteger(arg, value(), 1));
-    }
-    else if (arg == "--size")
-    {
-      const std::string size = value();
+  const bool parsed = CommandLine("views")
+    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+    .AddOption({ "--count" }, [&](const std::string& o, const std::string& v) {
+      args.Count = static_cast<int>(ParseInteger(o, v, 1));
+    })
+    .AddOption({ "--size" }, [&](const std::string&, const std::string& size) {
       const size_t x = size.find('x');
       if (x == std::string::npos)
       {
@@ -85,10 +72,8 @@ bool ParseArguments(int argc, char* argv[], ViewsArguments& args)
       }
       args.Width = static_cast<int>(ParseInteger("--size width", size.substr(0, x), 8));
       args.Height = static_cast<int>(ParseInteger("--size height", size.substr(x + 1), 8));
-    }
-    else if (arg == "--distance")
-    {
-      const std::string text = value();
+    })
+    .AddOption({ "--distance" }, [&](const std::string&, const std::string& text) {
       size_t used = 0;
       try
       {
@@ -102,28 +87,19 @@ bool ParseArguments(int argc, char* argv[], ViewsArguments& args)
       {
         throw UsageError("--distance needs a number above 1.05, not '" + text + "'");
       }
-    }
-    else if (arg == "--rasterizer")
-    {
-      const std::string name = value();
+    })
+    .AddOption({ "--rasterizer" }, [&](const std::string&, const std::string& name) {
       if (name != "vtk" && name != "software")
       {
         throw UsageError("--rasterizer is vtk or software, not '" + name + "'");
       }
       args.Software = name == "software";
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg + " (see vtkcsg views --help)");
-    }
-    else if (args.Input.empty())
-    {
-      args.Input = arg;
-    }
-    else
-    {
-      throw UsageError("one MESH only, got '" + args.Input + "' and '" + arg + "'");
-    }
+    })
+    .OnWord(CommandLine::One(args.Input, "MESH"))
+    .Parse(argc, argv);
+  if (!parsed)
+  {
+    return false;
   }
   if (args.Input.empty() || args.Count == 0 || args.Width == 0 || args.Output.empty())
   {

@@ -84,70 +84,38 @@ double ParseNumber(const std::string& option, const std::string& text)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], VisualHullArguments& args)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto value = [&] { return OptionValue(argc, argv, i); };
-    if (arg == "-h" || arg == "--help")
-    {
-      return false;
-    }
-    else if (arg == "--images")
-    {
-      args.Images = value();
-    }
-    else if (arg == "--cameras")
-    {
-      args.Cameras = value();
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      args.Output = value();
-    }
-    else if (arg == "--stats")
-    {
-      args.Stats = value();
-    }
-    else if (arg == "--tolerance")
-    {
-      args.Tolerance = ParseNumber(arg, value());
-    }
-    else if (arg == "--threshold")
-    {
-      args.Threshold = ParseNumber(arg, value());
-    }
-    else if (arg == "--invert")
-    {
-      args.Invert = true;
-    }
-    else if (arg == "--near")
-    {
-      args.Near = ParseNumber(arg, value());
-    }
-    else if (arg == "--far")
-    {
-      args.Far = ParseNumber(arg, value());
-    }
-    else if (arg == "--box")
-    {
-      std::stringstream list(value());
+  const bool parsed = CommandLine("visualhull")
+    .AddOption({ "--images" }, [&](const std::string&, const std::string& v) { args.Images = v; })
+    .AddOption({ "--cameras" }, [&](const std::string&, const std::string& v) { args.Cameras = v; })
+    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+    .AddOption({ "--tolerance" }, [&](const std::string& o, const std::string& v) {
+      args.Tolerance = ParseNumber(o, v);
+    })
+    .AddOption({ "--threshold" }, [&](const std::string& o, const std::string& v) {
+      args.Threshold = ParseNumber(o, v);
+    })
+    .AddFlag({ "--invert" }, [&] { args.Invert = true; })
+    .AddOption({ "--near" }, [&](const std::string& o, const std::string& v) { args.Near = ParseNumber(o, v); })
+    .AddOption({ "--far" }, [&](const std::string& o, const std::string& v) { args.Far = ParseNumber(o, v); })
+    .AddOption({ "--box" }, [&](const std::string& o, const std::string& v) {
+      std::stringstream list(v);
       for (std::string item; std::getline(list, item, ',');)
       {
-        args.Box.push_back(ParseNumber(arg, item));
+        args.Box.push_back(ParseNumber(o, item));
       }
       if (args.Box.size() != 6)
       {
         throw UsageError("--box needs 6 numbers x0,y0,z0,x1,y1,z1");
       }
-    }
-    else if (arg == "--threads")
-    {
-      args.Threads = static_cast<int>(ParseNumber(arg, value()));
-    }
-    else
-    {
-      throw UsageError("unknown argument " + arg + " (see vtkcsg visualhull --help)");
-    }
+    })
+    .AddOption({ "--threads" }, [&](const std::string& o, const std::string& v) {
+      args.Threads = static_cast<int>(ParseNumber(o, v));
+    })
+    .Parse(argc, argv);
+  if (!parsed)
+  {
+    return false;
   }
   if (args.Images.empty() || args.Cameras.empty() || args.Output.empty())
   {
