@@ -13,10 +13,15 @@ namespace csg
 {
 namespace
 {
+/** What one block of groups outputs; blocks are fixed ranges of groups, so concatenating
+ * them in order gives the same polygons whatever the thread count. */
 struct FacetOutput
 {
   std::vector<int32_t> Offsets{ 0 };
   std::vector<int32_t> Vertices;
+  std::vector<int32_t> Facet;
+  std::vector<uint8_t> Flipped;
+  int64_t Looplets = 0;
   int64_t Loops = 0;
   int64_t Errors = 0;
 };
@@ -58,6 +63,8 @@ public:
   void Build(const Looplet* looplets, int32_t count, Tessellator& tessellator, FacetOutput& out)
   {
     const int32_t facet = looplets[0].Facet;
+    this->CurrentFacet = facet;
+    this->CurrentFlipped = looplets[0].Flipped;
     this->Keys.resize(count);
     for (int32_t i = 0; i < count; ++i)
     {
@@ -186,15 +193,19 @@ private:
     }
   }
 
-  static void AddPolygon(const int32_t* ids, size_t count, FacetOutput& out)
+  void AddPolygon(const int32_t* ids, size_t count, FacetOutput& out) const
   {
     out.Vertices.insert(out.Vertices.end(), ids, ids + count);
     out.Offsets.push_back(static_cast<int32_t>(out.Vertices.size()));
+    out.Facet.push_back(this->CurrentFacet);
+    out.Flipped.push_back(this->CurrentFlipped);
   }
 
   const Topology& T;
   const std::vector<Vec3>& Positions;
   const bool Triangles;
+  int32_t CurrentFacet = -1;
+  uint8_t CurrentFlipped = 0;
   std::vector<InKey> Keys;
   std::vector<uint8_t> Visited;
   std::vector<int32_t> LoopOffsets, LoopPoints, Loop, Tessellated;
@@ -202,68 +213,71 @@ private:
 }
 
 AssembledFacets AssembleFacets(const Topology& topology, const std::vector<OutputVertex>& vertices,
-  const std::vector<Looplet>& looplets, bool outputTriangles)
+  LoopletGroups& groups, bool outputTriangles)
 {
-  // Groups of looplets with the same (facet, orientation): one output facet each.
-  std::vector<int64_t> groups;
-  for (size_t k = 0; k < looplets.size(); ++k)
-  {
-    if (k == 0 || looplets[k].Facet != looplets[k - 1].Facet ||
-      looplets[k].Flipped != looplets[k - 1].Flipped)
-    {
-      groups.push_back(static_cast<int64_t>(k));
-    }
-  }
-  groups.push_back(static_cast<int64_t>(looplets.size()));
-  const size_t groupCount = groups.size() - 1;
-
+  const size_t groupCount = groups.Offsets.size() - 1;
   std::vector<Vec3> positions(vertices.size());
-  for (size_t v = 0; v < vertices.size(); ++v)
-  {
-    positions[v] = vertices[v].Position;
-  }
-  std::vector<FacetOutput> outputs(groupCount);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, vertices.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v < r.end(); ++v)
+    {
+      positions[v] = vertices[v].Position;
+    }
+  });
+  constexpr size_t blockSize = 64; // groups per block: few allocations, enough blocks to balance
+  const size_t blockCount = (groupCount + blockSize - 1) / blockSize;
+  std::vector<FacetOutput> outputs(blockCount);
   tbb::enumerable_thread_specific<Tessellator> tessellators;
   tbb::enumerable_thread_specific<FacetBuilder> builders(topology, positions, outputTriangles);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, groupCount, 64), [&](const tbb::blocked_range<size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, blockCount, 1), [&](const tbb::blocked_range<size_t>& r) {
     FacetBuilder& builder = builders.local();
     Tessellator& tessellator = tessellators.local();
-    for (size_t g = r.begin(); g < r.end(); ++g)
+    for (size_t block = r.begin(); block < r.end(); ++block)
     {
-      builder.Build(&looplets[groups[g]], static_cast<int32_t>(groups[g + 1] - groups[g]), tessellator,
-        outputs[g]);
+      FacetOutput& out = outputs[block];
+      for (size_t g = block * blockSize; g < std::min(groupCount, (block + 1) * blockSize); ++g)
+      {
+        // A total order (all fields), so which of two duplicates survives is not up to chance.
+        Looplet* begin = groups.Looplets.data() + groups.Offsets[g];
+        Looplet* end = groups.Looplets.data() + groups.Offsets[g + 1];
+        std::sort(begin, end, [](const Looplet& a, const Looplet& b) {
+          return a < b || (!(b < a) && (a.OutLine != b.OutLine ? a.OutLine < b.OutLine : a.OutSign < b.OutSign));
+        });
+        end = std::unique(begin, end, [](const Looplet& a, const Looplet& b) { return a.SameAs(b); });
+        out.Looplets += end - begin;
+        builder.Build(begin, static_cast<int32_t>(end - begin), tessellator, out);
+      }
     }
   });
 
-  // Concatenated in group order, each group's share placed by a prefix sum and copied (and
-  // freed) in parallel; the output does not depend on the thread count.
+  // Concatenated in block order, each block's share placed by a prefix sum and copied (and
+  // freed) in parallel.
   AssembledFacets result;
-  std::vector<int64_t> vertexStart(groupCount + 1, 0), polygonStart(groupCount + 1, 0);
-  for (size_t g = 0; g < groupCount; ++g)
+  std::vector<int64_t> vertexStart(blockCount + 1, 0), polygonStart(blockCount + 1, 0);
+  for (size_t b = 0; b < blockCount; ++b)
   {
-    const FacetOutput& o = outputs[g];
+    const FacetOutput& o = outputs[b];
+    result.Looplets += o.Looplets;
     result.Loops += o.Loops;
     result.Errors += o.Errors;
-    vertexStart[g + 1] = vertexStart[g] + static_cast<int64_t>(o.Vertices.size());
-    polygonStart[g + 1] = polygonStart[g] + static_cast<int64_t>(o.Offsets.size()) - 1;
+    vertexStart[b + 1] = vertexStart[b] + static_cast<int64_t>(o.Vertices.size());
+    polygonStart[b + 1] = polygonStart[b] + static_cast<int64_t>(o.Facet.size());
   }
-  result.Vertices.resize(vertexStart[groupCount]);
-  result.Offsets.resize(polygonStart[groupCount] + 1);
-  result.Facet.resize(polygonStart[groupCount]);
-  result.Flipped.resize(polygonStart[groupCount]);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, groupCount, 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t g = r.begin(); g < r.end(); ++g)
+  result.Vertices.resize(vertexStart[blockCount]);
+  result.Offsets.resize(polygonStart[blockCount] + 1);
+  result.Facet.resize(polygonStart[blockCount]);
+  result.Flipped.resize(polygonStart[blockCount]);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, blockCount, 4), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t b = r.begin(); b < r.end(); ++b)
     {
-      FacetOutput& o = outputs[g];
-      std::copy(o.Vertices.begin(), o.Vertices.end(), result.Vertices.begin() + vertexStart[g]);
+      FacetOutput& o = outputs[b];
+      std::copy(o.Vertices.begin(), o.Vertices.end(), result.Vertices.begin() + vertexStart[b]);
+      std::copy(o.Facet.begin(), o.Facet.end(), result.Facet.begin() + polygonStart[b]);
+      std::copy(o.Flipped.begin(), o.Flipped.end(), result.Flipped.begin() + polygonStart[b]);
       for (size_t p = 1; p < o.Offsets.size(); ++p)
       {
-        const int64_t polygon = polygonStart[g] + static_cast<int64_t>(p) - 1;
-        result.Offsets[polygon + 1] = vertexStart[g] + o.Offsets[p];
-        result.Facet[polygon] = looplets[groups[g]].Facet;
-        result.Flipped[polygon] = looplets[groups[g]].Flipped;
+        result.Offsets[polygonStart[b] + static_cast<int64_t>(p)] = vertexStart[b] + o.Offsets[p];
       }
-      o = FacetOutput{ {}, {}, 0, 0 }; // freed here, in parallel, not one by one at the end
+      o = FacetOutput{}; // freed here, in parallel, not one by one at the end
     }
   });
   return result;

@@ -16,19 +16,29 @@ struct AssembledFacets
   std::vector<int32_t> Vertices;
   std::vector<int32_t> Facet;
   std::vector<uint8_t> Flipped;
+  int64_t Looplets = 0; // distinct looplets assembled
   int64_t Loops = 0;  // loops built (an output facet may have several: holes, pieces)
   int64_t Errors = 0; // looplets left without a successor, loops that could not be tessellated
+};
+
+/** Looplets grouped by (facet, orientation), groups in ascending order: group g is
+ * Looplets[Offsets[g], Offsets[g + 1]), in any order inside (AssembleFacets sorts each). */
+struct LoopletGroups
+{
+  std::vector<Looplet> Looplets;
+  std::vector<int64_t> Offsets{ 0 };
 };
 
 /**
  * CSGFACETS (QuickCSG Fig. 7, §5.5), in parallel over the kept (facet, orientation) pairs:
  * each looplet is followed by the FIRST looplet along its outgoing direction, found by binary
  * search among the facet's looplets sorted by incoming line and position on it (no quadratic
- * scan). The loops of a facet (several pieces, holes) are then tessellated.
- * `looplets` must be sorted (Looplet::operator<) and free of duplicates.
+ * scan). The loops of a facet (several pieces, holes) are then tessellated. Each group is
+ * first put in canonical order and rid of duplicates, so the output does not depend on the
+ * order the looplets were found in.
  */
 AssembledFacets AssembleFacets(const Topology& topology, const std::vector<OutputVertex>& vertices,
-  const std::vector<Looplet>& looplets, bool outputTriangles);
+  LoopletGroups& looplets, bool outputTriangles);
 }
 
 #endif

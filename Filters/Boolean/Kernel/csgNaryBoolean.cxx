@@ -23,10 +23,11 @@ double Seconds(std::chrono::steady_clock::time_point since)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-/** The vertices of all workers in canonical order, each once, and their looplets renumbered:
- * the output then does not depend on how the work was scheduled. */
-void MergeBuffers(std::vector<ExplorationBuffers>& buffers, std::vector<OutputVertex>& vertices,
-  std::vector<Looplet>& looplets, int64_t& duplicates)
+/** The vertices of all workers in canonical order, each once, and their looplets renumbered
+ * and grouped by (facet, orientation) with a counting sort: the output then does not depend
+ * on how the work was scheduled (AssembleFacets orders each group). */
+void MergeBuffers(const Topology& t, std::vector<ExplorationBuffers>& buffers,
+  std::vector<OutputVertex>& vertices, LoopletGroups& groups, int64_t& duplicates)
 {
   struct Entry
   {
@@ -64,19 +65,34 @@ void MergeBuffers(std::vector<ExplorationBuffers>& buffers, std::vector<OutputVe
     }
     renumber[entries[k].Buffer][entries[k].Index] = static_cast<int32_t>(vertices.size()) - 1;
   }
-  looplets.clear();
+
+  // Key 2 * facet + flipped: counted, offsets by a prefix sum, then every looplet placed.
+  std::vector<int64_t> start(2 * static_cast<size_t>(t.GetNumberOfFacets()) + 1, 0);
+  for (const ExplorationBuffers& b : buffers)
+  {
+    for (const Looplet& l : b.Looplets)
+    {
+      ++start[2 * l.Facet + l.Flipped + 1];
+    }
+  }
+  groups.Offsets.assign(1, 0);
+  for (size_t key = 1; key < start.size(); ++key)
+  {
+    if (start[key] > 0)
+    {
+      groups.Offsets.push_back(groups.Offsets.back() + start[key]);
+    }
+    start[key] += start[key - 1];
+  }
+  groups.Looplets.resize(static_cast<size_t>(start.back()));
   for (size_t b = 0; b < buffers.size(); ++b)
   {
     for (Looplet l : buffers[b].Looplets)
     {
       l.Vertex = renumber[b][l.Vertex];
-      looplets.push_back(l);
+      groups.Looplets[start[2 * l.Facet + l.Flipped]++] = l;
     }
   }
-  tbb::parallel_sort(looplets.begin(), looplets.end());
-  looplets.erase(std::unique(looplets.begin(), looplets.end(),
-                   [](const Looplet& a, const Looplet& b) { return a.SameAs(b); }),
-    looplets.end());
 }
 
 /** Output vertices in the input frame, recomputed from the facets that define them (§6.4.1),
@@ -163,9 +179,9 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   kd.ParallelThreshold = std::max(2, options.ParallelThreshold);
   std::vector<ExplorationBuffers> buffers = ExploreKd(topology, f, kd, processed, abort);
   std::vector<OutputVertex> vertices;
-  std::vector<Looplet> looplets;
+  LoopletGroups looplets;
   int64_t duplicates = 0;
-  MergeBuffers(buffers, vertices, looplets, duplicates);
+  MergeBuffers(topology, buffers, vertices, looplets, duplicates);
   stats.Errors += duplicates;
   for (const ExplorationBuffers& b : buffers)
   {
@@ -180,7 +196,6 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   {
     ++stats.VerticesByOrder[v.Order - 1];
   }
-  stats.Looplets = static_cast<int64_t>(looplets.size());
   stats.KdVerticesSeconds = Seconds(kdStart);
   if (abort)
   {
@@ -191,6 +206,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   const auto facetStart = std::chrono::steady_clock::now();
   AssembledFacets facets = AssembleFacets(topology, vertices, looplets, options.OutputTriangles);
   stats.Errors += facets.Errors;
+  stats.Looplets = facets.Looplets;
   stats.OutputFacets = facets.Loops;
 
   // Only the vertices that polygons use, in the input frame.

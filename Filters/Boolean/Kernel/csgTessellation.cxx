@@ -111,6 +111,8 @@ struct Projection
  * corners across many rims), where later booleans cut nearly flat triangles whose predicates
  * the jitter cannot decide. An edge shared by two triangles is flipped when the two angles
  * facing it sum to more than pi, which maximises the smallest angle; loop edges stay.
+ * Corners carry their twin (the corner across their edge), found once by sorting, and a flip
+ * mends the twins it moves: no hash tables, since most calls see a handful of triangles.
  */
 void FlipToDelaunay(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
   const Vec3* points, const Vec3& normal, int32_t* triangles, size_t count)
@@ -120,30 +122,66 @@ void FlipToDelaunay(const std::vector<int32_t>& loopOffsets, const std::vector<i
     return;
   }
   const Projection plane(normal);
+  const size_t corners = 3 * count;
+  auto next = [](size_t c) { return c % 3 == 2 ? c - 2 : c + 1; };
+  auto previous = [](size_t c) { return c % 3 == 0 ? c + 2 : c - 1; };
   auto key = [](int32_t a, int32_t b) {
-    return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+    const auto lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
+    return (static_cast<uint64_t>(lo) << 32) | hi;
   };
-  std::unordered_set<uint64_t> constrained;
+  // Scratch kept per thread from one facet to the next.
+  thread_local std::vector<uint64_t> loopEdges;
+  thread_local std::vector<std::pair<uint64_t, int32_t>> edges;
+  thread_local std::vector<int32_t> twin;
+  thread_local std::vector<uint8_t> fixed;
+  struct Pending
+  {
+    size_t Corner;
+    int32_t From, To; // the edge as it was pushed: a flip may have moved it since
+  };
+  thread_local std::vector<Pending> pending;
+  loopEdges.clear();
   for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
   {
     for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
     {
-      const int32_t a = loopPoints[k], b = loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]];
-      constrained.insert(key(a, b));
-      constrained.insert(key(b, a));
+      loopEdges.push_back(key(loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]));
     }
   }
-  // Directed edge -> 3 * triangle + corner where it starts.
-  std::unordered_map<uint64_t, size_t> edges;
-  edges.reserve(3 * count);
-  std::vector<uint64_t> pending;
-  for (size_t c = 0; c < 3 * count; ++c)
+  std::sort(loopEdges.begin(), loopEdges.end());
+  edges.clear();
+  for (size_t c = 0; c < corners; ++c)
   {
-    const size_t next = c % 3 == 2 ? c - 2 : c + 1;
-    edges[key(triangles[c], triangles[next])] = c;
-    if (!constrained.count(key(triangles[c], triangles[next])))
+    edges.emplace_back(key(triangles[c], triangles[next(c)]), static_cast<int32_t>(c));
+  }
+  std::sort(edges.begin(), edges.end());
+  twin.assign(corners, -1);
+  fixed.assign(corners, 0);
+  for (size_t i = 0, j = 0; i < edges.size(); i = j)
+  {
+    while (j < edges.size() && edges[j].first == edges[i].first)
     {
-      pending.push_back(key(triangles[c], triangles[next]));
+      ++j;
+    }
+    const bool loopEdge = std::binary_search(loopEdges.begin(), loopEdges.end(), edges[i].first);
+    for (size_t k = i; k < j; ++k)
+    {
+      fixed[edges[k].second] = loopEdge;
+    }
+    // Exactly two uses in opposite directions make an interior edge; anything else stays.
+    const int32_t c1 = edges[i].second, c2 = j - i == 2 ? edges[i + 1].second : -1;
+    if (c2 >= 0 && triangles[c1] == triangles[next(c2)])
+    {
+      twin[c1] = c2;
+      twin[c2] = c1;
+    }
+  }
+  pending.clear();
+  for (size_t c = 0; c < corners; ++c)
+  {
+    if (twin[c] > static_cast<int32_t>(c) && !fixed[c])
+    {
+      pending.push_back({ c, triangles[c], triangles[next(c)] });
     }
   }
   auto u = [&](int32_t p) { return plane.U(points[p]); };
@@ -162,43 +200,73 @@ void FlipToDelaunay(const std::vector<int32_t>& loopOffsets, const std::vector<i
       (dax * dax + day * day) * (dbx * dbx + dby * dby));
     return (sinC * cosD + cosC * sinD) / lengths;
   };
+  // Is d a neighbour of c already (loops that touch themselves)? Walks c's fan both ways from
+  // corner `start` at c.
+  auto adjacent = [&](size_t start, int32_t d) {
+    for (int direction = 0; direction < 2; ++direction)
+    {
+      size_t c = start;
+      for (size_t steps = 0; steps < corners; ++steps)
+      {
+        if (triangles[next(c)] == d || triangles[previous(c)] == d)
+        {
+          return true;
+        }
+        const int32_t across = direction == 0 ? twin[previous(c)] : twin[c];
+        if (across < 0)
+        {
+          break;
+        }
+        c = direction == 0 ? static_cast<size_t>(across) : next(static_cast<size_t>(across));
+        if (c == start)
+        {
+          return false;
+        }
+      }
+    }
+    return false;
+  };
   // Each flip raises the sorted angle vector, so this ends; the cap guards rounding cycles.
   for (size_t flips = 0; !pending.empty() && flips < 20 * count;)
   {
-    const uint64_t e = pending.back();
+    const Pending e = pending.back();
     pending.pop_back();
-    const auto ab = edges.find(e);
-    const auto ba = edges.find((e << 32) | (e >> 32));
-    if (ab == edges.end() || ba == edges.end())
+    const size_t ab = e.Corner;
+    if (triangles[ab] != e.From || triangles[next(ab)] != e.To || twin[ab] < 0)
+    {
+      continue; // moved by a flip, which pushed it again where it went
+    }
+    const size_t ba = static_cast<size_t>(twin[ab]);
+    const size_t bc = next(ab), ca = next(bc), ad = next(ba), db = next(ad);
+    const int32_t a = e.From, b = e.To, c = triangles[ca], d = triangles[db];
+    if (c == d || !(opposedSine(a, b, c, d) < -1e-9) || !(orient(d, b, c) > 0) ||
+      !(orient(c, a, d) > 0) || adjacent(ca, d))
     {
       continue;
     }
-    int32_t* t1 = triangles + ab->second / 3 * 3;
-    int32_t* t2 = triangles + ba->second / 3 * 3;
-    const int32_t a = triangles[ab->second], b = triangles[ba->second];
-    const int32_t c = t1[(ab->second % 3 + 2) % 3], d = t2[(ba->second % 3 + 2) % 3];
-    if (c == d || edges.count(key(c, d)) || !(opposedSine(a, b, c, d) < -1e-9) ||
-      !(orient(d, b, c) > 0) || !(orient(c, a, d) > 0))
+    // (a, b, c) and (b, a, d) become (d, b, c) and (c, a, d); the outer edges keep their twins.
+    const int32_t outerTwin[4] = { twin[db], twin[bc], twin[ca], twin[ad] };
+    const uint8_t outerFixed[4] = { fixed[db], fixed[bc], fixed[ca], fixed[ad] };
+    const size_t t1 = ab / 3 * 3, t2 = ba / 3 * 3;
+    triangles[t1] = d, triangles[t1 + 1] = b, triangles[t1 + 2] = c;
+    triangles[t2] = c, triangles[t2 + 1] = a, triangles[t2 + 2] = d;
+    const size_t outer[4] = { t1, t1 + 1, t2, t2 + 1 };
+    for (int k = 0; k < 4; ++k)
     {
-      continue;
-    }
-    edges.erase(ab);
-    edges.erase(ba);
-    const size_t i1 = static_cast<size_t>(t1 - triangles), i2 = static_cast<size_t>(t2 - triangles);
-    t1[0] = d, t1[1] = b, t1[2] = c;
-    t2[0] = c, t2[1] = a, t2[2] = d;
-    for (size_t k = 0; k < 3; ++k)
-    {
-      edges[key(t1[k], t1[(k + 1) % 3])] = i1 + k;
-      edges[key(t2[k], t2[(k + 1) % 3])] = i2 + k;
-    }
-    for (const uint64_t outer : { key(b, c), key(c, a), key(a, d), key(d, b) })
-    {
-      if (!constrained.count(outer))
+      twin[outer[k]] = outerTwin[k];
+      fixed[outer[k]] = outerFixed[k];
+      if (outerTwin[k] >= 0)
       {
-        pending.push_back(outer);
+        twin[outerTwin[k]] = static_cast<int32_t>(outer[k]);
+        if (!outerFixed[k])
+        {
+          pending.push_back({ outer[k], triangles[outer[k]], triangles[next(outer[k])] });
+        }
       }
     }
+    twin[t1 + 2] = static_cast<int32_t>(t2 + 2);
+    twin[t2 + 2] = static_cast<int32_t>(t1 + 2);
+    fixed[t1 + 2] = fixed[t2 + 2] = 0;
     ++flips;
   }
 }

@@ -4,6 +4,7 @@
 #include "csgTessellation.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -266,12 +267,182 @@ struct DirectedEdge
   int32_t slot;   // the facet corner that starts the edge
   bool forward;   // goes lo -> hi
 };
+
+/** The facets of one input, numbered in its own arrays until all are concatenated. */
+struct MeshFacets
+{
+  std::vector<int32_t> Offsets{ 0 };
+  std::vector<int32_t> Points; // topology point ids
+  std::vector<int64_t> InputCells;
+};
+
+/** Facets of input `m`, triangulating those that are not planar and convex; an error message
+ * for the first bad one, in facet order. */
+std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, int32_t firstPoint,
+  Tessellator& tessellator, MeshFacets& out)
+{
+  std::ostringstream error;
+  const std::vector<FacetStatus> status = ClassifyFacets(mesh, points);
+  out.Points.reserve(mesh.FacetVertices.size());
+  out.Offsets.reserve(mesh.GetNumberOfFacets() + 1);
+  out.InputCells.reserve(mesh.GetNumberOfFacets());
+  std::vector<int32_t> loopOffsets, loopPoints, triangles;
+  for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
+  {
+    const int64_t begin = mesh.FacetOffsets[f], count = mesh.FacetOffsets[f + 1] - begin;
+    if (status[f] == FacetStatus::TooFewPoints)
+    {
+      error << "input " << m << " cell " << f << " has fewer than 3 points";
+      return error.str();
+    }
+    if (status[f] == FacetStatus::MissingPoint)
+    {
+      const auto corners = mesh.FacetVertices.begin() + begin;
+      const int64_t id = *std::find_if(
+        corners, corners + count, [&](int64_t i) { return !ValidPoint(mesh, i); });
+      error << "input " << m << " cell " << f << " refers to missing point " << id;
+      return error.str();
+    }
+    auto addFacet = [&](const int32_t* ids, int32_t size) {
+      for (int32_t k = 0; k < size; ++k)
+      {
+        out.Points.push_back(firstPoint + ids[k]);
+      }
+      out.Offsets.push_back(static_cast<int32_t>(out.Points.size()));
+      out.InputCells.push_back(f);
+    };
+    loopPoints.assign(mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
+    if (status[f] == FacetStatus::Convex)
+    {
+      addFacet(loopPoints.data(), static_cast<int32_t>(count));
+      continue;
+    }
+    loopOffsets = { 0, static_cast<int32_t>(count) };
+    const Plane plane = FacetPlane(points, loopPoints.data(), static_cast<int32_t>(count));
+    if (Dot(plane.n, plane.n) < 0.5)
+    {
+      error << "input " << m << " cell " << f << " is degenerate (zero area)";
+      return error.str();
+    }
+    triangles.clear();
+    if (!tessellator.Tessellate(loopOffsets, loopPoints, points, plane.n, triangles) ||
+      triangles.size() != 3 * static_cast<size_t>(count - 2) ||
+      !CoversPolygon(points, loopPoints, triangles, plane.n))
+    {
+      error << "input " << m << " cell " << f << " is a self-intersecting polygon";
+      return error.str();
+    }
+    for (size_t t = 0; t < triangles.size(); t += 3)
+    {
+      addFacet(&triangles[t], 3);
+    }
+  }
+  return std::string();
+}
+
+/**
+ * Edge adjacency of input `m` (points [firstPoint, endPoint)): each undirected edge used
+ * exactly twice, once in each direction. The edges are ordered by (lo, hi, slot): a counting
+ * sort on lo, then a sort of each point's few.
+ */
+std::string LinkEdges(Topology& t, int m, int32_t firstPoint, int32_t endPoint, const std::vector<int32_t>& slotFacet)
+{
+  const int32_t firstFacet = t.MeshFacetBegin[m], endFacet = t.MeshFacetBegin[m + 1];
+  const int32_t firstSlot = t.Begin(firstFacet), endSlot = t.Begin(endFacet);
+  std::vector<int32_t> group(endPoint - firstPoint + 1, 0); // edges by lo: offsets
+  for (int32_t f = firstFacet; f < endFacet; ++f)
+  {
+    for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+    {
+      ++group[std::min(t.FacetPoints[s], t.SlotEnd(f, s)) - firstPoint + 1];
+    }
+  }
+  for (size_t p = 1; p < group.size(); ++p)
+  {
+    group[p] += group[p - 1];
+  }
+  std::vector<DirectedEdge> edges(endSlot - firstSlot);
+  std::vector<int32_t> place(group.begin(), group.end() - 1);
+  for (int32_t f = firstFacet; f < endFacet; ++f)
+  {
+    for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+    {
+      const int32_t a = t.FacetPoints[s], b = t.SlotEnd(f, s);
+      edges[place[std::min(a, b) - firstPoint]++] = { std::min(a, b), std::max(a, b), s, a < b };
+    }
+  }
+  for (size_t p = 0; p + 1 < group.size(); ++p)
+  {
+    std::sort(edges.begin() + group[p], edges.begin() + group[p + 1],
+      [](const DirectedEdge& x, const DirectedEdge& y) {
+        return x.hi != y.hi ? x.hi < y.hi : x.slot < y.slot;
+      });
+  }
+  for (size_t e = 0; e < edges.size();)
+  {
+    size_t same = e + 1;
+    while (same < edges.size() && edges[same].lo == edges[e].lo && edges[same].hi == edges[e].hi)
+    {
+      ++same;
+    }
+    if (edges[e].lo == edges[e].hi)
+    {
+      return "input " + std::to_string(m) + " has a repeated point in a cell";
+    }
+    if (same - e != 2 || edges[e].forward == edges[e + 1].forward)
+    {
+      std::ostringstream error;
+      error << "input " << m << " is not a closed, consistently oriented 2-manifold: edge ("
+            << edges[e].lo - firstPoint << ", " << edges[e].hi - firstPoint << ") is used "
+            << same - e << " time(s)" << (same - e == 2 ? " in the same direction" : "");
+      return error.str();
+    }
+    t.FacetNeighbors[edges[e].slot] = slotFacet[edges[e + 1].slot];
+    t.FacetNeighbors[edges[e + 1].slot] = slotFacet[edges[e].slot];
+    e = same;
+  }
+  return std::string();
+}
+
+/** Vertex-facet incidence of input `m` by counting sort: its points' incidences start where
+ * its facets' corners do (each corner is one incidence), so no input touches another's
+ * offsets (the one at firstPoint is the previous input's end). */
+void LinkPointFacets(Topology& t, int m, int32_t firstPoint, int32_t endPoint)
+{
+  const int32_t firstFacet = t.MeshFacetBegin[m], endFacet = t.MeshFacetBegin[m + 1];
+  int32_t* offsets = t.PointFacetOffsets.data();
+  for (int32_t s = t.Begin(firstFacet); s < t.Begin(endFacet); ++s)
+  {
+    ++offsets[t.FacetPoints[s] + 1];
+  }
+  std::vector<int32_t> fill(endPoint - firstPoint);
+  int32_t running = t.Begin(firstFacet);
+  for (int32_t p = firstPoint; p < endPoint; ++p)
+  {
+    fill[p - firstPoint] = running;
+    running += offsets[p + 1];
+    offsets[p + 1] = running;
+  }
+  for (int32_t f = firstFacet; f < endFacet; ++f)
+  {
+    for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+    {
+      t.PointFacets[fill[t.FacetPoints[s] - firstPoint]++] = f;
+    }
+  }
+}
+
+/** The first error in input order, or an empty string. */
+std::string FirstError(const std::vector<std::string>& errors)
+{
+  const auto it = std::find_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
+  return it == errors.end() ? std::string() : *it;
+}
 }
 
 std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed,
   Topology& topology, Jitter& transform)
 {
-  std::ostringstream error;
   const int n = static_cast<int>(inputs.size());
   topology = Topology();
   topology.NumberOfMeshes = n;
@@ -279,128 +450,102 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   {
     return "no input mesh";
   }
+  // Every stage runs over the inputs in parallel (points, facets and edges of one input never
+  // refer to another's) and reports the first error in input order.
+  std::vector<std::string> errors(n);
 
   // Points, validated, in the input frame.
-  Box inputBounds;
   std::vector<int32_t> pointBegin(n + 1, 0);
-  size_t pointCount = 0;
-  for (const Mesh& mesh : inputs)
-  {
-    pointCount += mesh.GetNumberOfPoints();
-  }
-  topology.OriginalPoints.reserve(pointCount);
-  topology.PointMesh.reserve(pointCount);
   for (int m = 0; m < n; ++m)
   {
+    pointBegin[m + 1] = pointBegin[m] + static_cast<int32_t>(inputs[m].GetNumberOfPoints());
+  }
+  topology.OriginalPoints.resize(pointBegin[n]);
+  topology.PointMesh.resize(pointBegin[n]);
+  std::vector<Box> bounds(n);
+  tbb::parallel_for(0, n, [&](int m) {
     const Mesh& mesh = inputs[m];
     if (mesh.GetNumberOfFacets() <= 0 || mesh.GetNumberOfPoints() == 0)
     {
-      error << "input " << m << " is empty";
-      return error.str();
+      errors[m] = "input " + std::to_string(m) + " is empty";
+      return;
     }
     for (int64_t p = 0; p < mesh.GetNumberOfPoints(); ++p)
     {
       const Vec3 q(&mesh.Points[3 * p]);
       if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
       {
-        error << "input " << m << " point " << p << " has a non-finite coordinate";
-        return error.str();
+        errors[m] = "input " + std::to_string(m) + " point " + std::to_string(p) + " has a non-finite coordinate";
+        return;
       }
-      topology.OriginalPoints.push_back(q);
-      topology.PointMesh.push_back(m);
-      inputBounds.Add(q);
+      topology.OriginalPoints[pointBegin[m] + p] = q;
+      topology.PointMesh[pointBegin[m] + p] = m;
+      bounds[m].Add(q);
     }
-    pointBegin[m + 1] = static_cast<int32_t>(topology.OriginalPoints.size());
+  });
+  std::string error = FirstError(errors);
+  if (!error.empty())
+  {
+    return error;
+  }
+  Box inputBounds;
+  for (const Box& b : bounds)
+  {
+    inputBounds.Add(b);
   }
   transform = MakeJitter(jitter, seed, n, inputBounds);
   topology.Points.resize(topology.OriginalPoints.size());
-  for (size_t p = 0; p < topology.Points.size(); ++p)
+  tbb::parallel_for(0, n, [&](int m) {
+    bounds[m] = Box();
+    for (int32_t p = pointBegin[m]; p < pointBegin[m + 1]; ++p)
+    {
+      topology.Points[p] = transform.Apply(m, topology.OriginalPoints[p]);
+      bounds[m].Add(topology.Points[p]);
+    }
+  });
+  for (const Box& b : bounds)
   {
-    topology.Points[p] = transform.Apply(topology.PointMesh[p], topology.OriginalPoints[p]);
-    topology.Bounds.Add(topology.Points[p]);
+    topology.Bounds.Add(b);
   }
 
-  // Facets, triangulating those that are not planar and convex.
-  Tessellator tessellator;
-  std::vector<int32_t> loopOffsets, loopPoints, triangles;
-  topology.MeshFacetBegin.assign(1, 0);
-  size_t facetCount = 0, cornerCount = 0; // before triangulation: what most inputs keep
-  for (const Mesh& mesh : inputs)
-  {
-    facetCount += mesh.GetNumberOfFacets();
-    cornerCount += mesh.FacetVertices.size();
-  }
-  topology.FacetPoints.reserve(cornerCount);
-  topology.FacetOffsets.reserve(facetCount + 1);
-  topology.FacetMesh.reserve(facetCount);
-  topology.FacetInputCell.reserve(facetCount);
-  std::vector<std::vector<FacetStatus>> statuses(n);
+  // Facets, then concatenated in input order.
+  std::vector<MeshFacets> facetsOf(n);
+  tbb::enumerable_thread_specific<Tessellator> tessellators;
   tbb::parallel_for(0, n, [&](int m) {
-    statuses[m] = ClassifyFacets(inputs[m], topology.OriginalPoints.data() + pointBegin[m]);
+    errors[m] = CollectFacets(inputs[m], m, topology.OriginalPoints.data() + pointBegin[m],
+      pointBegin[m], tessellators.local(), facetsOf[m]);
   });
+  error = FirstError(errors);
+  if (!error.empty())
+  {
+    return error;
+  }
+  std::vector<size_t> facetBegin(n + 1, 0), cornerBegin(n + 1, 0);
   for (int m = 0; m < n; ++m)
   {
-    const Mesh& mesh = inputs[m];
-    const std::vector<FacetStatus>& status = statuses[m];
-    for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
-    {
-      const int64_t begin = mesh.FacetOffsets[f], count = mesh.FacetOffsets[f + 1] - begin;
-      if (status[f] == FacetStatus::TooFewPoints)
-      {
-        error << "input " << m << " cell " << f << " has fewer than 3 points";
-        return error.str();
-      }
-      if (status[f] == FacetStatus::MissingPoint)
-      {
-        const auto corners = mesh.FacetVertices.begin() + begin;
-        const int64_t id = *std::find_if(
-          corners, corners + count, [&](int64_t i) { return !ValidPoint(mesh, i); });
-        error << "input " << m << " cell " << f << " refers to missing point " << id;
-        return error.str();
-      }
-      auto addFacet = [&](const int32_t* ids, int32_t size) {
-        for (int32_t k = 0; k < size; ++k)
-        {
-          topology.FacetPoints.push_back(pointBegin[m] + ids[k]);
-        }
-        topology.FacetOffsets.push_back(static_cast<int32_t>(topology.FacetPoints.size()));
-        topology.FacetMesh.push_back(m);
-        topology.FacetInputCell.push_back(f);
-      };
-      const Vec3* points = topology.OriginalPoints.data() + pointBegin[m];
-      loopPoints.assign(
-        mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
-      if (status[f] == FacetStatus::Convex)
-      {
-        addFacet(loopPoints.data(), static_cast<int32_t>(count));
-        continue;
-      }
-      loopOffsets = { 0, static_cast<int32_t>(count) };
-      const Plane plane = FacetPlane(points, loopPoints.data(), static_cast<int32_t>(count));
-      if (Dot(plane.n, plane.n) < 0.5)
-      {
-        error << "input " << m << " cell " << f << " is degenerate (zero area)";
-        return error.str();
-      }
-      triangles.clear();
-      if (!tessellator.Tessellate(loopOffsets, loopPoints, points, plane.n, triangles) ||
-        triangles.size() != 3 * static_cast<size_t>(count - 2) ||
-        !CoversPolygon(points, loopPoints, triangles, plane.n))
-      {
-        error << "input " << m << " cell " << f << " is a self-intersecting polygon";
-        return error.str();
-      }
-      for (size_t t = 0; t < triangles.size(); t += 3)
-      {
-        addFacet(&triangles[t], 3);
-      }
-    }
-    topology.MeshFacetBegin.push_back(topology.GetNumberOfFacets());
+    facetBegin[m + 1] = facetBegin[m] + facetsOf[m].InputCells.size();
+    cornerBegin[m + 1] = cornerBegin[m] + facetsOf[m].Points.size();
   }
-  if (topology.FacetPoints.size() >= static_cast<size_t>(INT32_MAX))
+  if (cornerBegin[n] >= static_cast<size_t>(INT32_MAX))
   {
     return "too many facets";
   }
+  topology.FacetPoints.resize(cornerBegin[n]);
+  topology.FacetOffsets.resize(facetBegin[n] + 1);
+  topology.FacetMesh.resize(facetBegin[n]);
+  topology.FacetInputCell.resize(facetBegin[n]);
+  topology.MeshFacetBegin.assign(facetBegin.begin(), facetBegin.end());
+  tbb::parallel_for(0, n, [&](int m) {
+    MeshFacets& own = facetsOf[m];
+    std::copy(own.Points.begin(), own.Points.end(), topology.FacetPoints.begin() + cornerBegin[m]);
+    std::copy(own.InputCells.begin(), own.InputCells.end(), topology.FacetInputCell.begin() + facetBegin[m]);
+    std::fill(topology.FacetMesh.begin() + facetBegin[m], topology.FacetMesh.begin() + facetBegin[m + 1], m);
+    for (size_t f = 1; f < own.Offsets.size(); ++f)
+    {
+      topology.FacetOffsets[facetBegin[m] + f] = static_cast<int32_t>(cornerBegin[m]) + own.Offsets[f];
+    }
+    own = MeshFacets();
+  });
   AbsorbSlivers(topology);
   const int32_t facets = topology.GetNumberOfFacets();
 
@@ -408,6 +553,7 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   topology.Planes.resize(facets);
   topology.OriginalPlanes.resize(facets);
   topology.FacetBounds.resize(facets);
+  std::vector<int32_t> slotFacet(topology.FacetPoints.size());
   std::vector<uint8_t> degenerate(facets, 0);
   tbb::parallel_for(
     tbb::blocked_range<int32_t>(0, facets, 4096), [&](const tbb::blocked_range<int32_t>& r) {
@@ -422,98 +568,25 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
         {
           topology.FacetBounds[f].Add(topology.Points[ids[k]]);
         }
+        std::fill(slotFacet.begin() + topology.Begin(f), slotFacet.begin() + topology.End(f), f);
       }
     });
   const auto first = std::find(degenerate.begin(), degenerate.end(), 1);
   if (first != degenerate.end())
   {
     const int32_t f = static_cast<int32_t>(first - degenerate.begin());
-    error << "input " << topology.FacetMesh[f] << " cell " << topology.FacetInputCell[f]
-          << " is degenerate (zero area)";
-    return error.str();
+    return "input " + std::to_string(topology.FacetMesh[f]) + " cell " +
+      std::to_string(topology.FacetInputCell[f]) + " is degenerate (zero area)";
   }
 
-  // Edge adjacency: each undirected edge used exactly twice, once in each direction. The edges
-  // are ordered by (lo, hi, slot): a counting sort on lo, then a sort of each point's few.
-  const size_t slots = topology.FacetPoints.size();
-  std::vector<int32_t> slotFacet(slots);
-  std::vector<int32_t> group(topology.Points.size() + 1, 0); // edges by lo: offsets
-  for (int32_t f = 0; f < facets; ++f)
-  {
-    for (int32_t s = topology.Begin(f); s < topology.End(f); ++s)
-    {
-      ++group[std::min(topology.FacetPoints[s], topology.SlotEnd(f, s)) + 1];
-      slotFacet[s] = f;
-    }
-  }
-  for (size_t p = 1; p < group.size(); ++p)
-  {
-    group[p] += group[p - 1];
-  }
-  std::vector<DirectedEdge> edges(slots);
-  std::vector<int32_t> place(group.begin(), group.end() - 1);
-  for (int32_t f = 0; f < facets; ++f)
-  {
-    for (int32_t s = topology.Begin(f); s < topology.End(f); ++s)
-    {
-      const int32_t a = topology.FacetPoints[s], b = topology.SlotEnd(f, s);
-      edges[place[std::min(a, b)]++] = { std::min(a, b), std::max(a, b), s, a < b };
-    }
-  }
-  for (size_t p = 0; p + 1 < group.size(); ++p)
-  {
-    std::sort(edges.begin() + group[p], edges.begin() + group[p + 1],
-      [](const DirectedEdge& x, const DirectedEdge& y) {
-        return x.hi != y.hi ? x.hi < y.hi : x.slot < y.slot;
-      });
-  }
+  // Edge adjacency and vertex-facet incidence.
   topology.FacetNeighbors.assign(topology.FacetPoints.size(), -1);
-  for (size_t e = 0; e < edges.size();)
-  {
-    size_t same = e + 1;
-    while (same < edges.size() && edges[same].lo == edges[e].lo && edges[same].hi == edges[e].hi)
-    {
-      ++same;
-    }
-    const int m = topology.PointMesh[edges[e].lo];
-    if (edges[e].lo == edges[e].hi)
-    {
-      error << "input " << m << " has a repeated point in a cell";
-      return error.str();
-    }
-    if (same - e != 2 || edges[e].forward == edges[e + 1].forward)
-    {
-      error << "input " << m << " is not a closed, consistently oriented 2-manifold: edge ("
-            << edges[e].lo - pointBegin[m] << ", " << edges[e].hi - pointBegin[m] << ") is used "
-            << same - e << " time(s)"
-            << (same - e == 2 ? " in the same direction" : "");
-      return error.str();
-    }
-    topology.FacetNeighbors[edges[e].slot] = slotFacet[edges[e + 1].slot];
-    topology.FacetNeighbors[edges[e + 1].slot] = slotFacet[edges[e].slot];
-    e = same;
-  }
-
-  // Vertex-facet incidence by counting sort.
-  const size_t points = topology.Points.size();
-  topology.PointFacetOffsets.assign(points + 1, 0);
-  for (int32_t id : topology.FacetPoints)
-  {
-    ++topology.PointFacetOffsets[id + 1];
-  }
-  for (size_t p = 0; p < points; ++p)
-  {
-    topology.PointFacetOffsets[p + 1] += topology.PointFacetOffsets[p];
-  }
+  topology.PointFacetOffsets.assign(topology.Points.size() + 1, 0);
   topology.PointFacets.resize(topology.FacetPoints.size());
-  std::vector<int32_t> fill(topology.PointFacetOffsets.begin(), topology.PointFacetOffsets.end() - 1);
-  for (int32_t f = 0; f < facets; ++f)
-  {
-    for (int32_t s = topology.Begin(f); s < topology.End(f); ++s)
-    {
-      topology.PointFacets[fill[topology.FacetPoints[s]]++] = f;
-    }
-  }
-  return std::string();
+  tbb::parallel_for(0, n, [&](int m) {
+    errors[m] = LinkEdges(topology, m, pointBegin[m], pointBegin[m + 1], slotFacet);
+    LinkPointFacets(topology, m, pointBegin[m], pointBegin[m + 1]);
+  });
+  return FirstError(errors);
 }
 }
