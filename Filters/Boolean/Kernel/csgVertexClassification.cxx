@@ -462,13 +462,19 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
   thread_local CrossingTable crossing; // scratch: one leaf after another
   crossing.Build(t, facets);
 
-  // Order 2: input edges crossing facets of other inputs. An edge is taken from the lower of
-  // its two facets when both are in the cell.
+  // Order 2: input edges crossing facets of other inputs. A facet f1 of the edge can only meet
+  // f2 where each straddles the other's plane (crossings both ways); an edge is taken from
+  // the lower of its two facets that pass that test in the cell.
   for (size_t i = 0; i < facets.size(); ++i)
   {
     const int32_t f2 = facets[i];
     const Plane& plane = t.Planes[f2];
+    auto crosses = [&](size_t k) { return crossing.Get(i, k) && crossing.Get(k, i); };
     crossing.ForEach(i, -1, -1, [&](size_t j) {
+      if (!crossing.Get(j, i))
+      {
+        return;
+      }
       const int32_t f1 = facets[j], begin = t.Begin(f1), end = t.End(f1);
       // Each corner's side of f2's plane once, carried along the edges around f1.
       int32_t a = t.FacetPoints[begin];
@@ -489,20 +495,29 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
         const bool forward = from < b;
         const int32_t lo = forward ? from : b, hi = forward ? b : from;
         const double sLo = forward ? sFrom : sb, sHi = forward ? sb : sFrom;
-        // f3 is of f1's input: if in the cell, among the facets just below f1.
+        // The cheap tests first: most crossings of f2's plane are outside the cell. f3 is of
+        // f1's input: if in the cell, among the facets just below f1.
+        const Vec3 x = t.Points[lo] + (sLo / (sLo - sHi)) * (t.Points[hi] - t.Points[lo]);
         const int32_t f3 = t.FacetNeighbors[slot];
-        const auto below = facets.begin() + crossing.RunBegin(j);
-        if ((f3 < f1 && std::binary_search(below, facets.begin() + j, f3)) ||
-          !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
+        if (!cell.Owns(x))
         {
           continue;
         }
-        const Vec3 x = t.Points[lo] + (sLo / (sLo - sHi)) * (t.Points[hi] - t.Points[lo]);
-        if (cell.Owns(x))
+        if (f3 < f1)
         {
-          const int32_t owner = std::min(f1, f3);
-          classifier.Order2(x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2);
+          const auto below = facets.begin() + crossing.RunBegin(j);
+          const auto at = std::lower_bound(below, facets.begin() + j, f3);
+          if (at != facets.begin() + j && *at == f3 && crosses(static_cast<size_t>(at - facets.begin())))
+          {
+            continue;
+          }
         }
+        if (!SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
+        {
+          continue;
+        }
+        const int32_t owner = std::min(f1, f3);
+        classifier.Order2(x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2);
       }
     });
   }
