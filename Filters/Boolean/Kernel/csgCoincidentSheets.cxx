@@ -61,10 +61,13 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   std::vector<PlaneKey> keys;
   {
     std::vector<uint8_t> used(t.GetNumberOfFacets(), 0);
+    size_t count = 0;
     for (int32_t f : polygons.Facet)
     {
+      count += !used[f];
       used[f] = 1;
     }
+    keys.reserve(count);
     for (int32_t f = 0; f < t.GetNumberOfFacets(); ++f)
     {
       if (!used[f])

@@ -227,7 +227,10 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
   const size_t blockCount = (groupCount + blockSize - 1) / blockSize;
   std::vector<FacetOutput> outputs(blockCount);
   tbb::enumerable_thread_specific<Tessellator> tessellators;
-  tbb::enumerable_thread_specific<FacetBuilder> builders(topology, positions, outputTriangles);
+  // Built by a function: given the arguments themselves, the container would keep copies of
+  // them (the whole topology) to construct from.
+  tbb::enumerable_thread_specific<FacetBuilder> builders(
+    [&] { return FacetBuilder(topology, positions, outputTriangles); });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, blockCount, 1), [&](const tbb::blocked_range<size_t>& r) {
     FacetBuilder& builder = builders.local();
     Tessellator& tessellator = tessellators.local();

@@ -34,7 +34,15 @@ void MergeBuffers(const Topology& t, std::vector<ExplorationBuffers>& buffers,
     const OutputVertex* Vertex;
     int32_t Buffer, Index;
   };
+  // Sized up front here and below: vectors grown one element at a time move their contents
+  // to fresh pages at each doubling, and first touches of pages cost more than this work.
+  size_t total = 0;
+  for (const ExplorationBuffers& b : buffers)
+  {
+    total += b.Vertices.size();
+  }
   std::vector<Entry> entries;
+  entries.reserve(total);
   for (size_t b = 0; b < buffers.size(); ++b)
   {
     for (size_t v = 0; v < buffers[b].Vertices.size(); ++v)
@@ -51,6 +59,7 @@ void MergeBuffers(const Topology& t, std::vector<ExplorationBuffers>& buffers,
     renumber[b].resize(buffers[b].Vertices.size());
   }
   vertices.clear();
+  vertices.reserve(entries.size());
   duplicates = 0;
   for (size_t k = 0; k < entries.size(); ++k)
   {
@@ -213,6 +222,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   OutputPolygons output;
   // Numbered in order of first use (cheap, serial), placed back in the input frame in parallel.
   std::vector<int32_t> renumber(vertices.size(), -1), used;
+  used.reserve(vertices.size());
   for (int32_t& id : facets.Vertices)
   {
     if (renumber[id] < 0)
@@ -236,6 +246,10 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   std::vector<uint8_t> keep;
   stats.CollapsedVertices =
     Weld(output.Points, facets.Offsets, ids, 1e-10 * topology.Bounds.Diagonal(), keep);
+  output.Ids.reserve(ids.size());
+  output.Offsets.reserve(facets.Offsets.size());
+  output.Facet.reserve(facets.Facet.size());
+  output.Flipped.reserve(facets.Flipped.size());
   for (size_t p = 0; p + 1 < facets.Offsets.size(); ++p)
   {
     if (!keep[p])
@@ -264,6 +278,8 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   result.PolygonOffsets = std::move(output.Offsets);
   result.PolygonVertices = std::move(output.Ids);
   result.Flipped = std::move(output.Flipped);
+  result.InputIndex.reserve(output.Facet.size());
+  result.InputCellId.reserve(output.Facet.size());
   for (int32_t facet : output.Facet)
   {
     result.InputIndex.push_back(topology.FacetMesh[facet]);

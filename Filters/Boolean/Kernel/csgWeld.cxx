@@ -117,6 +117,7 @@ int64_t Weld(std::vector<double>& points, const std::vector<int64_t>& offsets,
   // Renumber, drop repeated corners, then polygons left without area.
   std::vector<int64_t> renumber(n, -1);
   std::vector<double> kept;
+  kept.reserve(3 * static_cast<size_t>(n));
   for (int64_t p = 0; p < n; ++p)
   {
     if (target[p] == p)
