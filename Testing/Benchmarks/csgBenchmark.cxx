@@ -2,8 +2,10 @@
 // The QuickCSG paper's benchmark cases (§8.1, §8.2) timed against CGAL's corefinement and
 // manifold3d in the same run. A program, not a test:
 //
-//   csgBenchmark [--seed S] [--no-cgal] [--no-manifold] [CASE...]
+//   csgBenchmark [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [CASE...]
 //
+// CGAL evaluates n-ary cases as binary corefinements (as manifold3d's peer script does); a
+// budget per case (60 s by default) stops it between two booleans, its time then a lower bound.
 // Each case runs in a child process of its own (this program with --case NAME) so that the
 // peak resident set size it reports belongs to that case alone.
 #include "csgBooleanFunction.h"
@@ -13,11 +15,14 @@
 #include "csgSyntheticViews.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -25,6 +30,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -50,6 +56,7 @@ struct Options
   uint64_t Seed = 1;
   bool Cgal = true;
   bool Manifold = true;
+  double CgalBudget = 60; // seconds per case; CGAL's time is a lower bound beyond
 };
 
 struct Case
@@ -342,30 +349,186 @@ double RunManifold(const Case& c)
   return seconds;
 }
 
-/** CGAL corefinement of a two-input case; conversion to Surface_mesh is not timed. */
-double RunCgal(const Case& c)
+/**
+ * The case as CGAL corefinements, binary booleans in the order manifold_peer.py gives manifold3d
+ * (balanced reductions; min-2 as the union of pairwise intersections). Operands known to be
+ * empty, or an intersection of disjoint boxes, skip CGAL. Past `budget` seconds the evaluation
+ * stops between two booleans and its time is a lower bound.
+ */
+class CgalEvaluation
 {
-  if (c.Paper.Inputs.size() != 2)
+public:
+  enum class Op
   {
-    return NAN;
+    Union,
+    Intersection,
+    Difference
+  };
+
+  explicit CgalEvaluation(double budget)
+    : Budget(budget)
+  {
   }
+
+  bool Failed = false;  // CGAL refused a boolean (its inputs or result not a closed manifold)
+  bool Stopped = false; // the budget ran out
+
+  SurfaceMesh Apply(Op op, SurfaceMesh a, SurfaceMesh b)
+  {
+    if (this->Failed || this->Stopped)
+    {
+      return SurfaceMesh();
+    }
+    if (a.is_empty() || b.is_empty() ||
+      (op == Op::Intersection && !CGAL::do_overlap(PMP::bbox(a), PMP::bbox(b))))
+    {
+      const bool keepA = op != Op::Intersection && !a.is_empty();
+      const bool keepB = op == Op::Union && !b.is_empty();
+      return keepA ? std::move(a) : (keepB ? std::move(b) : SurfaceMesh());
+    }
+    SurfaceMesh out;
+    const bool ok = op == Op::Union ? PMP::corefine_and_compute_union(a, b, out)
+      : op == Op::Intersection      ? PMP::corefine_and_compute_intersection(a, b, out)
+                                    : PMP::corefine_and_compute_difference(a, b, out);
+    this->Failed |= !ok;
+    this->Stopped |= Now() - this->Start > this->Budget;
+    return out;
+  }
+
+  SurfaceMesh Reduce(Op op, std::vector<SurfaceMesh> meshes)
+  {
+    while (meshes.size() > 1)
+    {
+      std::vector<SurfaceMesh> next;
+      for (size_t k = 0; k + 1 < meshes.size(); k += 2)
+      {
+        next.push_back(this->Apply(op, std::move(meshes[k]), std::move(meshes[k + 1])));
+      }
+      if (meshes.size() % 2)
+      {
+        next.push_back(std::move(meshes.back()));
+      }
+      meshes.swap(next);
+    }
+    return meshes.empty() ? SurfaceMesh() : std::move(meshes.front());
+  }
+
+  /** `operation` as manifold_peer.py names it; the timer starts here. */
+  SurfaceMesh Evaluate(const std::string& operation, std::vector<SurfaceMesh> inputs)
+  {
+    this->Start = Now();
+    if (operation == "union" || operation == "intersection")
+    {
+      return this->Reduce(operation == "union" ? Op::Union : Op::Intersection, std::move(inputs));
+    }
+    const size_t split = operation == "difference" ? 1
+      : operation.rfind("split-difference:", 0) == 0
+      ? std::stoul(operation.substr(operation.find(':') + 1))
+      : 0;
+    if (split > 0 && split < inputs.size())
+    {
+      std::vector<SurfaceMesh> tail(std::make_move_iterator(inputs.begin() + split),
+        std::make_move_iterator(inputs.end()));
+      inputs.resize(split);
+      SurfaceMesh head = this->Reduce(Op::Union, std::move(inputs));
+      return this->Apply(Op::Difference, std::move(head), this->Reduce(Op::Union, std::move(tail)));
+    }
+    std::vector<SurfaceMesh> pairs; // min2
+    for (size_t i = 0; i < inputs.size() && !this->Stopped; ++i)
+    {
+      for (size_t j = i + 1; j < inputs.size() && !this->Stopped; ++j)
+      {
+        pairs.push_back(this->Apply(Op::Intersection, inputs[i], inputs[j]));
+      }
+    }
+    return this->Reduce(Op::Union, std::move(pairs));
+  }
+
+  double Elapsed() const { return Now() - this->Start; }
+
+private:
+  double Budget;
+  double Start = 0;
+};
+
+/** CGAL on the case (conversion to Surface_mesh not timed); NaN where CGAL fails. `lowerBound`
+ * is set when the budget stopped it. */
+double TimeCgal(const Case& c, double budget, bool& lowerBound)
+{
   double volume = 0;
   size_t triangles = 0;
   bool ok = true;
   const double best = Best(
     [&] {
-      SurfaceMesh a = ToSurfaceMesh(c.Paper.Inputs[0]), b = ToSurfaceMesh(c.Paper.Inputs[1]), out;
-      const double start = Now();
-      ok = c.PeerOperation == "union" ? PMP::corefine_and_compute_union(a, b, out)
-                                      : PMP::corefine_and_compute_difference(a, b, out);
-      const double t = Now() - start;
-      volume = PMP::volume(out);
+      std::vector<SurfaceMesh> inputs;
+      for (const csg::Mesh& m : c.Paper.Inputs)
+      {
+        inputs.push_back(ToSurfaceMesh(m));
+      }
+      CgalEvaluation cgal(budget);
+      const SurfaceMesh out = cgal.Evaluate(c.PeerOperation, std::move(inputs));
+      const double t = cgal.Elapsed();
+      ok = !cgal.Failed;
+      lowerBound = cgal.Stopped;
+      volume = cgal.Stopped || out.is_empty() ? 0.0 : PMP::volume(out);
       triangles = out.number_of_faces();
       return t;
     },
     5);
-  std::printf("  CGAL corefine   : %8.4f s, %zu triangles, volume %.6f%s\n", best, triangles, volume, ok ? "" : ", FAILED");
+  if (lowerBound)
+  {
+    std::printf("  CGAL corefine   : > %.1f s (stopped after the %.0f s budget)\n", best, budget);
+  }
+  else
+  {
+    std::printf("  CGAL corefine   : %8.4f s, %zu triangles, volume %.6f%s\n", best, triangles,
+      volume, ok ? "" : ", FAILED");
+  }
   return ok ? best : NAN;
+}
+
+/** TimeCgal in a child process: chained corefinements can crash inside CGAL (T2's union of
+ * pairwise intersections does, in its coplanar-face code), which then costs only its figure. */
+double RunCgal(const Case& c, double budget, bool& lowerBound)
+{
+  lowerBound = false;
+  if (c.PeerOperation.empty())
+  {
+    return NAN;
+  }
+  int channel[2];
+  std::fflush(stdout);
+  if (pipe(channel) != 0)
+  {
+    return NAN;
+  }
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    close(channel[0]);
+    bool bound = false;
+    const double seconds[2] = { TimeCgal(c, budget, bound), bound ? 1.0 : 0.0 };
+    std::fflush(stdout);
+    const bool written = write(channel[1], seconds, sizeof(seconds)) == sizeof(seconds);
+    _exit(written ? 0 : 1);
+  }
+  close(channel[1]);
+  double seconds[2] = { NAN, 0 };
+  const bool received = child > 0 && read(channel[0], seconds, sizeof(seconds)) == sizeof(seconds);
+  close(channel[0]);
+  int status = 0;
+  if (child > 0)
+  {
+    waitpid(child, &status, 0);
+  }
+  if (!received)
+  {
+    std::printf("  CGAL corefine   : crashed%s\n",
+      child > 0 && WIFSIGNALED(status) ? (" (" + std::string(strsignal(WTERMSIG(status))) + ")").c_str() : "");
+    return NAN;
+  }
+  lowerBound = seconds[1] != 0;
+  return seconds[0];
 }
 
 /** One case in this process: prints its block, then a RESULT line for the parent. */
@@ -448,23 +611,27 @@ int RunCase(const std::string& name, const Options& options)
     usage.ru_maxrss / 1024.0);
   std::printf("  2-thread speed-up: %.2fx\n", seconds[0] / seconds[1]);
 
-  const double cgal = options.Cgal ? RunCgal(c) : NAN;
+  bool cgalLowerBound = false;
+  const double cgal = options.Cgal ? RunCgal(c, options.CgalBudget, cgalLowerBound) : NAN;
   const double manifold = options.Manifold ? RunManifold(c) : NAN;
   if (!std::isnan(cgal))
   {
-    std::printf("  ratio CGAL / vtkcsg (2 threads)      : %.2f\n", cgal / seconds[1]);
+    std::printf("  ratio CGAL / vtkcsg (2 threads)      : %s%.2f\n", cgalLowerBound ? "> " : "",
+      cgal / seconds[1]);
   }
   if (!std::isnan(manifold))
   {
     std::printf("  ratio manifold3d / vtkcsg (2 threads): %.2f\n", manifold / seconds[1]);
   }
-  std::printf("RESULT %s %.9g %.9g %.9g %.9g\n", name.c_str(), seconds[0], seconds[1], manifold, cgal);
+  std::printf("RESULT %s %.9g %.9g %.9g %.9g %d\n", name.c_str(), seconds[0], seconds[1], manifold,
+    cgal, cgalLowerBound ? 1 : 0);
   return 0;
 }
 
 struct Figures
 {
   double OneThread = NAN, TwoThreads = NAN, Manifold = NAN, Cgal = NAN;
+  bool CgalLowerBound = false;
 };
 
 void Target(const char* label, double value, const char* unit, bool pass)
@@ -494,13 +661,19 @@ int main(int argc, char* argv[])
     {
       options.Manifold = false;
     }
+    else if (arg == "--cgal-budget" && i + 1 < argc)
+    {
+      options.CgalBudget = std::strtod(argv[++i], nullptr);
+    }
     else if (arg == "--case" && i + 1 < argc)
     {
       single = argv[++i];
     }
     else if (arg.rfind("--", 0) == 0)
     {
-      std::fprintf(stderr, "usage: %s [--seed S] [--no-cgal] [--no-manifold] [CASE...]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [CASE...]\n",
+        argv[0]);
       return 2;
     }
     else
@@ -521,7 +694,7 @@ int main(int argc, char* argv[])
 
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::string flags = " --seed " + std::to_string(options.Seed);
-  flags += options.Cgal ? "" : " --no-cgal";
+  flags += options.Cgal ? " --cgal-budget " + std::to_string(options.CgalBudget) : " --no-cgal";
   flags += options.Manifold ? "" : " --no-manifold";
   std::map<std::string, Figures> figures;
   for (const std::string& name : names)
@@ -535,9 +708,10 @@ int main(int argc, char* argv[])
       {
         std::istringstream s(line.substr(7));
         std::string n, v[4];
-        s >> n >> v[0] >> v[1] >> v[2] >> v[3];
+        int lowerBound = 0;
+        s >> n >> v[0] >> v[1] >> v[2] >> v[3] >> lowerBound;
         figures[n] = { std::strtod(v[0].c_str(), nullptr), std::strtod(v[1].c_str(), nullptr),
-          std::strtod(v[2].c_str(), nullptr), std::strtod(v[3].c_str(), nullptr) };
+          std::strtod(v[2].c_str(), nullptr), std::strtod(v[3].c_str(), nullptr), lowerBound != 0 };
       }
       else
       {
@@ -552,9 +726,10 @@ int main(int argc, char* argv[])
   for (const std::string& name : names)
   {
     const Figures& r = figures[name];
-    std::printf("%-14s %10.4f %10.4f %7.2fx %12.4f %10.2f %12.4f %10.2f\n", name.c_str(),
+    const char* bound = r.CgalLowerBound ? ">" : " "; // CGAL stopped by its budget
+    std::printf("%-14s %10.4f %10.4f %7.2fx %12.4f %10.2f %s%11.4f %s%9.2f\n", name.c_str(),
       r.OneThread, r.TwoThreads, r.OneThread / r.TwoThreads, r.Manifold,
-      r.Manifold / r.TwoThreads, r.Cgal, r.Cgal / r.TwoThreads);
+      r.Manifold / r.TwoThreads, bound, r.Cgal, bound, r.Cgal / r.TwoThreads);
   }
   // The targets on a 2-core machine (ratios: peer time / vtkCSG time, 2 threads).
   const auto ratio = [&](const char* name) {
