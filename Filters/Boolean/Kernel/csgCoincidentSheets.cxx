@@ -364,7 +364,10 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance)
   struct Walk
   {
     int64_t From, To, Corner;
-    bool operator<(const Walk& o) const { return From != o.From ? From < o.From : To < o.To; }
+    bool operator<(const Walk& o) const
+    {
+      return From != o.From ? From < o.From : (To != o.To ? To < o.To : Corner < o.Corner);
+    }
   };
   std::vector<Walk> walks;
   for (int64_t k = 0; k < count; ++k)
@@ -380,12 +383,24 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance)
     const auto it = std::lower_bound(walks.begin(), walks.end(), Walk{ from, to, 0 });
     return it != walks.end() && it->From == from && it->To == to ? it : walks.end();
   };
-  std::vector<Walk> open; // sorted like walks: edges walked one way only
-  for (const Walk& w : walks)
+  // Sorted like walks: edges walked more often one way than the other (once where the surface
+  // is a manifold; a non-manifold edge, where sheets meet, is walked as often each way).
+  std::vector<Walk> open;
+  for (size_t i = 0, j = 0; i < walks.size(); i = j)
   {
-    if (find(w.To, w.From) == walks.end())
+    while (j < walks.size() && walks[j].From == walks[i].From && walks[j].To == walks[i].To)
     {
-      open.push_back(w);
+      ++j;
+    }
+    const auto back = find(walks[i].To, walks[i].From);
+    size_t reverse = 0;
+    for (auto it = back; it != walks.end() && it->From == walks[i].To && it->To == walks[i].From; ++it)
+    {
+      ++reverse;
+    }
+    for (size_t k = i + std::min(j - i, reverse); k < j; ++k)
+    {
+      open.push_back(walks[k]);
     }
   }
   if (open.empty())

@@ -142,6 +142,44 @@ Vec3 InputFramePosition(const Topology& t, const Jitter& jitter, const OutputVer
   return solved && Norm(x - mapped) <= 1e-3 * t.Bounds.Diagonal() ? x : mapped;
 }
 
+/** Points closer than `tolerance` merged (Weld), then repeated corners and the polygons that
+ * lost their area dropped. Returns the number of merged points. */
+int64_t WeldPolygons(OutputPolygons& polygons, double tolerance)
+{
+  std::vector<uint8_t> keep;
+  const int64_t merged = Weld(polygons.Points, polygons.Offsets, polygons.Ids, tolerance, keep);
+  if (merged == 0)
+  {
+    return 0;
+  }
+  OutputPolygons welded;
+  welded.Ids.reserve(polygons.Ids.size());
+  welded.Offsets.reserve(polygons.Offsets.size());
+  welded.Facet.reserve(polygons.Facet.size());
+  welded.Flipped.reserve(polygons.Flipped.size());
+  for (size_t p = 0; p + 1 < polygons.Offsets.size(); ++p)
+  {
+    if (!keep[p])
+    {
+      continue;
+    }
+    const int64_t begin = polygons.Offsets[p], end = polygons.Offsets[p + 1];
+    for (int64_t k = begin; k < end; ++k)
+    {
+      if (polygons.Ids[k] != polygons.Ids[k + 1 < end ? k + 1 : begin])
+      {
+        welded.Ids.push_back(polygons.Ids[k]);
+      }
+    }
+    welded.Offsets.push_back(static_cast<int64_t>(welded.Ids.size()));
+    welded.Facet.push_back(polygons.Facet[p]);
+    welded.Flipped.push_back(polygons.Flipped[p]);
+  }
+  welded.Points = std::move(polygons.Points);
+  polygons = std::move(welded);
+  return merged;
+}
+
 /** Points that only dropped polygons used. */
 void DropUnusedPoints(NaryBooleanResult& result)
 {
@@ -242,33 +280,18 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
       output.Points[3 * k + 2] = x.z;
     }
   });
-  std::vector<int64_t> ids(facets.Vertices.begin(), facets.Vertices.end());
-  std::vector<uint8_t> keep;
-  stats.CollapsedVertices =
-    Weld(output.Points, facets.Offsets, ids, 1e-10 * topology.Bounds.Diagonal(), keep);
-  output.Ids.reserve(ids.size());
-  output.Offsets.reserve(facets.Offsets.size());
-  output.Facet.reserve(facets.Facet.size());
-  output.Flipped.reserve(facets.Flipped.size());
-  for (size_t p = 0; p + 1 < facets.Offsets.size(); ++p)
-  {
-    if (!keep[p])
-    {
-      continue;
-    }
-    const int64_t begin = facets.Offsets[p], end = facets.Offsets[p + 1];
-    for (int64_t k = begin; k < end; ++k)
-    {
-      if (ids[k] != ids[k + 1 < end ? k + 1 : begin])
-      {
-        output.Ids.push_back(ids[k]);
-      }
-    }
-    output.Offsets.push_back(static_cast<int64_t>(output.Ids.size()));
-    output.Facet.push_back(facets.Facet[p]);
-    output.Flipped.push_back(facets.Flipped[p]);
-  }
+  output.Offsets = std::move(facets.Offsets);
+  output.Ids.assign(facets.Vertices.begin(), facets.Vertices.end());
+  output.Facet = std::move(facets.Facet);
+  output.Flipped = std::move(facets.Flipped);
+  const double weldTolerance = 1e-10 * topology.Bounds.Diagonal();
+  stats.CollapsedVertices = WeldPolygons(output, weldTolerance);
   const bool cancelled = CancelCoincidentSheets(topology, output);
+  if (cancelled)
+  {
+    // The overlay's new points may fall on points of polygons outside the shared planes.
+    stats.CollapsedVertices += WeldPolygons(output, weldTolerance);
+  }
   if (stats.CollapsedVertices > 0 || cancelled)
   {
     DropDanglingSlivers(output, 1e-12 * topology.Bounds.Diagonal() * topology.Bounds.Diagonal());

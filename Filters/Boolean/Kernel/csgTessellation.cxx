@@ -25,6 +25,13 @@ struct Tessellator::Internal
   int32_t FirstCreated = 0;
   bool Snap = false; // a crossing takes its nearest loop point instead of failing
   std::vector<int32_t>* BoundaryOffsets = nullptr; // set in boundary-only mode
+  const Vec3* Points = nullptr; // of the loops being run
+  Vec3 Normal;
+
+  const Vec3& At(intptr_t id) const
+  {
+    return id < this->FirstCreated || !this->Created ? this->Points[id] : (*this->Created)[id - this->FirstCreated];
+  }
 
   bool Run(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
     const Vec3* points, const Vec3& normal, GLenum winding, std::vector<int32_t>& triangles);
@@ -51,6 +58,39 @@ void CALLBACK OnVertex(void* vertex, void* data)
 }
 // Registering an edge-flag callback makes GLU emit plain triangles only (no fans or strips).
 void CALLBACK OnEdgeFlag(GLboolean, void*) {}
+/**
+ * Where edges (n0, n1) and (n2, n3) cross, from the loop points themselves: GLU's coordinates
+ * come from single-precision weights, ~1e-7 off, which would open cracks where exact inputs
+ * (boxes on a grid) meet. A coordinate constant along either edge is taken from it exactly.
+ */
+Vec3 EdgeCrossing(const Internal& impl, void* neighbors[4], const GLdouble coordinates[3])
+{
+  const Vec3 glu(coordinates[0], coordinates[1], coordinates[2]);
+  if (!neighbors[2] || !neighbors[3])
+  {
+    return glu;
+  }
+  const auto id = [&](int k) { return reinterpret_cast<intptr_t>(neighbors[k]); };
+  const Vec3 &a = impl.At(id(0)), &b = impl.At(id(1)), &c = impl.At(id(2)), &d = impl.At(id(3));
+  const Vec3& n = impl.Normal;
+  const int axis = std::fabs(n.x) > std::fabs(n.y) ? (std::fabs(n.x) > std::fabs(n.z) ? 0 : 2)
+                                                   : (std::fabs(n.y) > std::fabs(n.z) ? 1 : 2);
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  auto cross = [&](const Vec3& p, const Vec3& q) { return p[u] * q[v] - p[v] * q[u]; };
+  const double denominator = cross(b - a, d - c);
+  const double t = denominator != 0 ? cross(c - a, d - c) / denominator : NAN;
+  if (!(t >= 0 && t <= 1))
+  {
+    return glu;
+  }
+  Vec3 x;
+  for (int i = 0; i < 3; ++i)
+  {
+    x[i] = a[i] == b[i] ? a[i] : (c[i] == d[i] ? c[i] : a[i] + t * (b[i] - a[i]));
+  }
+  return x;
+}
+
 // Called where contours meet: fine when they only share a point (pieces of one facet touching
 // at a vertex), a failure when GLU would need a new point, unless the caller lets it create one.
 void CALLBACK OnCombine(
@@ -73,7 +113,7 @@ void CALLBACK OnCombine(
         return;
       }
       const intptr_t id = impl->FirstCreated + static_cast<intptr_t>(impl->Created->size());
-      impl->Created->emplace_back(coordinates[0], coordinates[1], coordinates[2]);
+      impl->Created->push_back(EdgeCrossing(*impl, neighbors, coordinates));
       *out = reinterpret_cast<void*>(id);
       return;
     }
@@ -406,6 +446,8 @@ bool Tessellator::Internal::Run(const std::vector<int32_t>& loopOffsets,
 {
   this->Output = &triangles;
   this->Failed = false;
+  this->Points = points;
+  this->Normal = normal;
   // GLU keeps pointers to the coordinates until gluTessEndPolygon: size them once.
   this->Coordinates.resize(3 * loopPoints.size());
   const size_t before = triangles.size();

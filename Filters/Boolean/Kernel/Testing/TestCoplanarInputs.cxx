@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // CAD inputs share planes: a box stacked on a box, a pocket flush with a face, boxes
-// overlapping by half. The jitter makes the KD exploration generic; after it is reverted the
+// overlapping by half, boxes on a coarse grid. The jitter makes the KD exploration generic; after it is reverted the
 // result must be the regularized boolean: exact volume, a closed 2-manifold with shared points,
 // and no zero-thickness skin left over a flush pocket, whatever the jitter's seed.
 #include "csgNaryBoolean.h"
@@ -8,7 +8,9 @@
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace
@@ -54,6 +56,67 @@ void Check(const std::string& name, const std::vector<csg::Mesh>& inputs, const 
 }
 }
 
+/**
+ * Six boxes on a 4-unit grid: many faces shared at once, and edges where the exact result is
+ * not a manifold (solids meeting along an edge only), which then has every directed edge
+ * matched by as many reverse ones. The volume is the count of unit cells inside.
+ */
+void CheckGridBoxes(const std::string& name, const std::vector<std::array<int, 6>>& boxes,
+  const char* expression)
+{
+  std::vector<csg::Mesh> inputs;
+  for (const auto& b : boxes)
+  {
+    inputs.push_back(Box(b[0], b[1], b[2], b[3], b[4], b[5]));
+  }
+  csg::ParseError error;
+  const auto f = csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
+  double cells = 0;
+  for (int x = 0; x < 4; ++x)
+  {
+    for (int y = 0; y < 4; ++y)
+    {
+      for (int z = 0; z < 4; ++z)
+      {
+        csg::IndicatorVector inside(static_cast<int>(boxes.size()));
+        for (size_t i = 0; i < boxes.size(); ++i)
+        {
+          const auto& b = boxes[i];
+          inside.Set(static_cast<int>(i), b[0] <= x && x < b[3] && b[1] <= y && y < b[4] && b[2] <= z && z < b[5]);
+        }
+        cells += f->Evaluate(inside);
+      }
+    }
+  }
+  for (uint64_t seed = 0; seed < 8; ++seed)
+  {
+    const csg::NaryBooleanResult r = Run(inputs, expression, seed);
+    std::map<std::pair<int64_t, int64_t>, int> walks;
+    for (int64_t p = 0; p < r.GetNumberOfPolygons(); ++p)
+    {
+      const int64_t begin = r.PolygonOffsets[p], end = r.PolygonOffsets[p + 1];
+      for (int64_t k = begin; k < end; ++k)
+      {
+        ++walks[{ r.PolygonVertices[k], r.PolygonVertices[k + 1 < end ? k + 1 : begin] }];
+      }
+    }
+    int64_t unbalanced = 0;
+    for (const auto& [edge, count] : walks)
+    {
+      const auto back = walks.find({ edge.second, edge.first });
+      unbalanced += back == walks.end() || back->second != count;
+    }
+    csg::Mesh m;
+    m.Points = r.Points;
+    m.FacetOffsets = r.PolygonOffsets;
+    m.FacetVertices = r.PolygonVertices;
+    const double v = csg::MeshVolume(m);
+    CSG_CHECK(r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - cells) <= 1e-12,
+      "%s seed %d: %lld errors, %lld unbalanced edges, volume %.15g, expected %g", name.c_str(),
+      int(seed), (long long)r.Statistics.Errors, (long long)unbalanced, v, cells);
+  }
+}
+
 int main()
 {
   const csg::Mesh cube = Box(0, 0, 0, 1, 1, 1);
@@ -84,5 +147,31 @@ int main()
     }
     CSG_CHECK(skin == 0, "flush pocket seed %d: %d polygons of a skin", int(seed), skin);
   }
+  // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
+  // overlay off the grid by GLU's single-precision weights, or points it doubled.
+  CheckGridBoxes("grid boxes a union",
+    { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 }, { 1, 1, 1, 3, 2, 2 },
+      { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } },
+    "union");
+  CheckGridBoxes("grid boxes a difference",
+    { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 }, { 1, 1, 1, 3, 2, 2 },
+      { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } },
+    "0 - union(1..5)");
+  CheckGridBoxes("grid boxes b xor",
+    { { 3, 1, 2, 4, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 1, 0, 3, 2, 2 }, { 0, 3, 0, 1, 4, 3 },
+      { 0, 0, 1, 2, 1, 2 }, { 0, 2, 2, 3, 3, 3 } },
+    "xor");
+  CheckGridBoxes("grid boxes c union",
+    { { 1, 3, 1, 2, 4, 3 }, { 2, 2, 0, 3, 3, 3 }, { 0, 1, 2, 2, 2, 3 }, { 0, 2, 1, 1, 3, 2 },
+      { 0, 2, 2, 1, 3, 3 }, { 0, 0, 0, 2, 3, 3 } },
+    "union");
+  CheckGridBoxes("grid boxes d union",
+    { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 },
+      { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } },
+    "union");
+  CheckGridBoxes("grid boxes e min2",
+    { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 },
+      { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } },
+    "min2");
   return csgtest::Finish("TestCoplanarInputs");
 }
