@@ -149,14 +149,10 @@ int main()
   }
   // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
   // overlay off the grid by GLU's single-precision weights, or points it doubled.
-  CheckGridBoxes("grid boxes a union",
-    { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 }, { 1, 1, 1, 3, 2, 2 },
-      { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } },
-    "union");
-  CheckGridBoxes("grid boxes a difference",
-    { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 }, { 1, 1, 1, 3, 2, 2 },
-      { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } },
-    "0 - union(1..5)");
+  const std::vector<std::array<int, 6>> gridA = { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 },
+    { 1, 3, 0, 3, 4, 3 }, { 1, 1, 1, 3, 2, 2 }, { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } };
+  CheckGridBoxes("grid boxes a union", gridA, "union");
+  CheckGridBoxes("grid boxes a difference", gridA, "0 - union(1..5)");
   CheckGridBoxes("grid boxes b xor",
     { { 3, 1, 2, 4, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 1, 0, 3, 2, 2 }, { 0, 3, 0, 1, 4, 3 },
       { 0, 0, 1, 2, 1, 2 }, { 0, 2, 2, 3, 3, 3 } },
