@@ -48,6 +48,7 @@ add_subdirectory(Filters/CSGTree/Kernel)
 add_subdirectory(Filters/VisualHull/Kernel)
 add_subdirectory(Rendering/CSG/Kernel)
 add_subdirectory(Rendering/CSG/Standalone) # the traversal shader on EGL, without VTK
+add_subdirectory(Common) # header-only conversions the VTK modules share
 
 option(VTKCSG_BUILD_BENCHMARKS "Build Testing/Benchmarks/csgBenchmark" ON)
 if (VTKCSG_BUILD_BENCHMARKS)

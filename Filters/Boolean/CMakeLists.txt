@@ -5,4 +5,5 @@ vtk_module_add_module(vtkCSG::FiltersBoolean
   CLASSES ${classes})
 vtk_module_link(vtkCSG::FiltersBoolean
   PRIVATE
-    csgKernel)
+    csgKernel
+    vtkCSGDataConversion)

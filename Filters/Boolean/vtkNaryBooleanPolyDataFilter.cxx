@@ -3,6 +3,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCSGDataConversion.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -233,82 +234,42 @@ bool ConvertInput(vtkPolyData* input, csg::Mesh& mesh, FacetCells& facetCells, s
   return CheckClosedManifold(mesh, facetCells, why);
 }
 
-template <class ArrayType, class Value>
-void AddField(vtkFieldData* fieldData, const char* name, std::initializer_list<Value> values)
-{
-  vtkNew<ArrayType> array;
-  array->SetName(name);
-  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  vtkIdType i = 0;
-  for (const Value& value : values)
-  {
-    array->SetValue(i++, value);
-  }
-  fieldData->AddArray(array);
-}
-
 void ConvertResult(const csg::NaryBooleanResult& result,
   const std::vector<FacetCells>& facetCells, vtkPolyData* output)
 {
-  const int64_t numberOfPolygons = result.GetNumberOfPolygons();
-
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(result.Points.size() / 3));
-  std::copy(result.Points.begin(), result.Points.end(),
-    vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0));
-  output->SetPoints(points);
-
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(result.PolygonOffsets.size()));
-  std::copy(result.PolygonOffsets.begin(), result.PolygonOffsets.end(), offsets->GetPointer(0));
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(result.PolygonVertices.size()));
-  std::copy(
-    result.PolygonVertices.begin(), result.PolygonVertices.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  output->SetPolys(polys);
-
-  vtkNew<vtkIntArray> inputIndex;
-  inputIndex->SetName("InputIndex");
-  inputIndex->SetNumberOfValues(numberOfPolygons);
-  std::copy(result.InputIndex.begin(), result.InputIndex.end(), inputIndex->GetPointer(0));
-  vtkNew<vtkIdTypeArray> inputCellId;
-  inputCellId->SetName("InputCellId");
-  inputCellId->SetNumberOfValues(numberOfPolygons);
-  for (int64_t c = 0; c < numberOfPolygons; ++c)
+  vtkCSGDataConversion::SetPolygons(
+    result.Points, result.PolygonOffsets, result.PolygonVertices, output);
+  // Kernel facets back to the input's cell ids (FacetCells).
+  std::vector<vtkIdType> inputCellIds(result.InputCellId.size());
+  for (size_t c = 0; c < inputCellIds.size(); ++c)
   {
     const FacetCells& cells = facetCells[result.InputIndex[c]];
     const int64_t facet = result.InputCellId[c];
-    inputCellId->SetValue(c, cells.empty() ? facet : cells[facet]);
+    inputCellIds[c] = cells.empty() ? facet : cells[facet];
   }
-  vtkNew<vtkUnsignedCharArray> flipped;
-  flipped->SetName("Flipped");
-  flipped->SetNumberOfValues(numberOfPolygons);
-  std::copy(result.Flipped.begin(), result.Flipped.end(), flipped->GetPointer(0));
   vtkCellData* cellData = output->GetCellData();
-  cellData->AddArray(inputIndex);
-  cellData->AddArray(inputCellId);
-  cellData->AddArray(flipped);
+  vtkCSGDataConversion::AddCellArray<vtkIntArray>(cellData, "InputIndex", result.InputIndex);
+  vtkCSGDataConversion::AddCellArray<vtkIdTypeArray>(cellData, "InputCellId", inputCellIds);
+  vtkCSGDataConversion::AddCellArray<vtkUnsignedCharArray>(cellData, "Flipped", result.Flipped);
 
+  using vtkCSGDataConversion::AddFieldArray;
   const csg::NaryBooleanStatistics& s = result.Statistics;
   vtkFieldData* fieldData = output->GetFieldData();
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "Errors", { s.Errors });
-  AddField<vtkDoubleArray, double>(fieldData, "TopologySeconds", { s.TopologySeconds });
-  AddField<vtkDoubleArray, double>(fieldData, "KdVerticesSeconds", { s.KdVerticesSeconds });
-  AddField<vtkDoubleArray, double>(fieldData, "FacetsSeconds", { s.FacetsSeconds });
-  AddField<vtkDoubleArray, double>(fieldData, "TotalSeconds", { s.TotalSeconds });
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "KdNodes", { s.KdNodes });
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "KdLeaves", { s.KdLeaves });
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "KdPrunedCells", { s.KdPrunedCells });
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "KdCopiedCells", { s.KdCopiedCells });
-  AddField<vtkIntArray, int>(fieldData, "KdMaxDepth", { s.KdMaxDepth });
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "VerticesByOrder",
+  AddFieldArray<vtkIdTypeArray>(fieldData, "Errors", { s.Errors });
+  AddFieldArray<vtkDoubleArray>(fieldData, "TopologySeconds", { s.TopologySeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "KdVerticesSeconds", { s.KdVerticesSeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "FacetsSeconds", { s.FacetsSeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "TotalSeconds", { s.TotalSeconds });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "KdNodes", { s.KdNodes });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "KdLeaves", { s.KdLeaves });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "KdPrunedCells", { s.KdPrunedCells });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "KdCopiedCells", { s.KdCopiedCells });
+  AddFieldArray<vtkIntArray>(fieldData, "KdMaxDepth", { s.KdMaxDepth });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "VerticesByOrder",
     { s.VerticesByOrder[0], s.VerticesByOrder[1], s.VerticesByOrder[2] });
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "Looplets", { s.Looplets });
-  AddField<vtkIntArray, int>(fieldData, "Threads", { s.Threads });
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "InputFacets", { s.InputFacets });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "Looplets", { s.Looplets });
+  AddFieldArray<vtkIntArray>(fieldData, "Threads", { s.Threads });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "InputFacets", { s.InputFacets });
 }
 }
 

@@ -14,4 +14,5 @@ vtk_module_add_module(vtkCSG::FiltersCSGTree
 # C++ users of vtkCSGTree::GetScene link csgTreeKernel themselves.
 vtk_module_link(vtkCSG::FiltersCSGTree
   PRIVATE
-    csgTreeKernel)
+    csgTreeKernel
+    vtkCSGDataConversion)

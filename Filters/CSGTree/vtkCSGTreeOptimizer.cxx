@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCSGTreeOptimizer.h"
 
+#include "vtkCSGDataConversion.h"
 #include "vtkCSGTree.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -14,18 +15,6 @@
 #include "csgTreeOptimizer.h"
 
 vtkStandardNewMacro(vtkCSGTreeOptimizer);
-
-namespace
-{
-template <typename ArrayType, typename Value>
-void AddFigure(vtkFieldData* fieldData, const char* name, Value value)
-{
-  vtkNew<ArrayType> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fieldData->AddArray(array);
-}
-}
 
 //------------------------------------------------------------------------------
 vtkCSGTreeOptimizer::vtkCSGTreeOptimizer()
@@ -68,17 +57,18 @@ int vtkCSGTreeOptimizer::RequestData(
   // The optimizer keeps the primitives and their ids, so their facet controls still apply.
   output->SetOpenSCADFacets(input->GetOpenSCADFacets());
 
+  using vtkCSGDataConversion::AddFieldArray;
   vtkFieldData* fd = output->GetFieldData();
-  AddFigure<vtkTypeInt64Array>(fd, "NodesBefore", stats.NodesBefore);
-  AddFigure<vtkTypeInt64Array>(fd, "NodesAfter", stats.NodesAfter);
-  AddFigure<vtkTypeInt64Array>(fd, "HeightBefore", stats.HeightBefore);
-  AddFigure<vtkTypeInt64Array>(fd, "HeightAfter", stats.HeightAfter);
-  AddFigure<vtkDoubleArray>(fd, "SAHBefore", stats.SAHBefore);
-  AddFigure<vtkDoubleArray>(fd, "SAHAfter", stats.SAHAfter);
-  AddFigure<vtkTypeInt64Array>(fd, "DuplicatedLeaves", stats.DuplicatedLeaves);
-  AddFigure<vtkTypeInt64Array>(fd, "Rotations", stats.Rotations);
-  AddFigure<vtkTypeInt64Array>(fd, "Distributions", stats.Distributions);
-  AddFigure<vtkDoubleArray>(fd, "Seconds", stats.Seconds);
+  AddFieldArray<vtkTypeInt64Array>(fd, "NodesBefore", { stats.NodesBefore });
+  AddFieldArray<vtkTypeInt64Array>(fd, "NodesAfter", { stats.NodesAfter });
+  AddFieldArray<vtkTypeInt64Array>(fd, "HeightBefore", { stats.HeightBefore });
+  AddFieldArray<vtkTypeInt64Array>(fd, "HeightAfter", { stats.HeightAfter });
+  AddFieldArray<vtkDoubleArray>(fd, "SAHBefore", { stats.SAHBefore });
+  AddFieldArray<vtkDoubleArray>(fd, "SAHAfter", { stats.SAHAfter });
+  AddFieldArray<vtkTypeInt64Array>(fd, "DuplicatedLeaves", { stats.DuplicatedLeaves });
+  AddFieldArray<vtkTypeInt64Array>(fd, "Rotations", { stats.Rotations });
+  AddFieldArray<vtkTypeInt64Array>(fd, "Distributions", { stats.Distributions });
+  AddFieldArray<vtkDoubleArray>(fd, "Seconds", { stats.Seconds });
   return 1;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCSGTreeToPolyData.h"
 
+#include "vtkCSGDataConversion.h"
 #include "vtkCSGTree.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -64,54 +65,21 @@ int64_t ExpectedBooleans(const csg::Scene& s, int g)
   return booleans + (meshes[s.Root] > 1 ? 1 : 0);
 }
 
-template <class ArrayType, class Value>
-void AddField(vtkFieldData* fieldData, const char* name, Value value)
-{
-  vtkNew<ArrayType> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fieldData->AddArray(array);
-}
-
-template <class ArrayType, class Value>
-void AddCellArray(vtkCellData* cellData, const char* name, const std::vector<Value>& values)
-{
-  vtkNew<ArrayType> array;
-  array->SetName(name);
-  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
-  cellData->AddArray(array);
-}
-
 void ConvertResult(const csg::TreeToMeshResult& result, vtkPolyData* output)
 {
   const csg::Mesh& m = result.Surface;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(m.GetNumberOfPoints()));
-  std::copy(
-    m.Points.begin(), m.Points.end(), vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0));
-  output->SetPoints(points);
-
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(m.FacetOffsets.size()));
-  std::copy(m.FacetOffsets.begin(), m.FacetOffsets.end(), offsets->GetPointer(0));
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(m.FacetVertices.size()));
-  std::copy(m.FacetVertices.begin(), m.FacetVertices.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  output->SetPolys(polys);
-
+  vtkCSGDataConversion::SetPolygons(m.Points, m.FacetOffsets, m.FacetVertices, output);
+  using vtkCSGDataConversion::AddCellArray;
+  using vtkCSGDataConversion::AddFieldArray;
   vtkCellData* cellData = output->GetCellData();
   AddCellArray<vtkIntArray>(cellData, "PrimitiveId", result.PrimitiveId);
   AddCellArray<vtkIntArray>(cellData, "FaceId", result.FaceId);
   AddCellArray<vtkUnsignedCharArray>(cellData, "Flipped", result.Flipped);
 
   vtkFieldData* fieldData = output->GetFieldData();
-  AddField<vtkIdTypeArray>(fieldData, "Booleans", result.Booleans);
-  AddField<vtkIdTypeArray>(fieldData, "Errors", result.Errors);
-  AddField<vtkDoubleArray>(fieldData, "Seconds", result.Seconds);
+  AddFieldArray<vtkIdTypeArray>(fieldData, "Booleans", { result.Booleans });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "Errors", { result.Errors });
+  AddFieldArray<vtkDoubleArray>(fieldData, "Seconds", { result.Seconds });
 }
 }
 

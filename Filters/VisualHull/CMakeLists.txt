@@ -10,4 +10,5 @@ vtk_module_add_module(vtkCSG::FiltersVisualHull
 # The kernel (and OpenCV, OpenVDB behind it) stays out of the public headers.
 vtk_module_link(vtkCSG::FiltersVisualHull
   PRIVATE
-    csgVisualHullKernel)
+    csgVisualHullKernel
+    vtkCSGDataConversion)

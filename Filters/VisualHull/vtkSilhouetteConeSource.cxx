@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSilhouetteConeSource.h"
 
+#include "vtkCSGDataConversion.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -20,17 +21,6 @@
 #include <array>
 
 vtkStandardNewMacro(vtkSilhouetteConeSource);
-
-namespace
-{
-void AddCount(vtkFieldData* fieldData, const char* name, int value)
-{
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fieldData->AddArray(array);
-}
-}
 
 //------------------------------------------------------------------------------
 vtkSilhouetteConeSource::vtkSilhouetteConeSource()
@@ -163,15 +153,17 @@ int vtkSilhouetteConeSource::RequestData(
     vtkErrorMacro("Cone: " << error);
     return 1;
   }
-  vtkVisualHullConversion::MeshToPolyData(cone, output);
+  vtkCSGDataConversion::SetPolygons(cone.Points, cone.FacetOffsets, cone.FacetVertices, output);
   int holes = 0;
   for (const csg::SilhouetteRegion& region : silhouette.Regions)
   {
     holes += static_cast<int>(region.Holes.size());
   }
-  AddCount(output->GetFieldData(), "Regions", static_cast<int>(silhouette.Regions.size()));
-  AddCount(output->GetFieldData(), "Holes", holes);
-  AddCount(output->GetFieldData(), "ConeFacets", static_cast<int>(cone.GetNumberOfFacets()));
+  using vtkCSGDataConversion::AddFieldArray;
+  vtkFieldData* fieldData = output->GetFieldData();
+  AddFieldArray<vtkIntArray>(fieldData, "Regions", { static_cast<int>(silhouette.Regions.size()) });
+  AddFieldArray<vtkIntArray>(fieldData, "Holes", { holes });
+  AddFieldArray<vtkIntArray>(fieldData, "ConeFacets", { static_cast<int>(cone.GetNumberOfFacets()) });
   this->UpdateProgress(1.0);
   return 1;
 }

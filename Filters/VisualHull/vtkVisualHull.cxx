@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkVisualHull.h"
 
+#include "vtkCSGDataConversion.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -28,15 +29,6 @@ constexpr double SilhouetteProgress = 0.2;
 double SecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-template <class ArrayType, class Value>
-void AddField(vtkFieldData* fieldData, const char* name, Value value)
-{
-  vtkNew<ArrayType> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fieldData->AddArray(array);
 }
 }
 
@@ -163,19 +155,21 @@ int vtkVisualHull::RequestData(
     return 1;
   }
 
-  vtkVisualHullConversion::MeshToPolyData(result.Hull, output);
+  vtkCSGDataConversion::SetPolygons(
+    result.Hull.Points, result.Hull.FacetOffsets, result.Hull.FacetVertices, output);
+  using vtkCSGDataConversion::AddFieldArray;
   const csg::VisualHullStatistics& s = result.Statistics;
   vtkFieldData* fieldData = output->GetFieldData();
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "Cones", s.Cones);
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "ConeFacets", s.ConeFacets);
-  AddField<vtkDoubleArray>(fieldData, "SilhouetteSeconds", silhouetteSeconds);
-  AddField<vtkDoubleArray>(fieldData, "ConeSeconds", s.ConeSeconds);
-  AddField<vtkDoubleArray>(fieldData, "BooleanSeconds", s.BooleanSeconds);
-  AddField<vtkDoubleArray>(fieldData, "TopologySeconds", s.Boolean.TopologySeconds);
-  AddField<vtkDoubleArray>(fieldData, "KdVerticesSeconds", s.Boolean.KdVerticesSeconds);
-  AddField<vtkDoubleArray>(fieldData, "FacetsSeconds", s.Boolean.FacetsSeconds);
-  AddField<vtkDoubleArray>(fieldData, "TotalSeconds", SecondsSince(start));
-  AddField<vtkIdTypeArray, vtkIdType>(fieldData, "Errors", s.Boolean.Errors);
+  AddFieldArray<vtkIdTypeArray>(fieldData, "Cones", { s.Cones });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "ConeFacets", { s.ConeFacets });
+  AddFieldArray<vtkDoubleArray>(fieldData, "SilhouetteSeconds", { silhouetteSeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "ConeSeconds", { s.ConeSeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "BooleanSeconds", { s.BooleanSeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "TopologySeconds", { s.Boolean.TopologySeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "KdVerticesSeconds", { s.Boolean.KdVerticesSeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "FacetsSeconds", { s.Boolean.FacetsSeconds });
+  AddFieldArray<vtkDoubleArray>(fieldData, "TotalSeconds", { SecondsSince(start) });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "Errors", { s.Boolean.Errors });
   this->UpdateProgress(1.0);
   return 1;
 }

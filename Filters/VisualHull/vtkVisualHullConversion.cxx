@@ -21,24 +21,6 @@
 
 namespace vtkVisualHullConversion
 {
-void MeshToPolyData(const csg::Mesh& mesh, vtkPolyData* output)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh.GetNumberOfPoints());
-  std::copy(mesh.Points.begin(), mesh.Points.end(),
-    vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0));
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(mesh.FacetOffsets.size()));
-  std::copy(mesh.FacetOffsets.begin(), mesh.FacetOffsets.end(), offsets->GetPointer(0));
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(mesh.FacetVertices.size()));
-  std::copy(mesh.FacetVertices.begin(), mesh.FacetVertices.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  output->SetPoints(points);
-  output->SetPolys(polys);
-}
-
 bool PolyDataToMesh(vtkPolyData* input, csg::Mesh& mesh, std::string* error)
 {
   if (!input || input->GetNumberOfPolys() == 0 ||

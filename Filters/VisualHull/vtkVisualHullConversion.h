@@ -17,9 +17,6 @@ class vtkSilhouetteAlgorithm;
 
 namespace vtkVisualHullConversion
 {
-/** The kernel mesh's points and facets into `output` (double precision points). */
-void MeshToPolyData(const csg::Mesh& mesh, vtkPolyData* output);
-
 /** The polygons of `input`; false with a message when it has none, or other kinds of cells.
  * Closedness and orientation are the kernel's to check. */
 bool PolyDataToMesh(vtkPolyData* input, csg::Mesh& mesh, std::string* error);

@@ -6,6 +6,7 @@ include(GNUInstallDirs)
 add_subdirectory(Filters/Boolean/Kernel)
 add_subdirectory(Filters/CSGTree/Kernel)
 add_subdirectory(Rendering/CSG/Kernel)
+add_subdirectory(Common)
 
 find_path(ParaView_DIR paraview-config.cmake
   PATH_SUFFIXES "lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11"
