@@ -26,21 +26,6 @@
 
 namespace vtkcsg
 {
-void ParseImageSize(const std::string& text, int& width, int& height)
-{
-  const size_t x = text.find('x');
-  if (x == std::string::npos)
-  {
-    throw UsageError("--size needs WxH, e.g. 1280x720, not '" + text + "'");
-  }
-  width = static_cast<int>(ParseInteger("--size width", text.substr(0, x), 1));
-  height = static_cast<int>(ParseInteger("--size height", text.substr(x + 1), 1));
-  if (width > (1 << 15) || height > (1 << 15))
-  {
-    throw UsageError("--size: at most 32768 pixels a side");
-  }
-}
-
 std::vector<double> ParseCamera(const std::string& text)
 {
   std::vector<double> camera = ParseNumbers("--camera", text, 10, ',');

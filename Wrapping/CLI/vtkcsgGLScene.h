@@ -22,9 +22,6 @@ namespace vtkcsg
 {
 class MessageWindow;
 
-/** `--size WxH`; a UsageError unless both are in [1, 32768]. */
-void ParseImageSize(const std::string& text, int& width, int& height);
-
 /** `--camera px,py,pz,fx,fy,fz,ux,uy,uz,angle`; a UsageError for a bad count or angle. */
 std::vector<double> ParseCamera(const std::string& text);
 

@@ -196,4 +196,19 @@ long long ParseInteger(const std::string& option, const std::string& text, long 
   }
   return value;
 }
+
+void ParseImageSize(const std::string& text, int& width, int& height, int minimum)
+{
+  const size_t x = text.find('x');
+  if (x == std::string::npos)
+  {
+    throw UsageError("--size needs WxH, e.g. 1280x720, not '" + text + "'");
+  }
+  width = static_cast<int>(ParseInteger("--size width", text.substr(0, x), minimum));
+  height = static_cast<int>(ParseInteger("--size height", text.substr(x + 1), minimum));
+  if (width > (1 << 15) || height > (1 << 15))
+  {
+    throw UsageError("--size: at most 32768 pixels a side");
+  }
+}
 }

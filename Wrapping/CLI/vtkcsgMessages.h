@@ -87,6 +87,9 @@ private:
 
 /** `text` as an integer of at least `minimum`; throws a UsageError naming `option`. */
 long long ParseInteger(const std::string& option, const std::string& text, long long minimum);
+
+/** `--size WxH`; a UsageError unless both are in [minimum, 32768]. */
+void ParseImageSize(const std::string& text, int& width, int& height, int minimum = 1);
 }
 
 #endif

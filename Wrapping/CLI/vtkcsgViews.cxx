@@ -65,13 +65,7 @@ bool ParseArguments(int argc, char* argv[], ViewsArguments& args)
       args.Count = static_cast<int>(ParseInteger(o, v, 1));
     })
     .AddOption({ "--size" }, [&](const std::string&, const std::string& size) {
-      const size_t x = size.find('x');
-      if (x == std::string::npos)
-      {
-        throw UsageError("--size needs WxH, e.g. 128x128, not '" + size + "'");
-      }
-      args.Width = static_cast<int>(ParseInteger("--size width", size.substr(0, x), 8));
-      args.Height = static_cast<int>(ParseInteger("--size height", size.substr(x + 1), 8));
+      ParseImageSize(size, args.Width, args.Height, 8); // silhouettes need a few pixels
     })
     .AddOption({ "--distance" }, [&](const std::string&, const std::string& text) {
       size_t used = 0;
