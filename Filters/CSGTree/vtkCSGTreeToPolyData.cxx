@@ -36,32 +36,22 @@ int64_t ExpectedBooleans(const csg::Scene& s, int g)
 {
   std::vector<int64_t> meshes(s.Nodes.size(), 0);
   int64_t booleans = 0;
-  std::vector<std::pair<int32_t, bool>> stack{ { s.Root, false } };
-  while (!stack.empty())
-  {
-    const auto [node, childrenDone] = stack.back();
-    stack.pop_back();
-    const csg::Node& n = s.Nodes[node];
-    if (n.Type == csg::NodeType::Primitive)
-    {
+  csg::VisitPostOrder(
+    s, s.Root,
+    [&](int32_t node) {
       meshes[node] = 1;
-    }
-    else if (!childrenDone)
-    {
-      stack.push_back({ node, true });
-      stack.push_back({ n.Right, false });
-      stack.push_back({ n.Left, false });
-    }
-    else
-    {
+      return true;
+    },
+    [&](int32_t node) {
+      const csg::Node& n = s.Nodes[node];
       meshes[node] = meshes[n.Left] + meshes[n.Right];
       if (g > 0 && meshes[node] >= g)
       {
         ++booleans;
         meshes[node] = 1;
       }
-    }
-  }
+      return true;
+    });
   return booleans + (meshes[s.Root] > 1 ? 1 : 0);
 }
 

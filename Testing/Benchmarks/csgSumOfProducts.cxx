@@ -79,54 +79,44 @@ SumOfProducts NormalizeToProducts(const Scene& scene, int64_t maxLiterals)
     result.Complete = true;
     return result;
   }
-  // Post-order with an explicit stack: trees may be a million levels deep.
   std::vector<NormalForm> done(scene.Nodes.size());
-  std::vector<std::pair<int32_t, bool>> stack{ { scene.Root, false } };
   bool complete = true;
-  while (!stack.empty() && complete)
-  {
-    const auto [node, childrenDone] = stack.back();
-    stack.pop_back();
-    const Node& n = scene.Nodes[node];
-    if (n.Type == NodeType::Primitive)
-    {
-      done[node] = { { { n.Primitive } }, 1 };
-      continue;
-    }
-    if (!childrenDone)
-    {
-      stack.push_back({ node, true });
-      stack.push_back({ n.Right, false });
-      stack.push_back({ n.Left, false });
-      continue;
-    }
-    NormalForm left = std::move(done[n.Left]), right = std::move(done[n.Right]);
-    done[n.Left] = {};
-    done[n.Right] = {};
-    if (n.Type == NodeType::Union)
-    {
-      left.Terms.insert(left.Terms.end(), std::make_move_iterator(right.Terms.begin()),
-        std::make_move_iterator(right.Terms.end()));
-      left.Literals += right.Literals;
-      complete = left.Literals <= maxLiterals;
-      done[node] = std::move(left);
-    }
-    else if (n.Type == NodeType::Intersection)
-    {
-      const auto pa = static_cast<int64_t>(left.Terms.size());
-      const auto pb = static_cast<int64_t>(right.Terms.size());
-      complete = pb * left.Literals + pa * right.Literals <= maxLiterals;
-      if (complete)
+  VisitPostOrder(
+    scene, scene.Root,
+    [&](int32_t node) {
+      done[node] = { { { scene.Nodes[node].Primitive } }, 1 };
+      return true;
+    },
+    [&](int32_t node) {
+      const Node& n = scene.Nodes[node];
+      NormalForm left = std::move(done[n.Left]), right = std::move(done[n.Right]);
+      done[n.Left] = {};
+      done[n.Right] = {};
+      if (n.Type == NodeType::Union)
       {
-        done[node] = Intersect(left, right);
+        left.Terms.insert(left.Terms.end(), std::make_move_iterator(right.Terms.begin()),
+          std::make_move_iterator(right.Terms.end()));
+        left.Literals += right.Literals;
+        complete = left.Literals <= maxLiterals;
+        done[node] = std::move(left);
       }
-    }
-    else
-    {
-      complete = Subtract(left, right, maxLiterals);
-      done[node] = std::move(left);
-    }
-  }
+      else if (n.Type == NodeType::Intersection)
+      {
+        const auto pa = static_cast<int64_t>(left.Terms.size());
+        const auto pb = static_cast<int64_t>(right.Terms.size());
+        complete = pb * left.Literals + pa * right.Literals <= maxLiterals;
+        if (complete)
+        {
+          done[node] = Intersect(left, right);
+        }
+      }
+      else
+      {
+        complete = Subtract(left, right, maxLiterals);
+        done[node] = std::move(left);
+      }
+      return complete;
+    });
   result.Complete = complete;
   if (complete)
   {

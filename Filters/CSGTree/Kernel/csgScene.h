@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace csg
@@ -155,6 +156,42 @@ struct Scene
  * The CPU reference tracer and the GPU views frame alike through it.
  */
 bool FramingBounds(const Scene& scene, Box& box);
+
+/**
+ * The subtree at `root` in post-order (children first, left before right) with an explicit
+ * stack, since trees may be a million levels deep: `leaf(node)` at each primitive leaf,
+ * `combine(node)` at each operation once both children are done. Either returning false
+ * stops the walk, and then so does this.
+ */
+template <class Leaf, class Combine>
+bool VisitPostOrder(const Scene& scene, int32_t root, Leaf&& leaf, Combine&& combine)
+{
+  std::vector<std::pair<int32_t, bool>> stack{ { root, false } };
+  while (!stack.empty())
+  {
+    const auto [node, childrenDone] = stack.back();
+    stack.pop_back();
+    const Node& n = scene.Nodes[node];
+    if (n.Type == NodeType::Primitive)
+    {
+      if (!leaf(node))
+      {
+        return false;
+      }
+    }
+    else if (!childrenDone)
+    {
+      stack.push_back({ node, true });
+      stack.push_back({ n.Right, false });
+      stack.push_back({ n.Left, false });
+    }
+    else if (!combine(node))
+    {
+      return false;
+    }
+  }
+  return true;
+}
 }
 
 #endif

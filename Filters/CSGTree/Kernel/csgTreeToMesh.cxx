@@ -260,36 +260,30 @@ TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options
   const Scene& tree = rebalance ? balanced : scene;
   Evaluator evaluator(tree, options, result);
 
-  // Post-order with an explicit stack; partial results wait on a second stack.
-  std::vector<std::pair<int32_t, bool>> stack{ { tree.Root, false } };
+  // Partial results wait on a stack of their own.
   std::vector<Partial> done;
-  while (!stack.empty())
-  {
-    const auto [node, childrenDone] = stack.back();
-    stack.pop_back();
-    const Node& n = tree.Nodes[node];
-    if (n.Type == NodeType::Primitive)
-    {
+  const bool evaluated = VisitPostOrder(
+    tree, tree.Root,
+    [&](int32_t node) {
       done.push_back(evaluator.Leaf(node));
-      continue;
-    }
-    if (!childrenDone)
-    {
-      stack.push_back({ node, true });
-      stack.push_back({ n.Right, false });
-      stack.push_back({ n.Left, false });
-      continue;
-    }
-    Partial right = std::move(done.back());
-    done.pop_back();
-    Partial left = std::move(done.back());
-    done.pop_back();
-    Partial combined;
-    if (!evaluator.Combine(n.Type, std::move(left), std::move(right), combined))
-    {
-      return result;
-    }
-    done.push_back(std::move(combined));
+      return true;
+    },
+    [&](int32_t node) {
+      Partial right = std::move(done.back());
+      done.pop_back();
+      Partial left = std::move(done.back());
+      done.pop_back();
+      Partial combined;
+      if (!evaluator.Combine(tree.Nodes[node].Type, std::move(left), std::move(right), combined))
+      {
+        return false;
+      }
+      done.push_back(std::move(combined));
+      return true;
+    });
+  if (!evaluated)
+  {
+    return result;
   }
   Partial& root = done.back();
   if (!evaluator.Evaluate(root))
