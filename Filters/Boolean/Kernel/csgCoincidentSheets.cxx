@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 
 #include <tbb/parallel_sort.h>
 
@@ -358,7 +359,62 @@ void DropDanglingSlivers(OutputPolygons& p, double tinyArea)
   p = std::move(kept);
 }
 
-int64_t CloseTJunctions(OutputPolygons& p, double tolerance)
+void DropExcessSlivers(OutputPolygons& p, double tinyArea)
+{
+  const int64_t count = static_cast<int64_t>(p.Facet.size());
+  std::vector<int64_t> flat;
+  for (int64_t k = 0; k < count; ++k)
+  {
+    if (Area(p, k) <= tinyArea)
+    {
+      flat.push_back(k);
+    }
+  }
+  if (flat.empty())
+  {
+    return;
+  }
+  std::map<std::pair<int64_t, int64_t>, int64_t> walks;
+  auto forEachEdge = [&](int64_t k, auto&& visit) {
+    for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
+    {
+      visit(p.Ids[c], p.Ids[c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k]]);
+    }
+  };
+  for (int64_t k = 0; k < count; ++k)
+  {
+    forEachEdge(k, [&](int64_t a, int64_t b) { ++walks[{ a, b }]; });
+  }
+  std::vector<uint8_t> removed(count, 0);
+  for (int64_t k : flat)
+  {
+    bool excess = true;
+    forEachEdge(k, [&](int64_t a, int64_t b) {
+      const auto back = walks.find({ b, a });
+      excess = excess && walks[{ a, b }] > (back == walks.end() ? 0 : back->second);
+    });
+    if (excess)
+    {
+      removed[k] = 1;
+      forEachEdge(k, [&](int64_t a, int64_t b) { --walks[{ a, b }]; });
+    }
+  }
+  OutputPolygons kept;
+  kept.Points = std::move(p.Points);
+  for (int64_t k = 0; k < count; ++k)
+  {
+    if (!removed[k])
+    {
+      kept.Ids.insert(kept.Ids.end(), p.Ids.begin() + p.Offsets[k], p.Ids.begin() + p.Offsets[k + 1]);
+      kept.Offsets.push_back(static_cast<int64_t>(kept.Ids.size()));
+      kept.Facet.push_back(p.Facet[k]);
+      kept.Flipped.push_back(p.Flipped[k]);
+    }
+  }
+  p = std::move(kept);
+}
+
+int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
 {
   const int64_t count = static_cast<int64_t>(p.Facet.size());
   struct Walk
@@ -469,6 +525,46 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance)
     }
     used[chain[0]] = 1;
     ++split;
+  }
+  std::vector<int64_t> ends;
+  for (size_t e = 0; e < open.size(); ++e)
+  {
+    if (!used[e])
+    {
+      ends.push_back(open[e].From);
+      ends.push_back(open[e].To);
+    }
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  std::vector<std::pair<double, int64_t>> along;
+  for (size_t e = 0; e < open.size(); ++e)
+  {
+    if (used[e])
+    {
+      continue;
+    }
+    const Vec3 a = Point(p, open[e].From), ab = Point(p, open[e].To) - a;
+    const double length2 = Dot(ab, ab);
+    along.clear();
+    for (int64_t id : ends)
+    {
+      const Vec3 x = Point(p, id) - a;
+      const double u = Dot(x, ab) / length2;
+      if (id != open[e].From && id != open[e].To && u > 0 && u < 1 && Norm(x - u * ab) <= onEdge)
+      {
+        along.emplace_back(u, id);
+      }
+    }
+    if (!along.empty())
+    {
+      std::sort(along.begin(), along.end());
+      for (const auto& [u, id] : along)
+      {
+        inserted[open[e].Corner].push_back(id);
+      }
+      ++split;
+    }
   }
   if (split == 0)
   {

@@ -37,14 +37,22 @@ bool CancelCoincidentSheets(const Topology& topology, OutputPolygons& polygons);
 void DropDanglingSlivers(OutputPolygons& polygons, double tinyArea);
 
 /**
+ * Zero-area polygons each edge of which is walked more often than its reverse: a fin along
+ * one line that T-junction closing left over where the line's other polygons match already.
+ */
+void DropExcessSlivers(OutputPolygons& polygons, double tinyArea);
+
+/**
  * T-junctions the jitter leaves where an edge of one input lies in a facet of another (the
  * equators of two spheres on one axis: an input edge crosses the other's plane at an
  * arbitrary point, which one facet along the edge has and the other lacks): an edge walked
- * one way only, with a chain of such edges back along it through points within `tolerance`
- * of it, gets those points. Triangles that do are tessellated again. Returns the number of
- * edges split.
+ * more often one way than the other, with a chain of such edges back along it through points
+ * within `tolerance` of it, gets those points. An edge left without such a chain (two
+ * T-junctions interlocked on one line, each edge lacking the other's end) gets the end points
+ * of such edges that lie within `onEdge` of it. Triangles that do are tessellated again.
+ * Returns the number of edges split.
  */
-int64_t CloseTJunctions(OutputPolygons& polygons, double tolerance);
+int64_t CloseTJunctions(OutputPolygons& polygons, double tolerance, double onEdge);
 }
 
 #endif

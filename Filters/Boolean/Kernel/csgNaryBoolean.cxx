@@ -295,7 +295,8 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   if (stats.CollapsedVertices > 0 || cancelled)
   {
     DropDanglingSlivers(output, 1e-12 * topology.Bounds.Diagonal() * topology.Bounds.Diagonal());
-    CloseTJunctions(output, 1e-4 * topology.Bounds.Diagonal());
+    CloseTJunctions(output, 1e-4 * topology.Bounds.Diagonal(), weldTolerance);
+    DropExcessSlivers(output, 1e-12 * topology.Bounds.Diagonal() * topology.Bounds.Diagonal());
   }
   result.Points = std::move(output.Points);
   result.PolygonOffsets = std::move(output.Offsets);
