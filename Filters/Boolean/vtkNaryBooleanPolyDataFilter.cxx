@@ -192,13 +192,17 @@ bool CheckClosedManifold(const csg::Mesh& mesh, const FacetCells& facetCells, st
             << " is used by cell " << cellOf(first->Facet) << " only";
         return false;
       }
-      if (last - first > 2)
+      // Solids that touch along an edge (as a boolean's output may) walk it as often each
+      // way; the kernel pairs the cells around it.
+      const auto forward = std::count_if(first, last, [](const EdgeUse& u) { return u.Forward; });
+      if (last - first > 2 && 2 * forward != last - first)
       {
         why << "is not manifold: the edge between points " << low << " and " << first->High
-            << " is used by " << last - first << " cells";
+            << " is used by " << last - first << " cells, " << forward << " of them from "
+            << low << " to " << first->High;
         return false;
       }
-      if (first->Forward == (first + 1)->Forward)
+      if (last - first == 2 && first->Forward == (first + 1)->Forward)
       {
         why << "is not consistently oriented: cells " << cellOf(first->Facet) << " and "
             << cellOf((first + 1)->Facet) << " both walk the edge between points " << low

@@ -11,9 +11,10 @@
  * Combinations of N Solids" (2015); this class only converts data.
  *
  * All inputs connect to the single repeatable input port. Each must be a
- * closed, consistently oriented 2-manifold of polygons (or triangle strips)
- * with finite coordinates; anything else is reported with vtkErrorMacro and
- * gives an empty output.
+ * closed, consistently oriented surface of polygons (or triangle strips) with
+ * finite coordinates: a 2-manifold, or solids touching along edges (each such
+ * edge walked as often one way as the other, as this filter's own output may
+ * be); anything else is reported with vtkErrorMacro and gives an empty output.
  *
  * The output shares points between its facets and carries, per cell,
  * `InputIndex` (the input the facet lies on), `InputCellId` (the cell of that

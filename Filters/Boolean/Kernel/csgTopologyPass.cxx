@@ -341,6 +341,51 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, int32_t f
 }
 
 /**
+ * A non-manifold edge of one input, walked k times each way (solids of one input that touch
+ * along it, as booleans leave them): the facets around it, in angular order about the edge,
+ * are paired across the wedges inside the solid, so each sheet through the edge stays a
+ * manifold sheet of its own.
+ */
+void PairAroundEdge(Topology& t, DirectedEdge* uses, size_t count, const std::vector<int32_t>& slotFacet)
+{
+  const Vec3 &a = t.Points[uses[0].lo], &b = t.Points[uses[0].hi];
+  const Vec3 axis = Normalized(b - a);
+  // A frame about the edge: u across it, v = axis x u.
+  const Vec3 any = std::fabs(axis.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  const Vec3 u = Normalized(Cross(axis, any)), v = Cross(axis, u);
+  struct Around
+  {
+    double Angle;
+    size_t Use;
+  };
+  std::vector<Around> around(count);
+  for (size_t k = 0; k < count; ++k)
+  {
+    // The facet lies to the left of the direction it walks the edge in, seen from outside.
+    const Vec3& n = t.Planes[slotFacet[uses[k].slot]].n;
+    const Vec3 inward = Cross(n, uses[k].forward ? axis : -axis);
+    around[k] = { std::atan2(Dot(inward, v), Dot(inward, u)), k };
+  }
+  std::sort(around.begin(), around.end(),
+    [](const Around& x, const Around& y) { return x.Angle < y.Angle; });
+  // Turning about the axis, the wedge after a facet is inside when its normal points back.
+  size_t first = 0;
+  {
+    const DirectedEdge& e = uses[around[0].Use];
+    const Vec3& n = t.Planes[slotFacet[e.slot]].n;
+    const Vec3 inward = Cross(n, e.forward ? axis : -axis);
+    first = Dot(n, Cross(axis, inward)) < 0 ? 0 : 1;
+  }
+  for (size_t k = first; k < first + count; k += 2)
+  {
+    const DirectedEdge& x = uses[around[k % count].Use];
+    const DirectedEdge& y = uses[around[(k + 1) % count].Use];
+    t.FacetNeighbors[x.slot] = slotFacet[y.slot];
+    t.FacetNeighbors[y.slot] = slotFacet[x.slot];
+  }
+}
+
+/**
  * Edge adjacency of input `m` (points [firstPoint, endPoint)): each undirected edge used
  * exactly twice, once in each direction. The edges are ordered by (lo, hi, slot): a counting
  * sort on lo, then a sort of each point's few.
@@ -388,6 +433,14 @@ std::string LinkEdges(Topology& t, int m, int32_t firstPoint, int32_t endPoint, 
     if (edges[e].lo == edges[e].hi)
     {
       return "input " + std::to_string(m) + " has a repeated point in a cell";
+    }
+    if (same - e > 2 &&
+      2 * static_cast<size_t>(std::count_if(edges.begin() + e, edges.begin() + same,
+            [](const DirectedEdge& x) { return x.forward; })) == same - e)
+    {
+      PairAroundEdge(t, &edges[e], same - e, slotFacet);
+      e = same;
+      continue;
     }
     if (same - e != 2 || edges[e].forward == edges[e + 1].forward)
     {

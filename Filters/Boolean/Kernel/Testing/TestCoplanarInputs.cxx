@@ -56,6 +56,86 @@ void Check(const std::string& name, const std::vector<csg::Mesh>& inputs, const 
 }
 }
 
+/** Directed edges walked more often one way than the other: 0 for a closed surface, manifold
+ * or not (solids meeting along an edge walk it twice each way). */
+int64_t UnbalancedEdges(const csg::NaryBooleanResult& r)
+{
+  std::map<std::pair<int64_t, int64_t>, int> walks;
+  for (int64_t p = 0; p < r.GetNumberOfPolygons(); ++p)
+  {
+    const int64_t begin = r.PolygonOffsets[p], end = r.PolygonOffsets[p + 1];
+    for (int64_t k = begin; k < end; ++k)
+    {
+      ++walks[{ r.PolygonVertices[k], r.PolygonVertices[k + 1 < end ? k + 1 : begin] }];
+    }
+  }
+  int64_t unbalanced = 0;
+  for (const auto& [edge, count] : walks)
+  {
+    const auto back = walks.find({ edge.second, edge.first });
+    unbalanced += back == walks.end() || back->second != count;
+  }
+  return unbalanced;
+}
+
+double Volume(const csg::NaryBooleanResult& r)
+{
+  csg::Mesh m;
+  m.Points = r.Points;
+  m.FacetOffsets = r.PolygonOffsets;
+  m.FacetVertices = r.PolygonVertices;
+  return csg::MeshVolume(m);
+}
+
+/**
+ * One input that is two cubes touching along an edge (a closed surface whose edge is walked
+ * twice each way, as an earlier boolean leaves it), with a box across that edge.
+ */
+void CheckTouchingCubes()
+{
+  csg::Mesh touching = Box(0, 0, 0, 1, 1, 1);
+  const csg::Mesh second = Box(1, 1, 0, 2, 2, 1);
+  std::vector<int64_t> ids;
+  for (int64_t p = 0; p < second.GetNumberOfPoints(); ++p)
+  {
+    const double* q = &second.Points[3 * p];
+    int64_t id = -1;
+    for (int64_t o = 0; o < touching.GetNumberOfPoints() && id < 0; ++o)
+    {
+      const double* r = &touching.Points[3 * o];
+      id = r[0] == q[0] && r[1] == q[1] && r[2] == q[2] ? o : -1;
+    }
+    ids.push_back(id >= 0 ? id : touching.AddPoint(q[0], q[1], q[2]));
+  }
+  for (int64_t f = 0; f < second.GetNumberOfFacets(); ++f)
+  {
+    std::vector<int64_t> facet;
+    for (int64_t k = second.FacetOffsets[f]; k < second.FacetOffsets[f + 1]; ++k)
+    {
+      facet.push_back(ids[second.FacetVertices[k]]);
+    }
+    touching.AddFacet(facet.begin(), facet.end());
+  }
+  const csg::Mesh across = Box(0.5, 0.5, 0.25, 1.5, 1.5, 0.75);
+  const struct
+  {
+    const char* Expression;
+    double Volume;
+  } cases[] = { { "0 | 1", 2.25 }, { "0 - 1", 1.75 }, { "0 & 1", 0.25 }, { "1 - 0", 0.25 } };
+  for (const auto& c : cases)
+  {
+    for (uint64_t seed = 0; seed < 4; ++seed)
+    {
+      const csg::NaryBooleanResult r = Run({ touching, across }, c.Expression, seed);
+      const int64_t unbalanced = UnbalancedEdges(r);
+      const double v = Volume(r);
+      CSG_CHECK(r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - c.Volume) <= 1e-12,
+        "touching cubes %s seed %d: %s, %lld errors, %lld unbalanced edges, volume %.15g", c.Expression,
+        int(seed), r.ErrorMessage.c_str(), (long long)r.Statistics.Errors, (long long)unbalanced, v);
+    }
+  }
+}
+
 /**
  * Six boxes on a 4-unit grid: many faces shared at once, and edges where the exact result is
  * not a manifold (solids meeting along an edge only), which then has every directed edge
@@ -91,26 +171,8 @@ void CheckGridBoxes(const std::string& name, const std::vector<std::array<int, 6
   for (uint64_t seed = 0; seed < 8; ++seed)
   {
     const csg::NaryBooleanResult r = Run(inputs, expression, seed);
-    std::map<std::pair<int64_t, int64_t>, int> walks;
-    for (int64_t p = 0; p < r.GetNumberOfPolygons(); ++p)
-    {
-      const int64_t begin = r.PolygonOffsets[p], end = r.PolygonOffsets[p + 1];
-      for (int64_t k = begin; k < end; ++k)
-      {
-        ++walks[{ r.PolygonVertices[k], r.PolygonVertices[k + 1 < end ? k + 1 : begin] }];
-      }
-    }
-    int64_t unbalanced = 0;
-    for (const auto& [edge, count] : walks)
-    {
-      const auto back = walks.find({ edge.second, edge.first });
-      unbalanced += back == walks.end() || back->second != count;
-    }
-    csg::Mesh m;
-    m.Points = r.Points;
-    m.FacetOffsets = r.PolygonOffsets;
-    m.FacetVertices = r.PolygonVertices;
-    const double v = csg::MeshVolume(m);
+    const int64_t unbalanced = UnbalancedEdges(r);
+    const double v = Volume(r);
     CSG_CHECK(r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - cells) <= 1e-12,
       "%s seed %d: %lld errors, %lld unbalanced edges, volume %.15g, expected %g", name.c_str(),
       int(seed), (long long)r.Statistics.Errors, (long long)unbalanced, v, cells);
@@ -169,5 +231,6 @@ int main()
     { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 },
       { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } },
     "min2");
+  CheckTouchingCubes();
   return csgtest::Finish("TestCoplanarInputs");
 }

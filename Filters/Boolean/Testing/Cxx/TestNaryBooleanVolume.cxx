@@ -165,5 +165,20 @@ int TestNaryBooleanVolume(int, char*[])
       break;
     }
   }
+
+  // A pipeline: boxes touching along an edge unite into a surface that walks the edge twice
+  // each way, which the next filter takes in.
+  vtkNew<vtkNaryBooleanPolyDataFilter> touching;
+  touching->AddInputData(MakeBox(0, 1, 0, 1, 0, 1));
+  touching->AddInputData(MakeBox(1, 2, 1, 2, 0, 1));
+  vtkNew<vtkNaryBooleanPolyDataFilter> chained;
+  chained->AddInputConnection(touching->GetOutputPort());
+  chained->AddInputData(MakeBox(0.5, 1.5, 0.5, 1.5, 0.25, 0.75));
+  chained->SetExpression("0 - 1");
+  chained->Update();
+  vtkDataArray* errors = chained->GetOutput()->GetFieldData()->GetArray("Errors");
+  const double volume = vtkCSGTesting::Volume(chained->GetOutput());
+  ok &= Check(errors && errors->GetComponent(0, 0) == 0 && std::abs(volume - 1.75) <= 1e-9,
+    "touching boxes, then a box across their edge subtracted: volume " + std::to_string(volume));
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
