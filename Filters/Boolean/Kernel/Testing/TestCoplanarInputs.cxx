@@ -38,11 +38,7 @@ void Check(const std::string& name, const std::vector<csg::Mesh>& inputs, const 
     const csg::NaryBooleanResult r = Run(inputs, expression, seed);
     const csgtest::TopologyReport t =
       csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices);
-    csg::Mesh m;
-    m.Points = r.Points;
-    m.FacetOffsets = r.PolygonOffsets;
-    m.FacetVertices = r.PolygonVertices;
-    const double v = csg::MeshVolume(m);
+    const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
     CSG_CHECK(r.Ok && r.Statistics.Errors == 0, "%s seed %d: %lld errors", name.c_str(), int(seed),
       (long long)r.Statistics.Errors);
     CSG_CHECK(std::abs(v - volume) <= 1e-12, "%s seed %d: volume %.15g, expected %.15g",
@@ -54,37 +50,6 @@ void Check(const std::string& name, const std::vector<csg::Mesh>& inputs, const 
       name.c_str(), int(seed), (long long)t.EulerCharacteristic());
   }
 }
-}
-
-/** Directed edges walked more often one way than the other: 0 for a closed surface, manifold
- * or not (solids meeting along an edge walk it twice each way). */
-int64_t UnbalancedEdges(const csg::NaryBooleanResult& r)
-{
-  std::map<std::pair<int64_t, int64_t>, int> walks;
-  for (int64_t p = 0; p < r.GetNumberOfPolygons(); ++p)
-  {
-    const int64_t begin = r.PolygonOffsets[p], end = r.PolygonOffsets[p + 1];
-    for (int64_t k = begin; k < end; ++k)
-    {
-      ++walks[{ r.PolygonVertices[k], r.PolygonVertices[k + 1 < end ? k + 1 : begin] }];
-    }
-  }
-  int64_t unbalanced = 0;
-  for (const auto& [edge, count] : walks)
-  {
-    const auto back = walks.find({ edge.second, edge.first });
-    unbalanced += back == walks.end() || back->second != count;
-  }
-  return unbalanced;
-}
-
-double Volume(const csg::NaryBooleanResult& r)
-{
-  csg::Mesh m;
-  m.Points = r.Points;
-  m.FacetOffsets = r.PolygonOffsets;
-  m.FacetVertices = r.PolygonVertices;
-  return csg::MeshVolume(m);
 }
 
 /**
@@ -127,8 +92,8 @@ void CheckTouchingCubes()
     for (uint64_t seed = 0; seed < 4; ++seed)
     {
       const csg::NaryBooleanResult r = Run({ touching, across }, c.Expression, seed);
-      const int64_t unbalanced = UnbalancedEdges(r);
-      const double v = Volume(r);
+      const int64_t unbalanced = csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices);
+      const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
       CSG_CHECK(r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - c.Volume) <= 1e-12,
         "touching cubes %s seed %d: %s, %lld errors, %lld unbalanced edges, volume %.15g", c.Expression,
         int(seed), r.ErrorMessage.c_str(), (long long)r.Statistics.Errors, (long long)unbalanced, v);
@@ -171,8 +136,8 @@ void CheckGridBoxes(const std::string& name, const std::vector<std::array<int, 6
   for (uint64_t seed = 0; seed < 8; ++seed)
   {
     const csg::NaryBooleanResult r = Run(inputs, expression, seed);
-    const int64_t unbalanced = UnbalancedEdges(r);
-    const double v = Volume(r);
+    const int64_t unbalanced = csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices);
+    const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
     CSG_CHECK(r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - cells) <= 1e-12,
       "%s seed %d: %lld errors, %lld unbalanced edges, volume %.15g, expected %g", name.c_str(),
       int(seed), (long long)r.Statistics.Errors, (long long)unbalanced, v, cells);

@@ -42,15 +42,6 @@ csg::NaryBooleanResult Run(const std::vector<csg::Mesh>& inputs, const char* exp
   return csg::ComputeNaryBoolean(inputs, *f, csg::NaryBooleanOptions());
 }
 
-double Volume(const csg::NaryBooleanResult& r)
-{
-  csg::Mesh m;
-  m.Points = r.Points;
-  m.FacetOffsets = r.PolygonOffsets;
-  m.FacetVertices = r.PolygonVertices;
-  return csg::MeshVolume(m);
-}
-
 void ExpectRefused(const std::string& name, const std::vector<csg::Mesh>& inputs, const char* expression,
   const std::string& mention)
 {
@@ -79,8 +70,9 @@ int main()
     const csg::NaryBooleanResult r = Run({ l, box }, c.Expression);
     const csgtest::TopologyReport t = csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices);
     CSG_CHECK(r.Ok && r.Statistics.Errors == 0, "L %s: %s", c.Expression, r.ErrorMessage.c_str());
-    CSG_CHECK(std::abs(Volume(r) - c.Volume) < 1e-12, "L %s: volume %.15g, expected %.15g",
-      c.Expression, Volume(r), c.Volume);
+    const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
+    CSG_CHECK(std::abs(v - c.Volume) < 1e-12, "L %s: volume %.15g, expected %.15g", c.Expression, v,
+      c.Volume);
     CSG_CHECK(t.IsClosedManifold(), "L %s: closed 2-manifold", c.Expression);
   }
   // Facets come back as whole input cells: the L's caps keep their cell ids after triangulation.

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Closed 2-manifold check shared by the generator, identity and CGAL tests: polygons as flat
-// arrays (the layout of csg::Mesh and csg::NaryBooleanResult).
+// Closed 2-manifold checks and volumes shared by the kernel tests: polygons as flat arrays (the
+// layout of csg::Mesh and csg::NaryBooleanResult).
 #ifndef csgTestTopology_h
 #define csgTestTopology_h
+
+#include "csgMesh.h"
 
 #include <algorithm>
 #include <array>
@@ -115,6 +117,39 @@ inline TopologyReport CheckTopology(const std::vector<double>& points,
   report.Vertices = std::count(used.begin(), used.end(), 1);
   report.UnusedPoints = numberOfPoints - report.Vertices;
   return report;
+}
+
+/** Directed edges walked more often one way than the other: 0 for a closed surface, manifold
+ * or not (solids meeting along an edge walk it twice each way). */
+inline int64_t UnbalancedEdges(const std::vector<int64_t>& offsets, const std::vector<int64_t>& vertices)
+{
+  std::map<std::pair<int64_t, int64_t>, int> walks;
+  for (size_t p = 0; p + 1 < offsets.size(); ++p)
+  {
+    const int64_t begin = offsets[p], end = offsets[p + 1];
+    for (int64_t k = begin; k < end; ++k)
+    {
+      ++walks[{ vertices[k], vertices[k + 1 < end ? k + 1 : begin] }];
+    }
+  }
+  int64_t unbalanced = 0;
+  for (const auto& [edge, count] : walks)
+  {
+    const auto back = walks.find({ edge.second, edge.first });
+    unbalanced += back == walks.end() || back->second != count;
+  }
+  return unbalanced;
+}
+
+/** The volume the polygons enclose. */
+inline double Volume(const std::vector<double>& points, const std::vector<int64_t>& offsets,
+  const std::vector<int64_t>& vertices)
+{
+  csg::Mesh m;
+  m.Points = points;
+  m.FacetOffsets = offsets;
+  m.FacetVertices = vertices;
+  return csg::MeshVolume(m);
 }
 }
 
