@@ -209,7 +209,8 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
         firstCreated, created, boundaryOffsets, boundaryPoints);
       all.insert(all.end(), created.begin(), created.end());
       // A crossing of two triangulations' diagonals is no corner of the region: drop it, or it
-      // would split an edge that the neighbouring facets do not split.
+      // would split an edge that the neighbouring facets do not split. GLU places some such
+      // crossings by single-precision weights, so "straight" allows turns of ~1e-6.
       std::vector<int32_t> offsets{ 0 }, loops;
       for (size_t l = 0; l + 1 < boundaryOffsets.size(); ++l)
       {
@@ -220,7 +221,7 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
           const Vec3& prev = all[boundaryPoints[k > begin ? k - 1 : end - 1]];
           const Vec3& next = all[boundaryPoints[k + 1 < end ? k + 1 : begin]];
           const Vec3 turn = Cross(all[id] - prev, next - all[id]);
-          if (id < firstCreated || Norm(turn) > 1e-12 * Norm(next - prev) * Norm(next - prev))
+          if (id < firstCreated || Norm(turn) > 1e-6 * Norm(next - prev) * Norm(next - prev))
           {
             loops.push_back(id);
           }

@@ -175,7 +175,8 @@ int main()
     CSG_CHECK(skin == 0, "flush pocket seed %d: %d polygons of a skin", int(seed), skin);
   }
   // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
-  // overlay off the grid by GLU's single-precision weights, or points it doubled.
+  // overlay off the grid by GLU's single-precision weights (kept as corners, or placed off
+  // the crossing), or points the overlay doubled.
   const std::vector<std::array<int, 6>> gridA = { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 },
     { 1, 3, 0, 3, 4, 3 }, { 1, 1, 1, 3, 2, 2 }, { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } };
   CheckGridBoxes("grid boxes a union", gridA, "union");
@@ -196,6 +197,14 @@ int main()
     { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 },
       { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } },
     "min2");
+  CheckGridBoxes("grid boxes f union",
+    { { 0, 1, 3, 3, 2, 4 }, { 3, 0, 2, 4, 1, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 0, 3, 3, 1, 4 },
+      { 0, 3, 2, 1, 4, 3 }, { 0, 0, 0, 3, 3, 1 } },
+    "union");
+  CheckGridBoxes("grid boxes g union",
+    { { 2, 1, 0, 3, 2, 1 }, { 0, 2, 3, 3, 3, 4 }, { 1, 0, 0, 2, 3, 1 }, { 0, 1, 0, 1, 2, 3 },
+      { 0, 1, 1, 2, 3, 2 }, { 1, 0, 3, 2, 1, 4 } },
+    "union");
   CheckTouchingCubes();
   return csgtest::Finish("TestCoplanarInputs");
 }
