@@ -177,34 +177,28 @@ int main()
   // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
   // overlay off the grid by GLU's single-precision weights (kept as corners, or placed off
   // the crossing), or points the overlay doubled.
-  const std::vector<std::array<int, 6>> gridA = { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 },
-    { 1, 3, 0, 3, 4, 3 }, { 1, 1, 1, 3, 2, 2 }, { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } };
-  CheckGridBoxes("grid boxes a union", gridA, "union");
-  CheckGridBoxes("grid boxes a difference", gridA, "0 - union(1..5)");
-  CheckGridBoxes("grid boxes b xor",
-    { { 3, 1, 2, 4, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 1, 0, 3, 2, 2 }, { 0, 3, 0, 1, 4, 3 },
-      { 0, 0, 1, 2, 1, 2 }, { 0, 2, 2, 3, 3, 3 } },
-    "xor");
-  CheckGridBoxes("grid boxes c union",
-    { { 1, 3, 1, 2, 4, 3 }, { 2, 2, 0, 3, 3, 3 }, { 0, 1, 2, 2, 2, 3 }, { 0, 2, 1, 1, 3, 2 },
-      { 0, 2, 2, 1, 3, 3 }, { 0, 0, 0, 2, 3, 3 } },
-    "union");
-  CheckGridBoxes("grid boxes d union",
-    { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 },
-      { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } },
-    "union");
-  CheckGridBoxes("grid boxes e min2",
-    { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 },
-      { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } },
-    "min2");
-  CheckGridBoxes("grid boxes f union",
-    { { 0, 1, 3, 3, 2, 4 }, { 3, 0, 2, 4, 1, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 0, 3, 3, 1, 4 },
-      { 0, 3, 2, 1, 4, 3 }, { 0, 0, 0, 3, 3, 1 } },
-    "union");
-  CheckGridBoxes("grid boxes g union",
-    { { 2, 1, 0, 3, 2, 1 }, { 0, 2, 3, 3, 3, 4 }, { 1, 0, 0, 2, 3, 1 }, { 0, 1, 0, 1, 2, 3 },
-      { 0, 1, 1, 2, 3, 2 }, { 1, 0, 3, 2, 1, 4 } },
-    "union");
+  using Boxes = std::vector<std::array<int, 6>>;
+  const Boxes a = { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 },
+    { 1, 1, 1, 3, 2, 2 }, { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } };
+  const struct
+  {
+    const char* Name;
+    Boxes Inputs;
+    const char* Expression;
+  } grid[] = {
+    { "a union", a, "union" },
+    { "a difference", a, "0 - union(1..5)" },
+    { "b xor", { { 3, 1, 2, 4, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 1, 0, 3, 2, 2 }, { 0, 3, 0, 1, 4, 3 }, { 0, 0, 1, 2, 1, 2 }, { 0, 2, 2, 3, 3, 3 } }, "xor" },
+    { "c union", { { 1, 3, 1, 2, 4, 3 }, { 2, 2, 0, 3, 3, 3 }, { 0, 1, 2, 2, 2, 3 }, { 0, 2, 1, 1, 3, 2 }, { 0, 2, 2, 1, 3, 3 }, { 0, 0, 0, 2, 3, 3 } }, "union" },
+    { "d union", { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 }, { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } }, "union" },
+    { "e min2", { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 }, { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } }, "min2" },
+    { "f union", { { 0, 1, 3, 3, 2, 4 }, { 3, 0, 2, 4, 1, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 0, 3, 3, 1, 4 }, { 0, 3, 2, 1, 4, 3 }, { 0, 0, 0, 3, 3, 1 } }, "union" },
+    { "g union", { { 2, 1, 0, 3, 2, 1 }, { 0, 2, 3, 3, 3, 4 }, { 1, 0, 0, 2, 3, 1 }, { 0, 1, 0, 1, 2, 3 }, { 0, 1, 1, 2, 3, 2 }, { 1, 0, 3, 2, 1, 4 } }, "union" },
+  };
+  for (const auto& c : grid)
+  {
+    CheckGridBoxes(std::string("grid boxes ") + c.Name, c.Inputs, c.Expression);
+  }
   CheckTouchingCubes();
   return csgtest::Finish("TestCoplanarInputs");
 }
