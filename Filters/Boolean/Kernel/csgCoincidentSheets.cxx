@@ -54,6 +54,24 @@ bool Covers(const OutputPolygons& p, int64_t k, const Vec3& normal, const Vec3& 
   }
   return true;
 }
+
+/** The polygons not `removed`, in order. */
+void DropPolygons(OutputPolygons& p, const std::vector<uint8_t>& removed)
+{
+  OutputPolygons kept;
+  kept.Points = std::move(p.Points);
+  for (size_t k = 0; k < removed.size(); ++k)
+  {
+    if (!removed[k])
+    {
+      kept.Ids.insert(kept.Ids.end(), p.Ids.begin() + p.Offsets[k], p.Ids.begin() + p.Offsets[k + 1]);
+      kept.Offsets.push_back(static_cast<int64_t>(kept.Ids.size()));
+      kept.Facet.push_back(p.Facet[k]);
+      kept.Flipped.push_back(p.Flipped[k]);
+    }
+  }
+  p = std::move(kept);
+}
 }
 
 bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
@@ -319,6 +337,43 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   return true;
 }
 
+void DropFlatPolygons(OutputPolygons& p, double tinyArea)
+{
+  std::vector<uint8_t> removed(p.Facet.size());
+  for (size_t k = 0; k < removed.size(); ++k)
+  {
+    removed[k] = Area(p, static_cast<int64_t>(k)) <= tinyArea;
+  }
+  DropPolygons(p, removed);
+}
+
+int64_t CountUnmatchedEdges(const OutputPolygons& p)
+{
+  std::vector<std::pair<int64_t, int64_t>> walks;
+  for (size_t k = 0; k + 1 < p.Offsets.size(); ++k)
+  {
+    for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
+    {
+      walks.emplace_back(p.Ids[c], p.Ids[c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k]]);
+    }
+  }
+  std::sort(walks.begin(), walks.end());
+  auto count = [&](const std::pair<int64_t, int64_t>& edge) {
+    const auto range = std::equal_range(walks.begin(), walks.end(), edge);
+    return range.second - range.first;
+  };
+  int64_t unmatched = 0;
+  for (size_t i = 0, j = 0; i < walks.size(); i = j)
+  {
+    while (j < walks.size() && walks[j] == walks[i])
+    {
+      ++j;
+    }
+    unmatched += static_cast<int64_t>(j - i) > count({ walks[i].second, walks[i].first });
+  }
+  return unmatched;
+}
+
 void DropDanglingSlivers(OutputPolygons& p, double tinyArea)
 {
   const int64_t count = static_cast<int64_t>(p.Facet.size());
@@ -345,19 +400,7 @@ void DropDanglingSlivers(OutputPolygons& p, double tinyArea)
       removed[k] = solidUses[p.Ids[c]] == 0;
     }
   }
-  OutputPolygons kept;
-  kept.Points = std::move(p.Points);
-  for (int64_t k = 0; k < count; ++k)
-  {
-    if (!removed[k])
-    {
-      kept.Ids.insert(kept.Ids.end(), p.Ids.begin() + p.Offsets[k], p.Ids.begin() + p.Offsets[k + 1]);
-      kept.Offsets.push_back(static_cast<int64_t>(kept.Ids.size()));
-      kept.Facet.push_back(p.Facet[k]);
-      kept.Flipped.push_back(p.Flipped[k]);
-    }
-  }
-  p = std::move(kept);
+  DropPolygons(p, removed);
 }
 
 void DropExcessSlivers(OutputPolygons& p, double tinyArea)
@@ -400,19 +443,7 @@ void DropExcessSlivers(OutputPolygons& p, double tinyArea)
       forEachEdge(k, [&](int64_t a, int64_t b) { --walks[{ a, b }]; });
     }
   }
-  OutputPolygons kept;
-  kept.Points = std::move(p.Points);
-  for (int64_t k = 0; k < count; ++k)
-  {
-    if (!removed[k])
-    {
-      kept.Ids.insert(kept.Ids.end(), p.Ids.begin() + p.Offsets[k], p.Ids.begin() + p.Offsets[k + 1]);
-      kept.Offsets.push_back(static_cast<int64_t>(kept.Ids.size()));
-      kept.Facet.push_back(p.Facet[k]);
-      kept.Flipped.push_back(p.Flipped[k]);
-    }
-  }
-  p = std::move(kept);
+  DropPolygons(p, removed);
 }
 
 int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)

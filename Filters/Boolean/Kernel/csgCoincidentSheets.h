@@ -36,6 +36,12 @@ bool CancelCoincidentSheets(const Topology& topology, OutputPolygons& polygons);
  */
 void DropDanglingSlivers(OutputPolygons& polygons, double tinyArea);
 
+/** Every polygon of zero area (`tinyArea` or less). */
+void DropFlatPolygons(OutputPolygons& polygons, double tinyArea);
+
+/** Directed edges walked more often than their reverse (0 where the surface is closed). */
+int64_t CountUnmatchedEdges(const OutputPolygons& polygons);
+
 /**
  * Zero-area polygons each edge of which is walked more often than its reverse: a fin along
  * one line that T-junction closing left over where the line's other polygons match already.

@@ -294,9 +294,23 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   }
   if (stats.CollapsedVertices > 0 || cancelled)
   {
-    DropDanglingSlivers(output, 1e-12 * topology.Bounds.Diagonal() * topology.Bounds.Diagonal());
-    CloseTJunctions(output, 1e-4 * topology.Bounds.Diagonal(), weldTolerance);
-    DropExcessSlivers(output, 1e-12 * topology.Bounds.Diagonal() * topology.Bounds.Diagonal());
+    // Two repairs of what collapsed: drop every flat polygon and split edges at the points
+    // that lie on them, or keep the flat polygons that zip T-junctions shut. Neither always
+    // closes the surface; the zipped one is kept only where it leaves fewer edges unmatched,
+    // since flat polygons trouble the booleans that take the result further.
+    const double tinyArea = 1e-12 * topology.Bounds.Diagonal() * topology.Bounds.Diagonal();
+    OutputPolygons zipped = output;
+    DropDanglingSlivers(zipped, tinyArea);
+    DropFlatPolygons(output, tinyArea);
+    for (OutputPolygons* repair : { &zipped, &output })
+    {
+      CloseTJunctions(*repair, 1e-4 * topology.Bounds.Diagonal(), weldTolerance);
+      DropExcessSlivers(*repair, tinyArea);
+    }
+    if (CountUnmatchedEdges(zipped) < CountUnmatchedEdges(output))
+    {
+      output = std::move(zipped);
+    }
   }
   result.Points = std::move(output.Points);
   result.PolygonOffsets = std::move(output.Offsets);
