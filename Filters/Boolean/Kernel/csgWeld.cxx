@@ -131,7 +131,10 @@ int64_t Weld(std::vector<double>& points, const std::vector<int64_t>& offsets,
     id = renumber[target[id]];
   }
   points.swap(kept);
-  std::vector<std::array<int64_t, 4>> triangles; // sorted corners + polygon, for fins
+  // Sorted corners, their orientation (the parity of the sort) and the polygon: fins are two
+  // triangles on the same corners turning opposite ways. Two turning the same way are two
+  // sheets of one orientation, which cancel nothing.
+  std::vector<std::array<int64_t, 5>> triangles;
   for (int64_t f = 0; f < polygons; ++f)
   {
     const int64_t begin = offsets[f], end = offsets[f + 1];
@@ -146,19 +149,29 @@ int64_t Weld(std::vector<double>& points, const std::vector<int64_t>& offsets,
     }
     else if (end - begin == 3)
     {
-      std::array<int64_t, 4> t{ ids[begin], ids[begin + 1], ids[begin + 2], f };
+      const int64_t a = ids[begin], b = ids[begin + 1], c = ids[begin + 2];
+      // (a, b, c) is an even rotation of its sorted order when it starts at the smallest
+      // corner and goes up, or any rotation of that.
+      const bool even = (a < b) + (b < c) + (c < a) == 2;
+      std::array<int64_t, 5> t{ a, b, c, even ? 0 : 1, f };
       std::sort(t.begin(), t.begin() + 3);
       triangles.push_back(t);
     }
   }
   std::sort(triangles.begin(), triangles.end());
-  for (size_t k = 0; k + 1 < triangles.size(); ++k)
+  for (size_t first = 0, last = 0; first < triangles.size(); first = last)
   {
-    const auto &s = triangles[k], &t = triangles[k + 1];
-    if (s[0] == t[0] && s[1] == t[1] && s[2] == t[2] && keep[s[3]] && keep[t[3]])
+    size_t odd = first;
+    while (last < triangles.size() && triangles[last][0] == triangles[first][0] &&
+      triangles[last][1] == triangles[first][1] && triangles[last][2] == triangles[first][2])
     {
-      keep[s[3]] = keep[t[3]] = 0;
-      ++k;
+      odd += triangles[last][3] == 0;
+      ++last;
+    }
+    // [first, odd) turn one way, [odd, last) the other: pair them off.
+    for (size_t i = first, j = odd; i < odd && j < last; ++i, ++j)
+    {
+      keep[triangles[i][4]] = keep[triangles[j][4]] = 0;
     }
   }
   DropFlatComponents(points, offsets, ids, keep);

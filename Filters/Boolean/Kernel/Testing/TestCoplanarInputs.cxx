@@ -176,7 +176,8 @@ int main()
   }
   // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
   // overlay off the grid by GLU's single-precision weights (kept as corners, or placed off
-  // the crossing), or points the overlay doubled.
+  // the crossing), points the overlay doubled, or coincident sheets of one orientation
+  // dropped as if they were a fin.
   using Boxes = std::vector<std::array<int, 6>>;
   const Boxes a = { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 },
     { 1, 1, 1, 3, 2, 2 }, { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } };
@@ -194,6 +195,9 @@ int main()
     { "e min2", { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 }, { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } }, "min2" },
     { "f union", { { 0, 1, 3, 3, 2, 4 }, { 3, 0, 2, 4, 1, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 0, 3, 3, 1, 4 }, { 0, 3, 2, 1, 4, 3 }, { 0, 0, 0, 3, 3, 1 } }, "union" },
     { "g union", { { 2, 1, 0, 3, 2, 1 }, { 0, 2, 3, 3, 3, 4 }, { 1, 0, 0, 2, 3, 1 }, { 0, 1, 0, 1, 2, 3 }, { 0, 1, 1, 2, 3, 2 }, { 1, 0, 3, 2, 1, 4 } }, "union" },
+    { "h xor", { { 1, 1, 1, 2, 2, 2 }, { 3, 0, 1, 4, 1, 3 }, { 0, 0, 1, 2, 1, 2 }, { 2, 3, 0, 3, 4, 1 }, { 1, 1, 1, 3, 3, 3 }, { 1, 3, 1, 2, 4, 2 } }, "xor" },
+    { "i min2", { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 }, { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } }, "min2" },
+    { "j xor", { { 0, 0, 2, 1, 2, 3 }, { 0, 0, 0, 3, 2, 1 }, { 0, 0, 1, 3, 2, 3 }, { 0, 0, 2, 3, 3, 3 }, { 0, 1, 0, 1, 2, 1 }, { 1, 2, 1, 2, 3, 2 } }, "xor" },
   };
   for (const auto& c : grid)
   {
