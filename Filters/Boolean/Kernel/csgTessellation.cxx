@@ -25,7 +25,8 @@ struct Tessellator::Internal
   int32_t FirstCreated = 0;
   bool Snap = false; // a crossing takes its nearest loop point instead of failing
   std::vector<int32_t>* BoundaryOffsets = nullptr; // set in boundary-only mode
-  const Vec3* Points = nullptr; // of the loops being run
+  const Vec3* Points = nullptr; // of the loops being run ...
+  int32_t PointCount = 0;       // ... as many as they name
   Vec3 Normal;
 
   const Vec3& At(intptr_t id) const
@@ -62,13 +63,35 @@ void CALLBACK OnEdgeFlag(GLboolean, void*) {}
  * Where edges (n0, n1) and (n2, n3) cross, from the loop points themselves: GLU's coordinates
  * come from single-precision weights, ~1e-7 off, which would open cracks where exact inputs
  * (boxes on a grid) meet. A coordinate constant along either edge is taken from it exactly.
+ * GLU names only one edge when the other ends at points it inserted itself (they carry no
+ * data): those lie on known points, so the nearest point within GLU's error is taken.
  */
 Vec3 EdgeCrossing(const Internal& impl, void* neighbors[4], const GLdouble coordinates[3])
 {
   const Vec3 glu(coordinates[0], coordinates[1], coordinates[2]);
   if (!neighbors[2] || !neighbors[3])
   {
-    return glu;
+    const double tolerance =
+      1e-6 * (1 + std::max({ std::fabs(glu.x), std::fabs(glu.y), std::fabs(glu.z) }));
+    const Vec3* nearest = nullptr;
+    double best = tolerance;
+    auto consider = [&](const Vec3& p) {
+      const double distance = Norm(p - glu);
+      if (distance <= best)
+      {
+        best = distance;
+        nearest = &p;
+      }
+    };
+    for (int32_t k = 0; k < impl.PointCount; ++k)
+    {
+      consider(impl.Points[k]);
+    }
+    for (const Vec3& p : *impl.Created)
+    {
+      consider(p);
+    }
+    return nearest ? *nearest : glu;
   }
   const auto id = [&](int k) { return reinterpret_cast<intptr_t>(neighbors[k]); };
   const Vec3 &a = impl.At(id(0)), &b = impl.At(id(1)), &c = impl.At(id(2)), &d = impl.At(id(3));
@@ -447,6 +470,7 @@ bool Tessellator::Internal::Run(const std::vector<int32_t>& loopOffsets,
   this->Output = &triangles;
   this->Failed = false;
   this->Points = points;
+  this->PointCount = loopPoints.empty() ? 0 : 1 + *std::max_element(loopPoints.begin(), loopPoints.end());
   this->Normal = normal;
   // GLU keeps pointers to the coordinates until gluTessEndPolygon: size them once.
   this->Coordinates.resize(3 * loopPoints.size());

@@ -102,7 +102,7 @@ void CheckTouchingCubes()
 }
 
 /**
- * Six boxes on a 4-unit grid: many faces shared at once, and edges where the exact result is
+ * Boxes on a coarse grid: many faces shared at once, and edges where the exact result is
  * not a manifold (solids meeting along an edge only), which then has every directed edge
  * matched by as many reverse ones. The volume is the count of unit cells inside.
  */
@@ -116,12 +116,17 @@ void CheckGridBoxes(const std::string& name, const std::vector<std::array<int, 6
   }
   csg::ParseError error;
   const auto f = csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
-  double cells = 0;
-  for (int x = 0; x < 4; ++x)
+  int size = 0;
+  for (const auto& b : boxes)
   {
-    for (int y = 0; y < 4; ++y)
+    size = std::max({ size, b[3], b[4], b[5] });
+  }
+  double cells = 0;
+  for (int x = 0; x < size; ++x)
+  {
+    for (int y = 0; y < size; ++y)
     {
-      for (int z = 0; z < 4; ++z)
+      for (int z = 0; z < size; ++z)
       {
         csg::IndicatorVector inside(static_cast<int>(boxes.size()));
         for (size_t i = 0; i < boxes.size(); ++i)
@@ -197,6 +202,7 @@ int main()
     { "g union", { { 2, 1, 0, 3, 2, 1 }, { 0, 2, 3, 3, 3, 4 }, { 1, 0, 0, 2, 3, 1 }, { 0, 1, 0, 1, 2, 3 }, { 0, 1, 1, 2, 3, 2 }, { 1, 0, 3, 2, 1, 4 } }, "union" },
     { "h xor", { { 1, 1, 1, 2, 2, 2 }, { 3, 0, 1, 4, 1, 3 }, { 0, 0, 1, 2, 1, 2 }, { 2, 3, 0, 3, 4, 1 }, { 1, 1, 1, 3, 3, 3 }, { 1, 3, 1, 2, 4, 2 } }, "xor" },
     { "i min2", { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 }, { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } }, "min2" },
+    { "k union", { { 2, 1, 1, 5, 5, 2 }, { 0, 0, 0, 1, 4, 1 }, { 1, 2, 2, 3, 4, 3 }, { 0, 2, 1, 2, 5, 2 }, { 0, 0, 3, 3, 4, 4 }, { 2, 2, 0, 5, 3, 2 }, { 0, 0, 1, 5, 2, 5 }, { 2, 1, 0, 5, 4, 5 } }, "union" },
     { "j xor", { { 0, 0, 2, 1, 2, 3 }, { 0, 0, 0, 3, 2, 1 }, { 0, 0, 1, 3, 2, 3 }, { 0, 0, 2, 3, 3, 3 }, { 0, 1, 0, 1, 2, 1 }, { 1, 2, 1, 2, 3, 2 } }, "xor" },
   };
   for (const auto& c : grid)
