@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <map>
 
 #include <tbb/parallel_sort.h>
 
@@ -347,6 +346,23 @@ void DropFlatPolygons(OutputPolygons& p, double tinyArea)
   DropPolygons(p, removed);
 }
 
+std::vector<uint8_t> FlatPolygonPoints(const OutputPolygons& p, double tinyArea)
+{
+  std::vector<uint8_t> points;
+  for (size_t k = 0; k + 1 < p.Offsets.size(); ++k)
+  {
+    if (Area(p, static_cast<int64_t>(k)) <= tinyArea)
+    {
+      points.resize(p.Points.size() / 3, 0);
+      for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
+      {
+        points[p.Ids[c]] = 1;
+      }
+    }
+  }
+  return points;
+}
+
 int64_t CountUnmatchedEdges(const OutputPolygons& p)
 {
   std::vector<std::pair<int64_t, int64_t>> walks;
@@ -357,7 +373,7 @@ int64_t CountUnmatchedEdges(const OutputPolygons& p)
       walks.emplace_back(p.Ids[c], p.Ids[c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k]]);
     }
   }
-  std::sort(walks.begin(), walks.end());
+  tbb::parallel_sort(walks.begin(), walks.end());
   auto count = [&](const std::pair<int64_t, int64_t>& edge) {
     const auto range = std::equal_range(walks.begin(), walks.end(), edge);
     return range.second - range.first;
@@ -418,29 +434,47 @@ void DropExcessSlivers(OutputPolygons& p, double tinyArea)
   {
     return;
   }
-  std::map<std::pair<int64_t, int64_t>, int64_t> walks;
   auto forEachEdge = [&](int64_t k, auto&& visit) {
     for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
     {
       visit(p.Ids[c], p.Ids[c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k]]);
     }
   };
+  // Walks counted only on the flat polygons' edges, both ways: one pass over the rest.
+  std::vector<std::pair<int64_t, int64_t>> edges;
+  for (int64_t k : flat)
+  {
+    forEachEdge(k, [&](int64_t a, int64_t b) {
+      edges.emplace_back(a, b);
+      edges.emplace_back(b, a);
+    });
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<int64_t> walked(edges.size(), 0);
+  auto slot = [&](int64_t a, int64_t b) {
+    const auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(a, b));
+    return it != edges.end() && *it == std::make_pair(a, b) ? it - edges.begin() : -1;
+  };
   for (int64_t k = 0; k < count; ++k)
   {
-    forEachEdge(k, [&](int64_t a, int64_t b) { ++walks[{ a, b }]; });
+    forEachEdge(k, [&](int64_t a, int64_t b) {
+      const auto i = slot(a, b);
+      if (i >= 0)
+      {
+        ++walked[i];
+      }
+    });
   }
   std::vector<uint8_t> removed(count, 0);
   for (int64_t k : flat)
   {
     bool excess = true;
-    forEachEdge(k, [&](int64_t a, int64_t b) {
-      const auto back = walks.find({ b, a });
-      excess = excess && walks[{ a, b }] > (back == walks.end() ? 0 : back->second);
-    });
+    forEachEdge(k, [&](int64_t a, int64_t b) { excess = excess && walked[slot(a, b)] > walked[slot(b, a)]; });
     if (excess)
     {
       removed[k] = 1;
-      forEachEdge(k, [&](int64_t a, int64_t b) { --walks[{ a, b }]; });
+      forEachEdge(k, [&](int64_t a, int64_t b) { --walked[slot(a, b)]; });
     }
   }
   DropPolygons(p, removed);
@@ -466,7 +500,7 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
       walks.push_back({ p.Ids[c], p.Ids[next], c });
     }
   }
-  std::sort(walks.begin(), walks.end());
+  tbb::parallel_sort(walks.begin(), walks.end());
   auto find = [&](int64_t from, int64_t to) {
     const auto it = std::lower_bound(walks.begin(), walks.end(), Walk{ from, to, 0 });
     return it != walks.end() && it->From == from && it->To == to ? it : walks.end();
@@ -496,7 +530,7 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
     return 0;
   }
   std::vector<uint8_t> used(open.size(), 0);
-  std::vector<std::vector<int64_t>> inserted(p.Ids.size()); // per corner: points after it
+  std::vector<std::pair<int64_t, int64_t>> inserted; // (corner, point after it), in order
   int64_t split = 0;
   std::vector<size_t> chain;
   for (size_t e = 0; e < open.size(); ++e)
@@ -549,11 +583,10 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
       continue;
     }
     used[e] = 1;
-    std::vector<int64_t>& points = inserted[open[e].Corner];
     for (size_t k = chain.size() - 1; k > 0; --k)
     {
       used[chain[k]] = 1;
-      points.push_back(open[chain[k]].From);
+      inserted.emplace_back(open[e].Corner, open[chain[k]].From);
     }
     used[chain[0]] = 1;
     ++split;
@@ -593,7 +626,7 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
       std::sort(along.begin(), along.end());
       for (const auto& [u, id] : along)
       {
-        inserted[open[e].Corner].push_back(id);
+        inserted.emplace_back(open[e].Corner, id);
       }
       ++split;
     }
@@ -603,18 +636,25 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
     return 0;
   }
 
+  std::stable_sort(inserted.begin(), inserted.end(),
+    [](const auto& x, const auto& y) { return x.first < y.first; });
   OutputPolygons out;
   out.Points = std::move(p.Points);
   Tessellator tessellator;
   std::vector<int32_t> loopOffsets, loop, triangles;
   std::vector<Vec3> corners;
+  std::vector<int64_t> ids;
+  auto next = inserted.begin();
   for (int64_t k = 0; k < count; ++k)
   {
-    std::vector<int64_t> ids;
+    ids.clear();
     for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
     {
       ids.push_back(p.Ids[c]);
-      ids.insert(ids.end(), inserted[c].begin(), inserted[c].end());
+      for (; next != inserted.end() && next->first == c; ++next)
+      {
+        ids.push_back(next->second);
+      }
     }
     auto add = [&](const int64_t* first, size_t n) {
       out.Ids.insert(out.Ids.end(), first, first + n);

@@ -39,6 +39,9 @@ void DropDanglingSlivers(OutputPolygons& polygons, double tinyArea);
 /** Every polygon of zero area (`tinyArea` or less). */
 void DropFlatPolygons(OutputPolygons& polygons, double tinyArea);
 
+/** One flag per point, set on the points of polygons of zero area; empty when there are none. */
+std::vector<uint8_t> FlatPolygonPoints(const OutputPolygons& polygons, double tinyArea);
+
 /** Directed edges walked more often than their reverse (0 where the surface is closed). */
 int64_t CountUnmatchedEdges(const OutputPolygons& polygons);
 

@@ -180,6 +180,91 @@ int64_t WeldPolygons(OutputPolygons& polygons, double tolerance)
   return merged;
 }
 
+/**
+ * The polygons within three rings of the marked `points`: those using one, those using a
+ * point of those (a T-junction's long edge ends there), and those around them again, so that
+ * a repair there sees every polygon that meets what it may change.
+ */
+std::vector<uint8_t> NearPoints(const OutputPolygons& p, std::vector<uint8_t> points)
+{
+  const size_t count = p.Facet.size();
+  std::vector<uint8_t> near(count, 0);
+  for (int ring = 0; ring < 3; ++ring)
+  {
+    for (size_t k = 0; k < count; ++k)
+    {
+      for (int64_t c = p.Offsets[k]; !near[k] && c < p.Offsets[k + 1]; ++c)
+      {
+        near[k] = points[p.Ids[c]];
+      }
+    }
+    for (size_t k = 0; k < count; ++k)
+    {
+      for (int64_t c = p.Offsets[k]; near[k] && c < p.Offsets[k + 1]; ++c)
+      {
+        points[p.Ids[c]] = 1;
+      }
+    }
+  }
+  return near;
+}
+
+/** The `selected` polygons, moved out of `p` (with its points, to hand back). */
+OutputPolygons TakePolygons(OutputPolygons& p, const std::vector<uint8_t>& selected)
+{
+  OutputPolygons taken, left;
+  taken.Points = std::move(p.Points);
+  for (size_t k = 0; k < selected.size(); ++k)
+  {
+    OutputPolygons& to = selected[k] ? taken : left;
+    to.Ids.insert(to.Ids.end(), p.Ids.begin() + p.Offsets[k], p.Ids.begin() + p.Offsets[k + 1]);
+    to.Offsets.push_back(static_cast<int64_t>(to.Ids.size()));
+    to.Facet.push_back(p.Facet[k]);
+    to.Flipped.push_back(p.Flipped[k]);
+  }
+  p = std::move(left);
+  return taken;
+}
+
+/**
+ * Repairs what collapsed. Around flat polygons, two ways: drop them all and split edges at
+ * the points that lie on them, or keep those that zip T-junctions shut. Neither always closes
+ * the surface; the zipped one is kept only where it leaves fewer edges unmatched, since flat
+ * polygons trouble the booleans that take the result further. Only the polygons near flat
+ * ones take part in that; T-junctions elsewhere are then closed over the whole result.
+ */
+void RepairCollapses(OutputPolygons& output, double diagonal, double weldTolerance)
+{
+  const double tinyArea = 1e-12 * diagonal * diagonal;
+  const std::vector<uint8_t> flat = FlatPolygonPoints(output, tinyArea);
+  if (flat.empty())
+  {
+    CloseTJunctions(output, 1e-4 * diagonal, weldTolerance);
+    return;
+  }
+  OutputPolygons near = TakePolygons(output, NearPoints(output, flat));
+  OutputPolygons zipped = near;
+  DropDanglingSlivers(zipped, tinyArea);
+  DropFlatPolygons(near, tinyArea);
+  for (OutputPolygons* repair : { &zipped, &near })
+  {
+    CloseTJunctions(*repair, 1e-4 * diagonal, weldTolerance);
+    DropExcessSlivers(*repair, tinyArea);
+  }
+  OutputPolygons& kept = CountUnmatchedEdges(zipped) < CountUnmatchedEdges(near) ? zipped : near;
+  output.Points = std::move(kept.Points);
+  const int64_t base = output.Offsets.back();
+  for (size_t k = 1; k < kept.Offsets.size(); ++k)
+  {
+    output.Offsets.push_back(base + kept.Offsets[k]);
+  }
+  output.Ids.insert(output.Ids.end(), kept.Ids.begin(), kept.Ids.end());
+  output.Facet.insert(output.Facet.end(), kept.Facet.begin(), kept.Facet.end());
+  output.Flipped.insert(output.Flipped.end(), kept.Flipped.begin(), kept.Flipped.end());
+  CloseTJunctions(output, 1e-4 * diagonal, weldTolerance);
+  DropExcessSlivers(output, tinyArea);
+}
+
 /** Points that only dropped polygons used. */
 void DropUnusedPoints(NaryBooleanResult& result)
 {
@@ -294,23 +379,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   }
   if (stats.CollapsedVertices > 0 || cancelled)
   {
-    // Two repairs of what collapsed: drop every flat polygon and split edges at the points
-    // that lie on them, or keep the flat polygons that zip T-junctions shut. Neither always
-    // closes the surface; the zipped one is kept only where it leaves fewer edges unmatched,
-    // since flat polygons trouble the booleans that take the result further.
-    const double tinyArea = 1e-12 * topology.Bounds.Diagonal() * topology.Bounds.Diagonal();
-    OutputPolygons zipped = output;
-    DropDanglingSlivers(zipped, tinyArea);
-    DropFlatPolygons(output, tinyArea);
-    for (OutputPolygons* repair : { &zipped, &output })
-    {
-      CloseTJunctions(*repair, 1e-4 * topology.Bounds.Diagonal(), weldTolerance);
-      DropExcessSlivers(*repair, tinyArea);
-    }
-    if (CountUnmatchedEdges(zipped) < CountUnmatchedEdges(output))
-    {
-      output = std::move(zipped);
-    }
+    RepairCollapses(output, topology.Bounds.Diagonal(), weldTolerance);
   }
   result.Points = std::move(output.Points);
   result.PolygonOffsets = std::move(output.Offsets);
