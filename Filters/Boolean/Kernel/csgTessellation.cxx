@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
-#include <unordered_set>
 
 #ifndef CALLBACK
 #define CALLBACK
