@@ -26,6 +26,8 @@ struct Tessellator::Internal
   std::vector<int32_t>* BoundaryOffsets = nullptr; // set in boundary-only mode
   const Vec3* Points = nullptr; // of the loops being run ...
   int32_t PointCount = 0;       // ... as many as they name
+  const std::vector<int32_t>* LoopOffsets = nullptr;
+  const std::vector<int32_t>* LoopPoints = nullptr;
   Vec3 Normal;
 
   const Vec3& At(intptr_t id) const
@@ -58,43 +60,10 @@ void CALLBACK OnVertex(void* vertex, void* data)
 }
 // Registering an edge-flag callback makes GLU emit plain triangles only (no fans or strips).
 void CALLBACK OnEdgeFlag(GLboolean, void*) {}
-/**
- * Where edges (n0, n1) and (n2, n3) cross, from the loop points themselves: GLU's coordinates
- * come from single-precision weights, ~1e-7 off, which would open cracks where exact inputs
- * (boxes on a grid) meet. A coordinate constant along either edge is taken from it exactly.
- * GLU names only one edge when the other ends at points it inserted itself (they carry no
- * data): those lie on known points, so the nearest point within GLU's error is taken.
- */
-Vec3 EdgeCrossing(const Internal& impl, void* neighbors[4], const GLdouble coordinates[3])
+/** Where edges (a, b) and (c, d) cross in the plane of `normal`, or false when they do not
+ * within (a, b). A coordinate constant along either edge is taken from it exactly. */
+bool Crossing(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& n, Vec3& x)
 {
-  const Vec3 glu(coordinates[0], coordinates[1], coordinates[2]);
-  if (!neighbors[2] || !neighbors[3])
-  {
-    const double tolerance =
-      1e-6 * (1 + std::max({ std::fabs(glu.x), std::fabs(glu.y), std::fabs(glu.z) }));
-    const Vec3* nearest = nullptr;
-    double best = tolerance;
-    auto consider = [&](const Vec3& p) {
-      const double distance = Norm(p - glu);
-      if (distance <= best)
-      {
-        best = distance;
-        nearest = &p;
-      }
-    };
-    for (int32_t k = 0; k < impl.PointCount; ++k)
-    {
-      consider(impl.Points[k]);
-    }
-    for (const Vec3& p : *impl.Created)
-    {
-      consider(p);
-    }
-    return nearest ? *nearest : glu;
-  }
-  const auto id = [&](int k) { return reinterpret_cast<intptr_t>(neighbors[k]); };
-  const Vec3 &a = impl.At(id(0)), &b = impl.At(id(1)), &c = impl.At(id(2)), &d = impl.At(id(3));
-  const Vec3& n = impl.Normal;
   const int axis = std::fabs(n.x) > std::fabs(n.y) ? (std::fabs(n.x) > std::fabs(n.z) ? 0 : 2)
                                                    : (std::fabs(n.y) > std::fabs(n.z) ? 1 : 2);
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
@@ -103,14 +72,74 @@ Vec3 EdgeCrossing(const Internal& impl, void* neighbors[4], const GLdouble coord
   const double t = denominator != 0 ? cross(c - a, d - c) / denominator : NAN;
   if (!(t >= 0 && t <= 1))
   {
-    return glu;
+    return false;
   }
-  Vec3 x;
   for (int i = 0; i < 3; ++i)
   {
     x[i] = a[i] == b[i] ? a[i] : (c[i] == d[i] ? c[i] : a[i] + t * (b[i] - a[i]));
   }
-  return x;
+  return true;
+}
+
+/**
+ * Where edges (n0, n1) and (n2, n3) cross, from their points themselves: GLU's coordinates
+ * come from single-precision weights, ~1e-7 off, which would open cracks where exact inputs
+ * (boxes on a grid) meet. GLU names only one edge when the other ends at points it inserted
+ * itself (they carry no data): the crossing is then at a known point within GLU's error, or
+ * on a loop edge through GLU's point (GLU only splits loop edges).
+ */
+Vec3 EdgeCrossing(const Internal& impl, void* neighbors[4], const GLdouble coordinates[3])
+{
+  const Vec3 glu(coordinates[0], coordinates[1], coordinates[2]);
+  const auto id = [&](int k) { return reinterpret_cast<intptr_t>(neighbors[k]); };
+  const Vec3 &a = impl.At(id(0)), &b = impl.At(id(1));
+  Vec3 x;
+  if (neighbors[2] && neighbors[3])
+  {
+    return Crossing(a, b, impl.At(id(2)), impl.At(id(3)), impl.Normal, x) ? x : glu;
+  }
+  const double tolerance =
+    1e-6 * (1 + std::max({ std::fabs(glu.x), std::fabs(glu.y), std::fabs(glu.z) }));
+  const Vec3* nearest = nullptr;
+  double best = tolerance;
+  auto consider = [&](const Vec3& p) {
+    const double distance = Norm(p - glu);
+    if (distance <= best)
+    {
+      best = distance;
+      nearest = &p;
+    }
+  };
+  for (int32_t k = 0; k < impl.PointCount; ++k)
+  {
+    consider(impl.Points[k]);
+  }
+  for (const Vec3& p : *impl.Created)
+  {
+    consider(p);
+  }
+  if (nearest)
+  {
+    return *nearest;
+  }
+  const std::vector<int32_t>& offsets = *impl.LoopOffsets;
+  const std::vector<int32_t>& loops = *impl.LoopPoints;
+  for (size_t l = 0; l + 1 < offsets.size(); ++l)
+  {
+    for (int32_t k = offsets[l]; k < offsets[l + 1]; ++k)
+    {
+      const Vec3& c = impl.Points[loops[k]];
+      const Vec3& d = impl.Points[loops[k + 1 < offsets[l + 1] ? k + 1 : offsets[l]]];
+      const Vec3 cd = d - c;
+      const double along = Dot(glu - c, cd) / Dot(cd, cd);
+      if (along > 0 && along < 1 && Norm(glu - c - along * cd) <= tolerance &&
+        Crossing(a, b, c, d, impl.Normal, x) && Norm(x - glu) <= tolerance)
+      {
+        return x;
+      }
+    }
+  }
+  return glu;
 }
 
 // Called where contours meet: fine when they only share a point (pieces of one facet touching
@@ -469,6 +498,8 @@ bool Tessellator::Internal::Run(const std::vector<int32_t>& loopOffsets,
   this->Output = &triangles;
   this->Failed = false;
   this->Points = points;
+  this->LoopOffsets = &loopOffsets;
+  this->LoopPoints = &loopPoints;
   this->PointCount = loopPoints.empty() ? 0 : 1 + *std::max_element(loopPoints.begin(), loopPoints.end());
   this->Normal = normal;
   // GLU keeps pointers to the coordinates until gluTessEndPolygon: size them once.
