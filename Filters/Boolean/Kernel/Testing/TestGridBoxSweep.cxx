@@ -5,8 +5,10 @@
 // with the same boolean function) and a closed surface (every directed edge walked as often as
 // its reverse; solids touching along an edge are fine). Also a sweep tool:
 //
-//   TestGridBoxSweep [CASES BOXES GRID [SEED]]    (without arguments: 100 6 4, then 100 8 6)
+//   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated]]]  (no arguments: 100 6 4, then 100 8 6)
 //
+// `rotated` turns every box by one rotation with rational entries: the faces stay coplanar
+// but their coordinates are no longer exact in floating point.
 // Prints each failure and the counts, with the seconds the booleans took.
 #include "csgBooleanFunction.h"
 #include "csgNaryBoolean.h"
@@ -27,8 +29,9 @@
 namespace
 {
 /** The number of booleans that fail. */
-int Sweep(int cases, int boxes, int grid, unsigned seed)
+int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
 {
+  const double rotation[3][3] = { { 0.36, 0.48, -0.8 }, { -0.8, 0.6, 0 }, { 0.48, 0.64, 0.6 } };
   std::mt19937 engine(seed);
   const std::string difference = "0 - union(1.." + std::to_string(boxes - 1) + ")";
   const std::string expressions[] = { "union", difference, "xor", "min2", "intersection" };
@@ -50,6 +53,15 @@ int Sweep(int cases, int boxes, int grid, unsigned seed)
       const double lo[3] = { double(b[0]), double(b[1]), double(b[2]) };
       const double hi[3] = { double(b[3]), double(b[4]), double(b[5]) };
       inputs.push_back(csg::MakeBox(lo, hi));
+      for (size_t p = 0; rotated && p < inputs.back().Points.size(); p += 3)
+      {
+        double* q = &inputs.back().Points[p];
+        const double x = q[0], y = q[1], z = q[2];
+        for (int r = 0; r < 3; ++r)
+        {
+          q[r] = rotation[r][0] * x + rotation[r][1] * y + rotation[r][2] * z;
+        }
+      }
     }
     for (const std::string& expression : expressions)
     {
@@ -90,26 +102,28 @@ int Sweep(int cases, int boxes, int grid, unsigned seed)
       }
     }
   }
-  std::printf("%d of %d booleans (%d boxes on a %d-grid) not exact and closed; %.2f s in the booleans\n",
-    failures, runs, boxes, grid, seconds);
+  std::printf("%d of %d booleans (%d boxes on a %d-grid%s) not exact and closed; %.2f s in the booleans\n",
+    failures, runs, boxes, grid, rotated ? ", rotated" : "", seconds);
   return failures;
 }
 }
 
 int main(int argc, char* argv[])
 {
-  if (argc == 4 || argc == 5)
+  if (argc >= 4 && argc <= 6)
   {
     const int cases = std::atoi(argv[1]), boxes = std::atoi(argv[2]), grid = std::atoi(argv[3]);
-    if (cases >= 1 && boxes >= 2 && grid >= 2)
+    const unsigned seed = argc >= 5 ? static_cast<unsigned>(std::atoi(argv[4])) : 7u;
+    const bool rotated = argc == 6 && std::string(argv[5]) == "rotated";
+    if (cases >= 1 && boxes >= 2 && grid >= 2 && (argc < 6 || rotated))
     {
-      return Sweep(cases, boxes, grid, argc == 5 ? static_cast<unsigned>(std::atoi(argv[4])) : 7u) == 0 ? 0 : 1;
+      return Sweep(cases, boxes, grid, seed, rotated) == 0 ? 0 : 1;
     }
   }
   if (argc != 1)
   {
-    std::fprintf(stderr, "usage: %s [CASES BOXES GRID [SEED]] (at least 1, 2, 2)\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [CASES BOXES GRID [SEED [rotated]]] (at least 1, 2, 2)\n", argv[0]);
     return 2;
   }
-  return Sweep(100, 6, 4, 7) + Sweep(100, 8, 6, 7) == 0 ? 0 : 1;
+  return Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false) == 0 ? 0 : 1;
 }
