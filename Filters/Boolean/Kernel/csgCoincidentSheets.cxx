@@ -71,6 +71,54 @@ void DropPolygons(OutputPolygons& p, const std::vector<uint8_t>& removed)
   }
   p = std::move(kept);
 }
+
+/** A polygon edge as walked: from, to, and the corner that starts it. */
+struct Walk
+{
+  int64_t From, To, Corner;
+  bool operator<(const Walk& o) const
+  {
+    return From != o.From ? From < o.From : (To != o.To ? To < o.To : Corner < o.Corner);
+  }
+};
+
+/**
+ * The walks in excess of their reverse, sorted: once where the surface is open along a
+ * manifold edge; none where an edge (even a non-manifold one, where sheets meet) is walked as
+ * often each way.
+ */
+std::vector<Walk> ExcessWalks(const OutputPolygons& p)
+{
+  std::vector<Walk> walks;
+  for (size_t k = 0; k + 1 < p.Offsets.size(); ++k)
+  {
+    for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
+    {
+      walks.push_back({ p.Ids[c], p.Ids[c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k]], c });
+    }
+  }
+  tbb::parallel_sort(walks.begin(), walks.end());
+  auto same = [](const Walk& x, int64_t from, int64_t to) { return x.From == from && x.To == to; };
+  std::vector<Walk> excess;
+  for (size_t i = 0, j = 0; i < walks.size(); i = j)
+  {
+    while (j < walks.size() && same(walks[j], walks[i].From, walks[i].To))
+    {
+      ++j;
+    }
+    size_t reverse = 0;
+    for (auto it = std::lower_bound(walks.begin(), walks.end(), Walk{ walks[i].To, walks[i].From, 0 });
+         it != walks.end() && same(*it, walks[i].To, walks[i].From); ++it)
+    {
+      ++reverse;
+    }
+    for (size_t k = i + std::min(j - i, reverse); k < j; ++k)
+    {
+      excess.push_back(walks[k]);
+    }
+  }
+  return excess;
+}
 }
 
 bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
@@ -365,27 +413,11 @@ std::vector<uint8_t> FlatPolygonPoints(const OutputPolygons& p, double tinyArea)
 
 int64_t CountUnmatchedEdges(const OutputPolygons& p)
 {
-  std::vector<std::pair<int64_t, int64_t>> walks;
-  for (size_t k = 0; k + 1 < p.Offsets.size(); ++k)
-  {
-    for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
-    {
-      walks.emplace_back(p.Ids[c], p.Ids[c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k]]);
-    }
-  }
-  tbb::parallel_sort(walks.begin(), walks.end());
-  auto count = [&](const std::pair<int64_t, int64_t>& edge) {
-    const auto range = std::equal_range(walks.begin(), walks.end(), edge);
-    return range.second - range.first;
-  };
+  const std::vector<Walk> excess = ExcessWalks(p);
   int64_t unmatched = 0;
-  for (size_t i = 0, j = 0; i < walks.size(); i = j)
+  for (size_t k = 0; k < excess.size(); ++k)
   {
-    while (j < walks.size() && walks[j] == walks[i])
-    {
-      ++j;
-    }
-    unmatched += static_cast<int64_t>(j - i) > count({ walks[i].second, walks[i].first });
+    unmatched += k == 0 || excess[k].From != excess[k - 1].From || excess[k].To != excess[k - 1].To;
   }
   return unmatched;
 }
@@ -483,48 +515,7 @@ void DropExcessSlivers(OutputPolygons& p, double tinyArea)
 int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
 {
   const int64_t count = static_cast<int64_t>(p.Facet.size());
-  struct Walk
-  {
-    int64_t From, To, Corner;
-    bool operator<(const Walk& o) const
-    {
-      return From != o.From ? From < o.From : (To != o.To ? To < o.To : Corner < o.Corner);
-    }
-  };
-  std::vector<Walk> walks;
-  for (int64_t k = 0; k < count; ++k)
-  {
-    for (int64_t c = p.Offsets[k]; c < p.Offsets[k + 1]; ++c)
-    {
-      const int64_t next = c + 1 < p.Offsets[k + 1] ? c + 1 : p.Offsets[k];
-      walks.push_back({ p.Ids[c], p.Ids[next], c });
-    }
-  }
-  tbb::parallel_sort(walks.begin(), walks.end());
-  auto find = [&](int64_t from, int64_t to) {
-    const auto it = std::lower_bound(walks.begin(), walks.end(), Walk{ from, to, 0 });
-    return it != walks.end() && it->From == from && it->To == to ? it : walks.end();
-  };
-  // Sorted like walks: edges walked more often one way than the other (once where the surface
-  // is a manifold; a non-manifold edge, where sheets meet, is walked as often each way).
-  std::vector<Walk> open;
-  for (size_t i = 0, j = 0; i < walks.size(); i = j)
-  {
-    while (j < walks.size() && walks[j].From == walks[i].From && walks[j].To == walks[i].To)
-    {
-      ++j;
-    }
-    const auto back = find(walks[i].To, walks[i].From);
-    size_t reverse = 0;
-    for (auto it = back; it != walks.end() && it->From == walks[i].To && it->To == walks[i].From; ++it)
-    {
-      ++reverse;
-    }
-    for (size_t k = i + std::min(j - i, reverse); k < j; ++k)
-    {
-      open.push_back(walks[k]);
-    }
-  }
+  const std::vector<Walk> open = ExcessWalks(p);
   if (open.empty())
   {
     return 0;

@@ -239,12 +239,9 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
       FacetOutput& out = outputs[block];
       for (size_t g = block * blockSize; g < std::min(groupCount, (block + 1) * blockSize); ++g)
       {
-        // A total order (all fields), so which of two duplicates survives is not up to chance.
         Looplet* begin = groups.Looplets.data() + groups.Offsets[g];
         Looplet* end = groups.Looplets.data() + groups.Offsets[g + 1];
-        std::sort(begin, end, [](const Looplet& a, const Looplet& b) {
-          return a < b || (!(b < a) && (a.OutLine != b.OutLine ? a.OutLine < b.OutLine : a.OutSign < b.OutSign));
-        });
+        std::sort(begin, end);
         end = std::unique(begin, end, [](const Looplet& a, const Looplet& b) { return a.SameAs(b); });
         out.Looplets += end - begin;
         builder.Build(begin, static_cast<int32_t>(end - begin), tessellator, out);

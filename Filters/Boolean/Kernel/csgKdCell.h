@@ -72,6 +72,8 @@ struct Looplet
   int8_t InSign = 0, OutSign = 0;
   uint8_t Flipped = 0; // F^-: the output keeps the facet with its orientation reversed
 
+  /** A total order (every field), SameAs's fields first: of looplets the same but for their
+   * way out, which one comes first is not up to the order they were found in. */
   bool operator<(const Looplet& o) const
   {
     if (Facet != o.Facet)
@@ -82,7 +84,9 @@ struct Looplet
       return Vertex < o.Vertex;
     if (InLine != o.InLine)
       return InLine < o.InLine;
-    return InSign < o.InSign;
+    if (InSign != o.InSign)
+      return InSign < o.InSign;
+    return OutLine != o.OutLine ? OutLine < o.OutLine : OutSign < o.OutSign;
   }
   bool SameAs(const Looplet& o) const
   {

@@ -356,6 +356,7 @@ void PairAroundEdge(Topology& t, DirectedEdge* uses, size_t count, const std::ve
   struct Around
   {
     double Angle;
+    bool Back; // the facet's normal points back, against the turn about the axis
     size_t Use;
   };
   std::vector<Around> around(count);
@@ -364,18 +365,12 @@ void PairAroundEdge(Topology& t, DirectedEdge* uses, size_t count, const std::ve
     // The facet lies to the left of the direction it walks the edge in, seen from outside.
     const Vec3& n = t.Planes[slotFacet[uses[k].slot]].n;
     const Vec3 inward = Cross(n, uses[k].forward ? axis : -axis);
-    around[k] = { std::atan2(Dot(inward, v), Dot(inward, u)), k };
+    around[k] = { std::atan2(Dot(inward, v), Dot(inward, u)), Dot(n, Cross(axis, inward)) < 0, k };
   }
   std::sort(around.begin(), around.end(),
     [](const Around& x, const Around& y) { return x.Angle < y.Angle; });
   // Turning about the axis, the wedge after a facet is inside when its normal points back.
-  size_t first = 0;
-  {
-    const DirectedEdge& e = uses[around[0].Use];
-    const Vec3& n = t.Planes[slotFacet[e.slot]].n;
-    const Vec3 inward = Cross(n, e.forward ? axis : -axis);
-    first = Dot(n, Cross(axis, inward)) < 0 ? 0 : 1;
-  }
+  const size_t first = around[0].Back ? 0 : 1;
   for (size_t k = first; k < first + count; k += 2)
   {
     const DirectedEdge& x = uses[around[k % count].Use];
