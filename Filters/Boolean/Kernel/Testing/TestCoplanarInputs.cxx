@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // CAD inputs share planes: a box stacked on a box, a pocket flush with a face, boxes
-// overlapping by half, boxes on a coarse grid. The jitter makes the KD exploration generic; after it is reverted the
+// overlapping by half, solids of one input touching along an edge (boxes on a coarse grid:
+// TestGridBoxSweep). The jitter makes the KD exploration generic; after it is reverted the
 // result must be the regularized boolean: exact volume, a closed 2-manifold with shared points,
 // and no zero-thickness skin left over a flush pocket, whatever the jitter's seed.
 #include "csgNaryBoolean.h"
@@ -8,9 +9,7 @@
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
 
-#include <array>
 #include <cmath>
-#include <map>
 #include <string>
 
 namespace
@@ -101,54 +100,6 @@ void CheckTouchingCubes()
   }
 }
 
-/**
- * Boxes on a coarse grid: many faces shared at once, and edges where the exact result is
- * not a manifold (solids meeting along an edge only), which then has every directed edge
- * matched by as many reverse ones. The volume is the count of unit cells inside.
- */
-void CheckGridBoxes(const std::string& name, const std::vector<std::array<int, 6>>& boxes,
-  const char* expression)
-{
-  std::vector<csg::Mesh> inputs;
-  for (const auto& b : boxes)
-  {
-    inputs.push_back(Box(b[0], b[1], b[2], b[3], b[4], b[5]));
-  }
-  csg::ParseError error;
-  const auto f = csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
-  int size = 0;
-  for (const auto& b : boxes)
-  {
-    size = std::max({ size, b[3], b[4], b[5] });
-  }
-  double cells = 0;
-  for (int x = 0; x < size; ++x)
-  {
-    for (int y = 0; y < size; ++y)
-    {
-      for (int z = 0; z < size; ++z)
-      {
-        csg::IndicatorVector inside(static_cast<int>(boxes.size()));
-        for (size_t i = 0; i < boxes.size(); ++i)
-        {
-          const auto& b = boxes[i];
-          inside.Set(static_cast<int>(i), b[0] <= x && x < b[3] && b[1] <= y && y < b[4] && b[2] <= z && z < b[5]);
-        }
-        cells += f->Evaluate(inside);
-      }
-    }
-  }
-  for (uint64_t seed = 0; seed < 8; ++seed)
-  {
-    const csg::NaryBooleanResult r = Run(inputs, expression, seed);
-    const int64_t unbalanced = csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices);
-    const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
-    CSG_CHECK(r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - cells) <= 1e-12,
-      "%s seed %d: %lld errors, %lld unbalanced edges, volume %.15g, expected %g", name.c_str(),
-      int(seed), (long long)r.Statistics.Errors, (long long)unbalanced, v, cells);
-  }
-}
-
 int main()
 {
   const csg::Mesh cube = Box(0, 0, 0, 1, 1, 1);
@@ -178,37 +129,6 @@ int main()
       skin += top;
     }
     CSG_CHECK(skin == 0, "flush pocket seed %d: %d polygons of a skin", int(seed), skin);
-  }
-  // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
-  // overlay off the grid by GLU's single-precision weights (kept as corners, or placed off
-  // the crossing), points the overlay doubled, or coincident sheets of one orientation
-  // dropped as if they were a fin.
-  using Boxes = std::vector<std::array<int, 6>>;
-  const Boxes a = { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 },
-    { 1, 1, 1, 3, 2, 2 }, { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } };
-  const struct
-  {
-    const char* Name;
-    Boxes Inputs;
-    const char* Expression;
-  } grid[] = {
-    { "a union", a, "union" },
-    { "a difference", a, "0 - union(1..5)" },
-    { "b xor", { { 3, 1, 2, 4, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 1, 0, 3, 2, 2 }, { 0, 3, 0, 1, 4, 3 }, { 0, 0, 1, 2, 1, 2 }, { 0, 2, 2, 3, 3, 3 } }, "xor" },
-    { "c union", { { 1, 3, 1, 2, 4, 3 }, { 2, 2, 0, 3, 3, 3 }, { 0, 1, 2, 2, 2, 3 }, { 0, 2, 1, 1, 3, 2 }, { 0, 2, 2, 1, 3, 3 }, { 0, 0, 0, 2, 3, 3 } }, "union" },
-    { "d union", { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 }, { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } }, "union" },
-    { "e min2", { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 }, { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } }, "min2" },
-    { "f union", { { 0, 1, 3, 3, 2, 4 }, { 3, 0, 2, 4, 1, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 0, 3, 3, 1, 4 }, { 0, 3, 2, 1, 4, 3 }, { 0, 0, 0, 3, 3, 1 } }, "union" },
-    { "g union", { { 2, 1, 0, 3, 2, 1 }, { 0, 2, 3, 3, 3, 4 }, { 1, 0, 0, 2, 3, 1 }, { 0, 1, 0, 1, 2, 3 }, { 0, 1, 1, 2, 3, 2 }, { 1, 0, 3, 2, 1, 4 } }, "union" },
-    { "h xor", { { 1, 1, 1, 2, 2, 2 }, { 3, 0, 1, 4, 1, 3 }, { 0, 0, 1, 2, 1, 2 }, { 2, 3, 0, 3, 4, 1 }, { 1, 1, 1, 3, 3, 3 }, { 1, 3, 1, 2, 4, 2 } }, "xor" },
-    { "i min2", { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 }, { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } }, "min2" },
-    { "k union", { { 2, 1, 1, 5, 5, 2 }, { 0, 0, 0, 1, 4, 1 }, { 1, 2, 2, 3, 4, 3 }, { 0, 2, 1, 2, 5, 2 }, { 0, 0, 3, 3, 4, 4 }, { 2, 2, 0, 5, 3, 2 }, { 0, 0, 1, 5, 2, 5 }, { 2, 1, 0, 5, 4, 5 } }, "union" },
-    { "l union", { { 2, 0, 5, 5, 1, 6 }, { 2, 4, 5, 5, 6, 6 }, { 2, 3, 2, 3, 5, 5 }, { 1, 1, 3, 5, 7, 6 }, { 4, 0, 6, 5, 5, 7 }, { 1, 1, 0, 6, 2, 1 }, { 1, 4, 3, 3, 5, 4 }, { 3, 0, 1, 4, 7, 3 }, { 2, 1, 6, 3, 7, 7 }, { 1, 0, 2, 2, 4, 6 } }, "union" },
-    { "j xor", { { 0, 0, 2, 1, 2, 3 }, { 0, 0, 0, 3, 2, 1 }, { 0, 0, 1, 3, 2, 3 }, { 0, 0, 2, 3, 3, 3 }, { 0, 1, 0, 1, 2, 1 }, { 1, 2, 1, 2, 3, 2 } }, "xor" },
-  };
-  for (const auto& c : grid)
-  {
-    CheckGridBoxes(std::string("grid boxes ") + c.Name, c.Inputs, c.Expression);
   }
   CheckTouchingCubes();
   return csgtest::Finish("TestCoplanarInputs");

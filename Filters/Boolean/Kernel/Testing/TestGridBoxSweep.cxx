@@ -5,7 +5,10 @@
 // with the same boolean function) and a closed surface (every directed edge walked as often as
 // its reverse; solids touching along an edge are fine). Also a sweep tool:
 //
-//   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated]]]  (no arguments: 100 6 4, then 100 8 6)
+//   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated]]]
+//
+// Without arguments: fixed regression cases, then 100 cases of 6 boxes on a 4-grid and of 8 on
+// a 6-grid.
 //
 // `rotated` turns every box by one rotation with rational entries: the faces stay coplanar
 // but their coordinates are no longer exact in floating point.
@@ -21,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <random>
 #include <string>
 #include <utility>
@@ -28,19 +32,84 @@
 
 namespace
 {
-/** The number of booleans that fail. */
-int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
+using Boxes = std::vector<std::array<int, 6>>;
+
+/**
+ * Whether the boolean `expression` of the boxes (integer corners; `rotated`: all turned by
+ * one rotation with rational entries) is exact, its volume within max(absolute, relative x
+ * cells) of the unit cells inside, and closed; says why not under `name`.
+ */
+bool ExactAndClosed(const std::string& name, const Boxes& corners, const std::string& expression,
+  uint64_t seed, bool rotated, double absolute, double relative, double& seconds)
 {
   const double rotation[3][3] = { { 0.36, 0.48, -0.8 }, { -0.8, 0.6, 0 }, { 0.48, 0.64, 0.6 } };
+  const int boxes = static_cast<int>(corners.size());
+  std::vector<csg::Mesh> inputs;
+  int size = 0;
+  for (const auto& b : corners)
+  {
+    size = std::max({ size, b[3], b[4], b[5] });
+    const double lo[3] = { double(b[0]), double(b[1]), double(b[2]) };
+    const double hi[3] = { double(b[3]), double(b[4]), double(b[5]) };
+    inputs.push_back(csg::MakeBox(lo, hi));
+    for (size_t p = 0; rotated && p < inputs.back().Points.size(); p += 3)
+    {
+      double* q = &inputs.back().Points[p];
+      const double x = q[0], y = q[1], z = q[2];
+      for (int r = 0; r < 3; ++r)
+      {
+        q[r] = rotation[r][0] * x + rotation[r][1] * y + rotation[r][2] * z;
+      }
+    }
+  }
+  csg::ParseError error;
+  const auto f = csg::BooleanFunction::Parse(expression, boxes, &error);
+  double cells = 0;
+  csg::IndicatorVector inside(boxes);
+  for (int x = 0; x < size; ++x)
+  {
+    for (int y = 0; y < size; ++y)
+    {
+      for (int z = 0; z < size; ++z)
+      {
+        for (int i = 0; i < boxes; ++i)
+        {
+          const auto& b = corners[i];
+          inside.Set(i, b[0] <= x && x < b[3] && b[1] <= y && y < b[4] && b[2] <= z && z < b[5]);
+        }
+        cells += f->Evaluate(inside);
+      }
+    }
+  }
+  csg::NaryBooleanOptions options;
+  options.Seed = seed;
+  const auto start = std::chrono::steady_clock::now();
+  const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, options);
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double volume = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
+  const int64_t unmatched = r.Ok ? csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) : -1;
+  if (r.Ok && r.Statistics.Errors == 0 && unmatched == 0 &&
+    std::fabs(volume - cells) <= std::max(absolute, relative * cells))
+  {
+    return true;
+  }
+  std::printf("%s seed %llu %-20s volume %.12g of %g, %lld unmatched edges, %lld errors %s\n",
+    name.c_str(), (unsigned long long)seed, expression.c_str(), volume, cells, (long long)unmatched,
+    (long long)r.Statistics.Errors, r.ErrorMessage.c_str());
+  return false;
+}
+
+/** `cases` random sets of boxes, five expressions each; the number of booleans that fail. */
+int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
+{
   std::mt19937 engine(seed);
   const std::string difference = "0 - union(1.." + std::to_string(boxes - 1) + ")";
   const std::string expressions[] = { "union", difference, "xor", "min2", "intersection" };
-  int failures = 0, runs = 0;
+  int failures = 0;
   double seconds = 0;
   for (int c = 0; c < cases; ++c)
   {
-    std::vector<std::array<int, 6>> corners(boxes);
-    std::vector<csg::Mesh> inputs;
+    Boxes corners(boxes);
     for (auto& b : corners)
     {
       for (int axis = 0; axis < 3; ++axis)
@@ -50,60 +119,57 @@ int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
         b[axis] = std::min(lo, hi);
         b[axis + 3] = std::max(lo, hi);
       }
-      const double lo[3] = { double(b[0]), double(b[1]), double(b[2]) };
-      const double hi[3] = { double(b[3]), double(b[4]), double(b[5]) };
-      inputs.push_back(csg::MakeBox(lo, hi));
-      for (size_t p = 0; rotated && p < inputs.back().Points.size(); p += 3)
-      {
-        double* q = &inputs.back().Points[p];
-        const double x = q[0], y = q[1], z = q[2];
-        for (int r = 0; r < 3; ++r)
-        {
-          q[r] = rotation[r][0] * x + rotation[r][1] * y + rotation[r][2] * z;
-        }
-      }
     }
     for (const std::string& expression : expressions)
     {
-      csg::ParseError error;
-      const auto f = csg::BooleanFunction::Parse(expression, boxes, &error);
-      double cells = 0;
-      csg::IndicatorVector inside(boxes);
-      for (int x = 0; x <= grid; ++x)
-      {
-        for (int y = 0; y <= grid; ++y)
-        {
-          for (int z = 0; z <= grid; ++z)
-          {
-            for (int i = 0; i < boxes; ++i)
-            {
-              const auto& b = corners[i];
-              inside.Set(i, b[0] <= x && x < b[3] && b[1] <= y && y < b[4] && b[2] <= z && z < b[5]);
-            }
-            cells += f->Evaluate(inside);
-          }
-        }
-      }
-      csg::NaryBooleanOptions options;
-      options.Seed = static_cast<uint64_t>(c);
-      const auto start = std::chrono::steady_clock::now();
-      const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, options);
-      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double volume = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
-      const int64_t unmatched = r.Ok ? csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) : -1;
-      ++runs;
-      if (!r.Ok || r.Statistics.Errors != 0 || unmatched != 0 ||
-        !(std::fabs(volume - cells) <= 1e-9 * std::max(1.0, cells)))
-      {
-        ++failures;
-        std::printf("case %d %-20s volume %.12g of %g, %lld unmatched edges, %lld errors %s\n", c,
-          expression.c_str(), volume, cells, (long long)unmatched, (long long)r.Statistics.Errors,
-          r.ErrorMessage.c_str());
-      }
+      failures += !ExactAndClosed("case " + std::to_string(c), corners, expression,
+        static_cast<uint64_t>(c), rotated, 1e-9, 1e-9, seconds);
     }
   }
   std::printf("%d of %d booleans (%d boxes on a %d-grid%s) not exact and closed; %.2f s in the booleans\n",
-    failures, runs, boxes, grid, rotated ? ", rotated" : "", seconds);
+    failures, 5 * cases, boxes, grid, rotated ? ", rotated" : "", seconds);
+  return failures;
+}
+
+/** Fixed cases, eight jitter seeds each, to the last bit of the volume. */
+int Regressions()
+{
+  // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
+  // overlay off the grid by GLU's single-precision weights (kept as corners, or placed off
+  // the crossing), points the overlay doubled, or coincident sheets of one orientation
+  // dropped as if they were a fin.
+  const Boxes a = { { 1, 0, 0, 3, 3, 3 }, { 0, 1, 3, 1, 3, 4 }, { 1, 3, 0, 3, 4, 3 },
+    { 1, 1, 1, 3, 2, 2 }, { 1, 3, 2, 2, 4, 3 }, { 2, 1, 3, 3, 3, 4 } };
+  const struct
+  {
+    const char* Name;
+    Boxes Inputs;
+    const char* Expression;
+  } grid[] = {
+    { "a union", a, "union" },
+    { "a difference", a, "0 - union(1..5)" },
+    { "b xor", { { 3, 1, 2, 4, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 1, 0, 3, 2, 2 }, { 0, 3, 0, 1, 4, 3 }, { 0, 0, 1, 2, 1, 2 }, { 0, 2, 2, 3, 3, 3 } }, "xor" },
+    { "c union", { { 1, 3, 1, 2, 4, 3 }, { 2, 2, 0, 3, 3, 3 }, { 0, 1, 2, 2, 2, 3 }, { 0, 2, 1, 1, 3, 2 }, { 0, 2, 2, 1, 3, 3 }, { 0, 0, 0, 2, 3, 3 } }, "union" },
+    { "d union", { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 }, { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } }, "union" },
+    { "e min2", { { 0, 0, 1, 3, 2, 3 }, { 0, 2, 0, 1, 3, 2 }, { 1, 1, 0, 2, 3, 1 }, { 1, 3, 1, 3, 4, 2 }, { 0, 1, 0, 3, 2, 3 }, { 0, 0, 1, 2, 3, 2 } }, "min2" },
+    { "f union", { { 0, 1, 3, 3, 2, 4 }, { 3, 0, 2, 4, 1, 3 }, { 0, 2, 0, 1, 3, 2 }, { 2, 0, 3, 3, 1, 4 }, { 0, 3, 2, 1, 4, 3 }, { 0, 0, 0, 3, 3, 1 } }, "union" },
+    { "g union", { { 2, 1, 0, 3, 2, 1 }, { 0, 2, 3, 3, 3, 4 }, { 1, 0, 0, 2, 3, 1 }, { 0, 1, 0, 1, 2, 3 }, { 0, 1, 1, 2, 3, 2 }, { 1, 0, 3, 2, 1, 4 } }, "union" },
+    { "h xor", { { 1, 1, 1, 2, 2, 2 }, { 3, 0, 1, 4, 1, 3 }, { 0, 0, 1, 2, 1, 2 }, { 2, 3, 0, 3, 4, 1 }, { 1, 1, 1, 3, 3, 3 }, { 1, 3, 1, 2, 4, 2 } }, "xor" },
+    { "i min2", { { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 2, 1, 1 }, { 1, 0, 1, 3, 1, 2 }, { 0, 0, 2, 3, 1, 3 }, { 2, 0, 0, 3, 2, 3 }, { 0, 0, 0, 1, 2, 2 } }, "min2" },
+    { "k union", { { 2, 1, 1, 5, 5, 2 }, { 0, 0, 0, 1, 4, 1 }, { 1, 2, 2, 3, 4, 3 }, { 0, 2, 1, 2, 5, 2 }, { 0, 0, 3, 3, 4, 4 }, { 2, 2, 0, 5, 3, 2 }, { 0, 0, 1, 5, 2, 5 }, { 2, 1, 0, 5, 4, 5 } }, "union" },
+    { "l union", { { 2, 0, 5, 5, 1, 6 }, { 2, 4, 5, 5, 6, 6 }, { 2, 3, 2, 3, 5, 5 }, { 1, 1, 3, 5, 7, 6 }, { 4, 0, 6, 5, 5, 7 }, { 1, 1, 0, 6, 2, 1 }, { 1, 4, 3, 3, 5, 4 }, { 3, 0, 1, 4, 7, 3 }, { 2, 1, 6, 3, 7, 7 }, { 1, 0, 2, 2, 4, 6 } }, "union" },
+    { "j xor", { { 0, 0, 2, 1, 2, 3 }, { 0, 0, 0, 3, 2, 1 }, { 0, 0, 1, 3, 2, 3 }, { 0, 0, 2, 3, 3, 3 }, { 0, 1, 0, 1, 2, 1 }, { 1, 2, 1, 2, 3, 2 } }, "xor" },
+  };
+  int failures = 0;
+  double seconds = 0;
+  for (const auto& c : grid)
+  {
+    for (uint64_t seed = 0; seed < 8; ++seed)
+    {
+      failures += !ExactAndClosed(c.Name, c.Inputs, c.Expression, seed, false, 1e-12, 0, seconds);
+    }
+  }
+  std::printf("%d of %zu fixed cases not exact and closed\n", failures, 8 * std::size(grid));
   return failures;
 }
 }
@@ -125,5 +191,5 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "usage: %s [CASES BOXES GRID [SEED [rotated]]] (at least 1, 2, 2)\n", argv[0]);
     return 2;
   }
-  return Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false) == 0 ? 0 : 1;
+  return Regressions() + Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false) == 0 ? 0 : 1;
 }
