@@ -63,10 +63,7 @@ void DropPolygons(OutputPolygons& p, const std::vector<uint8_t>& removed)
   {
     if (!removed[k])
     {
-      kept.Ids.insert(kept.Ids.end(), p.Ids.begin() + p.Offsets[k], p.Ids.begin() + p.Offsets[k + 1]);
-      kept.Offsets.push_back(static_cast<int64_t>(kept.Ids.size()));
-      kept.Facet.push_back(p.Facet[k]);
-      kept.Flipped.push_back(p.Flipped[k]);
+      kept.AddFrom(p, k);
     }
   }
   p = std::move(kept);
@@ -336,13 +333,8 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
         {
           source = members[g].front();
         }
-        for (int32_t c : corner)
-        {
-          added.Ids.push_back(id(c));
-        }
-        added.Offsets.push_back(static_cast<int64_t>(added.Ids.size()));
-        added.Facet.push_back(polygons.Facet[source]);
-        added.Flipped.push_back(polygons.Flipped[source]);
+        const int64_t ids[3] = { id(corner[0]), id(corner[1]), id(corner[2]) };
+        added.Add(ids, 3, polygons.Facet[source], polygons.Flipped[source]);
       }
     }
     for (const auto* list : { &members[g], &flat[g] })
@@ -366,19 +358,12 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   {
     if (!removed[k])
     {
-      kept.Ids.insert(kept.Ids.end(), polygons.Ids.begin() + polygons.Offsets[k],
-        polygons.Ids.begin() + polygons.Offsets[k + 1]);
-      kept.Offsets.push_back(static_cast<int64_t>(kept.Ids.size()));
-      kept.Facet.push_back(polygons.Facet[k]);
-      kept.Flipped.push_back(polygons.Flipped[k]);
+      kept.AddFrom(polygons, static_cast<size_t>(k));
     }
   }
   for (size_t k = 0; k + 1 < added.Offsets.size(); ++k)
   {
-    kept.Ids.insert(kept.Ids.end(), added.Ids.begin() + added.Offsets[k], added.Ids.begin() + added.Offsets[k + 1]);
-    kept.Offsets.push_back(static_cast<int64_t>(kept.Ids.size()));
-    kept.Facet.push_back(added.Facet[k]);
-    kept.Flipped.push_back(added.Flipped[k]);
+    kept.AddFrom(added, k);
   }
   polygons = std::move(kept);
   return true;
@@ -647,12 +632,7 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
         ids.push_back(next->second);
       }
     }
-    auto add = [&](const int64_t* first, size_t n) {
-      out.Ids.insert(out.Ids.end(), first, first + n);
-      out.Offsets.push_back(static_cast<int64_t>(out.Ids.size()));
-      out.Facet.push_back(p.Facet[k]);
-      out.Flipped.push_back(p.Flipped[k]);
-    };
+    auto add = [&](const int64_t* first, size_t n) { out.Add(first, n, p.Facet[k], p.Flipped[k]); };
     const int64_t size = p.Offsets[k + 1] - p.Offsets[k];
     if (size != 3 || ids.size() == 3)
     {

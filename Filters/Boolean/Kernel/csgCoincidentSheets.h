@@ -17,6 +17,21 @@ struct OutputPolygons
   std::vector<int64_t> Ids;
   std::vector<int32_t> Facet;
   std::vector<uint8_t> Flipped;
+
+  /** Appends a polygon of `count` corners. */
+  void Add(const int64_t* ids, size_t count, int32_t facet, uint8_t flipped)
+  {
+    Ids.insert(Ids.end(), ids, ids + count);
+    Offsets.push_back(static_cast<int64_t>(Ids.size()));
+    Facet.push_back(facet);
+    Flipped.push_back(flipped);
+  }
+  /** Appends polygon `k` of `other`, whose point ids are this one's. */
+  void AddFrom(const OutputPolygons& other, size_t k)
+  {
+    Add(&other.Ids[other.Offsets[k]], static_cast<size_t>(other.Offsets[k + 1] - other.Offsets[k]),
+      other.Facet[k], other.Flipped[k]);
+  }
 };
 
 /**

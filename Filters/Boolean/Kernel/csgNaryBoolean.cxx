@@ -157,6 +157,7 @@ int64_t WeldPolygons(OutputPolygons& polygons, double tolerance)
   welded.Offsets.reserve(polygons.Offsets.size());
   welded.Facet.reserve(polygons.Facet.size());
   welded.Flipped.reserve(polygons.Flipped.size());
+  std::vector<int64_t> corners; // of one polygon, repeats dropped
   for (size_t p = 0; p + 1 < polygons.Offsets.size(); ++p)
   {
     if (!keep[p])
@@ -164,16 +165,15 @@ int64_t WeldPolygons(OutputPolygons& polygons, double tolerance)
       continue;
     }
     const int64_t begin = polygons.Offsets[p], end = polygons.Offsets[p + 1];
+    corners.clear();
     for (int64_t k = begin; k < end; ++k)
     {
       if (polygons.Ids[k] != polygons.Ids[k + 1 < end ? k + 1 : begin])
       {
-        welded.Ids.push_back(polygons.Ids[k]);
+        corners.push_back(polygons.Ids[k]);
       }
     }
-    welded.Offsets.push_back(static_cast<int64_t>(welded.Ids.size()));
-    welded.Facet.push_back(polygons.Facet[p]);
-    welded.Flipped.push_back(polygons.Flipped[p]);
+    welded.Add(corners.data(), corners.size(), polygons.Facet[p], polygons.Flipped[p]);
   }
   welded.Points = std::move(polygons.Points);
   polygons = std::move(welded);
@@ -216,11 +216,7 @@ OutputPolygons TakePolygons(OutputPolygons& p, const std::vector<uint8_t>& selec
   taken.Points = std::move(p.Points);
   for (size_t k = 0; k < selected.size(); ++k)
   {
-    OutputPolygons& to = selected[k] ? taken : left;
-    to.Ids.insert(to.Ids.end(), p.Ids.begin() + p.Offsets[k], p.Ids.begin() + p.Offsets[k + 1]);
-    to.Offsets.push_back(static_cast<int64_t>(to.Ids.size()));
-    to.Facet.push_back(p.Facet[k]);
-    to.Flipped.push_back(p.Flipped[k]);
+    (selected[k] ? taken : left).AddFrom(p, k);
   }
   p = std::move(left);
   return taken;
@@ -253,14 +249,10 @@ void RepairCollapses(OutputPolygons& output, double diagonal, double weldToleran
   }
   OutputPolygons& kept = CountUnmatchedEdges(zipped) < CountUnmatchedEdges(near) ? zipped : near;
   output.Points = std::move(kept.Points);
-  const int64_t base = output.Offsets.back();
-  for (size_t k = 1; k < kept.Offsets.size(); ++k)
+  for (size_t k = 0; k + 1 < kept.Offsets.size(); ++k)
   {
-    output.Offsets.push_back(base + kept.Offsets[k]);
+    output.AddFrom(kept, k);
   }
-  output.Ids.insert(output.Ids.end(), kept.Ids.begin(), kept.Ids.end());
-  output.Facet.insert(output.Facet.end(), kept.Facet.begin(), kept.Facet.end());
-  output.Flipped.insert(output.Flipped.end(), kept.Flipped.begin(), kept.Flipped.end());
   CloseTJunctions(output, 1e-4 * diagonal, weldTolerance);
   DropExcessSlivers(output, tinyArea);
 }
