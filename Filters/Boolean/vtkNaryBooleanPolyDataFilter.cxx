@@ -22,9 +22,8 @@
 #include "csgBooleanFunction.h"
 #include "csgNaryBoolean.h"
 
-#include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -129,92 +128,6 @@ bool CopyFacets(vtkPolyData* input, csg::Mesh& mesh, FacetCells& facetCells, std
   return true;
 }
 
-// Closed and consistently oriented: every undirected edge is used by exactly two
-// facets, once in each direction. The uses are bucketed by their lower end point
-// (count, scan, fill), so each edge's uses meet in one small bucket.
-bool CheckClosedManifold(const csg::Mesh& mesh, const FacetCells& facetCells, std::ostream& why)
-{
-  struct EdgeUse
-  {
-    int64_t High;  // the higher end point; the bucket is the lower one
-    int64_t Facet;
-    bool Forward;  // the facet walks from the lower end point to the higher
-  };
-  auto cellOf = [&](int64_t facet) { return facetCells.empty() ? facet : facetCells[facet]; };
-  auto forEachEdge = [&](auto&& visit) {
-    for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
-    {
-      const int64_t begin = mesh.FacetOffsets[f], end = mesh.FacetOffsets[f + 1];
-      for (int64_t k = begin; k < end; ++k)
-      {
-        visit(f, mesh.FacetVertices[k], mesh.FacetVertices[k + 1 < end ? k + 1 : begin]);
-      }
-    }
-  };
-
-  std::vector<int64_t> bucketStart(mesh.GetNumberOfPoints() + 1, 0);
-  int64_t degenerate = -1;
-  forEachEdge([&](int64_t f, int64_t a, int64_t b) {
-    if (a == b && degenerate < 0)
-    {
-      degenerate = f;
-      why << "cell " << cellOf(f) << " repeats point " << a << " (degenerate polygon)";
-    }
-    ++bucketStart[std::min(a, b) + 1];
-  });
-  if (degenerate >= 0)
-  {
-    return false;
-  }
-  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
-  std::vector<EdgeUse> uses(mesh.FacetVertices.size());
-  std::vector<int64_t> fill(bucketStart.begin(), bucketStart.end() - 1);
-  forEachEdge([&](int64_t f, int64_t a, int64_t b) {
-    uses[fill[std::min(a, b)]++] = { std::max(a, b), f, a < b };
-  });
-
-  for (int64_t low = 0; low < mesh.GetNumberOfPoints(); ++low)
-  {
-    const auto bucketBegin = uses.begin() + bucketStart[low];
-    const auto bucketEnd = uses.begin() + bucketStart[low + 1];
-    std::sort(bucketBegin, bucketEnd,
-      [](const EdgeUse& x, const EdgeUse& y) { return x.High < y.High; });
-    for (auto first = bucketBegin; first != bucketEnd;)
-    {
-      auto last = first + 1;
-      while (last != bucketEnd && last->High == first->High)
-      {
-        ++last;
-      }
-      if (last - first == 1)
-      {
-        why << "is not closed: the edge between points " << low << " and " << first->High
-            << " is used by cell " << cellOf(first->Facet) << " only";
-        return false;
-      }
-      // Solids that touch along an edge (as a boolean's output may) walk it as often each
-      // way; the kernel pairs the cells around it.
-      const auto forward = std::count_if(first, last, [](const EdgeUse& u) { return u.Forward; });
-      if (last - first > 2 && 2 * forward != last - first)
-      {
-        why << "is not manifold: the edge between points " << low << " and " << first->High
-            << " is used by " << last - first << " cells, " << forward << " of them from "
-            << low << " to " << first->High;
-        return false;
-      }
-      if (last - first == 2 && first->Forward == (first + 1)->Forward)
-      {
-        why << "is not consistently oriented: cells " << cellOf(first->Facet) << " and "
-            << cellOf((first + 1)->Facet) << " both walk the edge between points " << low
-            << " and " << first->High << " in the same direction";
-        return false;
-      }
-      first = last;
-    }
-  }
-  return true;
-}
-
 // Fills `mesh` from `input`, or says in `why` what makes it unusable.
 bool ConvertInput(vtkPolyData* input, csg::Mesh& mesh, FacetCells& facetCells, std::ostream& why)
 {
@@ -235,7 +148,7 @@ bool ConvertInput(vtkPolyData* input, csg::Mesh& mesh, FacetCells& facetCells, s
     why << "is invalid: " << detail.str();
     return false;
   }
-  return CheckClosedManifold(mesh, facetCells, why);
+  return true; // closedness and orientation: the kernel's topology pass checks them
 }
 
 void ConvertResult(const csg::NaryBooleanResult& result,

@@ -20,8 +20,9 @@
  * `InputIndex` (the input the facet lies on), `InputCellId` (the cell of that
  * input) and `Flipped` (1 where the facet faces the other way than in its
  * input, e.g. the inner side of a subtraction). Its field data holds the
- * kernel's figures: `Errors` (inconsistencies met; the result that could be
- * built is still returned), `TopologySeconds`, `KdVerticesSeconds`,
+ * kernel's figures: `Errors` (always 0 on an output: the kernel checks every
+ * result once, closed and consistently oriented with no inconsistency met, and
+ * one that fails is an error with an empty output), `TopologySeconds`, `KdVerticesSeconds`,
  * `FacetsSeconds`, `TotalSeconds`, `KdNodes`, `KdLeaves`, `KdPrunedCells`,
  * `KdCopiedCells`, `KdMaxDepth`, `VerticesByOrder` (3 tuples), `Looplets`,
  * `Threads` and `InputFacets`.

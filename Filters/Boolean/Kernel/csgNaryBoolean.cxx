@@ -4,6 +4,7 @@
 #include "csgCoincidentSheets.h"
 #include "csgFacetAssembly.h"
 #include "csgKdExploration.h"
+#include "csgResultCheck.h"
 #include "csgTopologyPass.h"
 #include "csgWeld.h"
 
@@ -388,8 +389,23 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   {
     DropUnusedPoints(result);
   }
+  // The self-check, in one place for every caller: a result that met inconsistencies or is
+  // not closed and consistently oriented is an error, never an output.
+  std::string failed = stats.Errors > 0
+    ? std::to_string(stats.Errors) + " inconsistencies met (unclosed loops, failed tessellations)"
+    : CheckClosedOriented(static_cast<int64_t>(result.Points.size() / 3), result.PolygonOffsets,
+        result.PolygonVertices);
   stats.FacetsSeconds = Seconds(facetStart);
   stats.TotalSeconds = Seconds(start);
+  if (!failed.empty())
+  {
+    const NaryBooleanStatistics kept = stats;
+    result = NaryBooleanResult();
+    result.Statistics = kept;
+    result.ErrorMessage = "the result failed its own check (" + failed +
+      "): no output rather than a wrong one";
+    return;
+  }
   result.Ok = true;
 }
 }

@@ -439,10 +439,31 @@ std::string LinkEdges(Topology& t, int m, int32_t firstPoint, int32_t endPoint, 
     }
     if (same - e != 2 || edges[e].forward == edges[e + 1].forward)
     {
+      const int64_t lo = edges[e].lo - firstPoint, hi = edges[e].hi - firstPoint;
+      const size_t uses = same - e;
+      const size_t forward = static_cast<size_t>(std::count_if(
+        edges.begin() + e, edges.begin() + same, [](const DirectedEdge& x) { return x.forward; }));
       std::ostringstream error;
-      error << "input " << m << " is not a closed, consistently oriented 2-manifold: edge ("
-            << edges[e].lo - firstPoint << ", " << edges[e].hi - firstPoint << ") is used "
-            << same - e << " time(s)" << (same - e == 2 ? " in the same direction" : "");
+      error << "input " << m;
+      if (uses == 1)
+      {
+        error << " is not closed: the edge between points " << lo << " and " << hi
+              << " is used by facet " << t.FacetInputCell[slotFacet[edges[e].slot]] << " only";
+      }
+      else if (uses == 2)
+      {
+        error << " is not consistently oriented: facets "
+              << t.FacetInputCell[slotFacet[edges[e].slot]] << " and "
+              << t.FacetInputCell[slotFacet[edges[e + 1].slot]]
+              << " both walk the edge between points " << lo << " and " << hi
+              << " in the same direction";
+      }
+      else
+      {
+        error << " is not manifold: the edge between points " << lo << " and " << hi
+              << " is used by " << uses << " facets, " << forward << " of them from " << lo
+              << " to " << hi;
+      }
       return error.str();
     }
     t.FacetNeighbors[edges[e].slot] = slotFacet[edges[e + 1].slot];

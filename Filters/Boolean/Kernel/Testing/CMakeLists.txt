@@ -10,3 +10,6 @@ endforeach ()
 # The reference for binary operations: CGAL's corefinement (header-only, with GMP/MPFR).
 find_package(CGAL REQUIRED)
 target_link_libraries(TestCGALAgreement PRIVATE CGAL::CGAL)
+
+# The reference for the exact predicates: GMP's rationals.
+target_link_libraries(TestExactPredicates PRIVATE gmpxx gmp)

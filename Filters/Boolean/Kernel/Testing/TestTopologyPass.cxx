@@ -7,6 +7,7 @@
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -93,7 +94,7 @@ int main()
   nan.Points[4] = std::numeric_limits<double>::quiet_NaN();
   ExpectRefused("NaN", { nan, l }, "0 | 1", "input 0");
   csg::Mesh inverted = box;
-  std::swap(inverted.FacetVertices[0], inverted.FacetVertices[1]);
+  std::reverse(inverted.FacetVertices.begin(), inverted.FacetVertices.begin() + inverted.FacetOffsets[1]);
   ExpectRefused("one facet reversed", { l, inverted }, "0 | 1", "consistently oriented");
   ExpectRefused("empty", { l, csg::Mesh() }, "0 | 1", "input 1 is empty");
   csg::Mesh bowtie;

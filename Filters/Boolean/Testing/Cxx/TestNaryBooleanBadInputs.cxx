@@ -65,13 +65,13 @@ int TestNaryBooleanBadInputs(int, char*[])
       },
       "Input 1 is empty" },
     { "open mesh", "union", [] { return std::vector<vtkSmartPointer<vtkPolyData>>{ EditSphere(5, -1, -1) }; },
-      "Input 0 is not closed" },
+      "input 0 is not closed" },
     { "inconsistent orientation", "union",
       [] { return std::vector<vtkSmartPointer<vtkPolyData>>{ EditSphere(-1, 7, -1) }; },
-      "Input 0 is not consistently oriented" },
+      "input 0 is not consistently oriented" },
     { "non-manifold", "union",
       [] { return std::vector<vtkSmartPointer<vtkPolyData>>{ EditSphere(-1, -1, 3) }; },
-      "Input 0 is not manifold" },
+      "input 0 is not manifold" },
     { "NaN point", "union",
       [&] {
         vtkSmartPointer<vtkPolyData> bad = sphere();

@@ -1,0 +1,288 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "csgExactPredicates.h"
+
+#include <boost/multiprecision/cpp_int.hpp>
+
+#include <algorithm>
+#include <vector>
+
+namespace csg
+{
+namespace
+{
+using Int512 = boost::multiprecision::int512_t;
+
+/**
+ * A value computed in doubles from exact integers, with what bounds its rounding error:
+ * `m` is the same expression over the magnitudes of the inputs with every difference a
+ * sum, `k` the rounding steps along its deepest path. Then |v - exact| <= gamma_k m /
+ * (1 - gamma_k), gamma_k = k u / (1 - k u), u = 2^-53 (Higham, Accuracy and Stability of
+ * Numerical Algorithms, 3.1), which 2 k u m exceeds for any k used here.
+ */
+struct Approx
+{
+  double v = 0, m = 0;
+  int k = 0;
+};
+Approx operator+(const Approx& a, const Approx& b) { return { a.v + b.v, a.m + b.m, std::max(a.k, b.k) + 1 }; }
+Approx operator-(const Approx& a, const Approx& b) { return { a.v - b.v, a.m + b.m, std::max(a.k, b.k) + 1 }; }
+Approx operator*(const Approx& a, const Approx& b) { return { a.v * b.v, a.m * b.m, a.k + b.k + 1 }; }
+
+Approx Lift(Int128 x)
+{
+  const double v = static_cast<double>(x); // one rounding
+  return { v, std::fabs(v), 1 };
+}
+
+Int512 Wide(Int128 x)
+{
+  const bool negative = x < 0;
+  const unsigned __int128 magnitude =
+    negative ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
+  Int512 wide = static_cast<uint64_t>(magnitude >> 64);
+  wide <<= 64;
+  wide += static_cast<uint64_t>(magnitude);
+  return negative ? Int512(-wide) : wide;
+}
+
+/** The sign of `a` when its error bound allows, else 2. Overflow and NaN give 2 too. */
+int FilteredSign(const Approx& a)
+{
+  const double bound = a.m * (2.0 * a.k * 0x1p-53);
+  return a.v > bound ? 1 : a.v < -bound ? -1 : 2;
+}
+
+thread_local PredicateCounts counts;
+
+template <class T>
+T Det3(const T (&r)[3][3])
+{
+  return r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
+    r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+    r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+}
+
+/** Laplace's expansion along the first two rows, from 2 x 2 minors. */
+template <class T>
+T Det4(const T (&r)[4][4])
+{
+  auto top = [&](int i, int j) { return r[0][i] * r[1][j] - r[0][j] * r[1][i]; };
+  auto bottom = [&](int i, int j) { return r[2][i] * r[3][j] - r[2][j] * r[3][i]; };
+  return top(0, 1) * bottom(2, 3) - top(0, 2) * bottom(1, 3) + top(0, 3) * bottom(1, 2) +
+    top(1, 2) * bottom(0, 3) - top(1, 3) * bottom(0, 2) + top(2, 3) * bottom(0, 1);
+}
+
+/** The rows (n, d) of the planes a, b, c, plane: det4 / det3(normals of a, b, c) is the
+ * side value of the point where a, b and c meet. */
+template <class T, class Convert>
+void PlaneRows(const IntPlane* const (&planes)[4], T (&rows)[4][4], Convert convert)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      rows[i][j] = convert(planes[i]->n[j]);
+    }
+    rows[i][3] = convert(planes[i]->d);
+  }
+}
+
+template <class T>
+T NormalsDet3(const T (&rows)[4][4], int skip)
+{
+  T m[3][3];
+  for (int i = 0, r = 0; i < 4; ++i)
+  {
+    if (i != skip)
+    {
+      std::copy(rows[i], rows[i] + 3, m[r++]);
+    }
+  }
+  return Det3(m);
+}
+
+/** The inputs among `meshes` that move, lowest (largest epsilon) first. */
+std::vector<int> MovingMeshes(std::initializer_list<int> meshes)
+{
+  std::vector<int> moving;
+  for (int m : meshes)
+  {
+    if (m >= 0)
+    {
+      moving.push_back(m);
+    }
+  }
+  std::sort(moving.begin(), moving.end());
+  moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
+  return moving;
+}
+
+Int128 DotDifference(const IntPlane& plane, const GridPoint& a, const GridPoint& b)
+{
+  Int128 sum = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    sum += plane.n[i] * (static_cast<Int128>(a.x[i]) - b.x[i]);
+  }
+  return sum;
+}
+}
+
+PredicateCounts& ThreadPredicateCounts()
+{
+  return counts;
+}
+
+// The vertex is p + t (q - p) with t = E(p) / (E(p) - E(q)), so
+// plane(vertex) = (E(q) P(p) - E(p) P(q)) / (E(q) - E(p)).
+int Side(const IntPlane& plane, const GridPoint& p, const GridPoint& q, const IntPlane& cut)
+{
+  const Int128 ep = cut.Eval(p), eq = cut.Eval(q), pp = plane.Eval(p), pq = plane.Eval(q);
+  const int denominator = Sign(DotDifference(cut, q, p));
+  const int filtered = FilteredSign(Lift(eq) * Lift(pp) - Lift(ep) * Lift(pq));
+  if (filtered != 2)
+  {
+    ++counts.Filtered;
+    return filtered * denominator;
+  }
+  ++counts.Exact;
+  return Sign(Wide(eq) * Wide(pp) - Wide(ep) * Wide(pq)) * denominator;
+}
+
+int PerturbedSide(
+  const IntPlane& plane, const GridPoint& p, const GridPoint& q, int segmentMesh, const IntPlane& cut)
+{
+  const int side = Side(plane, p, q, cut);
+  if (side != 0)
+  {
+    return side;
+  }
+  // The numerator gains alpha (P(p) - P(q)) + beta (E(q) - E(p)), alpha = n_E.(t_seg - t_cut),
+  // beta = n_P.(t_seg - t_plane); the denominator does not move.
+  const Int128 planeDrop = DotDifference(plane, p, q), cutRise = DotDifference(cut, q, p);
+  for (int m : MovingMeshes({ segmentMesh, cut.Mesh, plane.Mesh }))
+  {
+    const int alpha = (m == segmentMesh) - (m == cut.Mesh);
+    const int beta = (m == segmentMesh) - (m == plane.Mesh);
+    for (int c = 0; c < 3; ++c)
+    {
+      const Int512 coefficient =
+        alpha * Wide(cut.n[c]) * Wide(planeDrop) + beta * Wide(plane.n[c]) * Wide(cutRise);
+      if (coefficient != 0)
+      {
+        return Sign(coefficient) * Sign(cutRise);
+      }
+    }
+  }
+  return 0;
+}
+
+int Side(const IntPlane& plane, const IntPlane& a, const IntPlane& b, const IntPlane& c)
+{
+  const IntPlane* const planes[4] = { &a, &b, &c, &plane };
+  Approx rows[4][4];
+  PlaneRows(planes, rows, Lift);
+  const int d4 = FilteredSign(Det4(rows)), d3 = FilteredSign(NormalsDet3(rows, 3));
+  if (d4 != 2 && d3 != 2)
+  {
+    ++counts.Filtered;
+    return d4 * d3;
+  }
+  ++counts.Exact;
+  Int512 exact[4][4];
+  PlaneRows(planes, exact, Wide);
+  return Sign(Det4(exact)) * Sign(NormalsDet3(exact, 3));
+}
+
+int PerturbedSide(const IntPlane& plane, const IntPlane& a, const IntPlane& b, const IntPlane& c)
+{
+  const int side = Side(plane, a, b, c);
+  if (side != 0)
+  {
+    return side;
+  }
+  // Row i's offset becomes d_i - eps_mi (n_i . v), and the determinant is linear in the
+  // offsets' column: it gains -sum_i eps_mi (n_i . v) C_i, C_i the offset's cofactor.
+  const IntPlane* const planes[4] = { &a, &b, &c, &plane };
+  Int512 rows[4][4], cofactor[4];
+  PlaneRows(planes, rows, Wide);
+  for (int i = 0; i < 4; ++i)
+  {
+    cofactor[i] = (i % 2 == 1 ? 1 : -1) * NormalsDet3(rows, i); // (-1)^(i+3)
+  }
+  const int orientation = Sign(NormalsDet3(rows, 3));
+  for (int m : MovingMeshes({ a.Mesh, b.Mesh, c.Mesh, plane.Mesh }))
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      Int512 coefficient = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        if (planes[i]->Mesh == m)
+        {
+          coefficient -= rows[i][k] * cofactor[i];
+        }
+      }
+      if (coefficient != 0)
+      {
+        return Sign(coefficient) * orientation;
+      }
+    }
+  }
+  return 0;
+}
+
+bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c)
+{
+  Int512 rows[3][3];
+  const IntPlane* planes[3] = { &a, &b, &c };
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      rows[i][j] = Wide(planes[i]->n[j]);
+    }
+  }
+  return Det3(rows) != 0;
+}
+
+Vec3 Position(const SnapGrid& grid, const GridPoint& p, const GridPoint& q, const IntPlane& cut)
+{
+  const Int128 ep = cut.Eval(p);
+  const double t = static_cast<double>(ep) / static_cast<double>(ep - cut.Eval(q));
+  double x[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    x[i] = static_cast<double>(p.x[i]) + t * static_cast<double>(q.x[i] - p.x[i]);
+  }
+  return grid.ToWorld(x, 1.0);
+}
+
+Vec3 Position(const SnapGrid& grid, const IntPlane& a, const IntPlane& b, const IntPlane& c)
+{
+  // Cramer's rule: x = -(d_a (n_b x n_c) + d_b (n_c x n_a) + d_c (n_a x n_b)) / det.
+  const IntPlane* planes[3] = { &a, &b, &c };
+  Int512 n[3][3], d[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      n[i][j] = Wide(planes[i]->n[j]);
+    }
+    d[i] = Wide(planes[i]->d);
+  }
+  double numerator[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    Int512 sum = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      sum -= d[i] * (n[j][u] * n[k][w] - n[j][w] * n[k][u]);
+    }
+    numerator[axis] = sum.convert_to<double>();
+  }
+  return grid.ToWorld(numerator, Det3(n).convert_to<double>());
+}
+}
