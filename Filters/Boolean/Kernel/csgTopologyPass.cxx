@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <sstream>
 
@@ -36,30 +37,6 @@ Plane FacetPlane(const Vec3* points, const int32_t* ids, int32_t count)
   return plane;
 }
 
-// Planar within round-off and every corner turning the same way (collinear corners allowed).
-bool IsPlanarConvex(const Vec3* points, const std::vector<int32_t>& loop)
-{
-  const int32_t count = static_cast<int32_t>(loop.size());
-  const Plane plane = FacetPlane(points, loop.data(), count);
-  Box box;
-  for (int32_t id : loop)
-  {
-    box.Add(points[id]);
-  }
-  const double tolerance = 1e-12 * box.Diagonal();
-  for (int32_t k = 0; k < count; ++k)
-  {
-    const Vec3& a = points[loop[k]];
-    const Vec3& b = points[loop[(k + 1) % count]];
-    const Vec3& c = points[loop[(k + 2) % count]];
-    if (std::fabs(plane.Eval(a)) > tolerance || Dot(Cross(b - a, c - b), plane.n) < -tolerance * Norm(b - a))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 bool ValidPoint(const Mesh& mesh, int64_t id)
 {
   return id >= 0 && id < mesh.GetNumberOfPoints();
@@ -69,17 +46,17 @@ enum class FacetStatus : uint8_t
 {
   TooFewPoints,
   MissingPoint,
-  Convex,        // a triangle, or planar and convex: kept as it is
+  Kept,          // planar and convex on the grid, or without area (AbsorbSlivers takes it)
   ToTriangulate
 };
 
 /** What the facets of `mesh` are, in parallel; the pass that follows reports errors in order. */
-std::vector<FacetStatus> ClassifyFacets(const Mesh& mesh, const Vec3* points)
+std::vector<FacetStatus> ClassifyFacets(const Mesh& mesh, const GridPoint* grid)
 {
   std::vector<FacetStatus> status(mesh.GetNumberOfFacets());
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, mesh.GetNumberOfFacets(), 1024),
     [&](const tbb::blocked_range<int64_t>& r) {
-      std::vector<int32_t> loop;
+      std::vector<GridPoint> corners;
       for (int64_t f = r.begin(); f < r.end(); ++f)
       {
         const auto begin = mesh.FacetVertices.begin() + mesh.FacetOffsets[f];
@@ -94,9 +71,12 @@ std::vector<FacetStatus> ClassifyFacets(const Mesh& mesh, const Vec3* points)
         }
         else
         {
-          loop.assign(begin, end);
-          const bool convex = loop.size() == 3 || IsPlanarConvex(points, loop);
-          status[f] = convex ? FacetStatus::Convex : FacetStatus::ToTriangulate;
+          corners.clear();
+          std::for_each(begin, end, [&](int64_t id) { corners.push_back(grid[id]); });
+          const PolygonShape shape = ClassifyPolygon(corners.data(), static_cast<int>(corners.size()));
+          status[f] = shape == PolygonShape::Convex || shape == PolygonShape::ZeroArea
+            ? FacetStatus::Kept
+            : FacetStatus::ToTriangulate;
         }
       }
     });
@@ -128,30 +108,36 @@ bool CoversPolygon(const Vec3* points, const std::vector<int32_t>& loop,
   return std::fabs(sum - polygon) <= 1e-9 * polygon;
 }
 
+/** Whether the corners of facet f are collinear on the grid (repeated positions included). */
+bool WithoutArea(const Topology& t, const int32_t* loop, size_t size)
+{
+  thread_local std::vector<GridPoint> corners;
+  corners.clear();
+  for (size_t k = 0; k < size; ++k)
+  {
+    corners.push_back(t.GridPoints[loop[k]]);
+  }
+  return ClassifyPolygon(corners.data(), static_cast<int>(size)) == PolygonShape::ZeroArea;
+}
+
 /**
- * A triangle without area (three collinear corners: what a boolean's output keeps where its
- * inputs were degenerate) has no plane. It is removed and its middle corner inserted into the
+ * A polygon without area (collinear corners on the grid, repeated positions among them: a
+ * zero-area triangle of an input, or what a boolean's output keeps where its inputs were
+ * degenerate) has no plane. It is removed and its middle corner inserted into the
  * facet across its long edge, which then has a straight corner: the surface and its closedness
  * are unchanged, and every facet left has a plane.
  */
 void AbsorbSlivers(Topology& t)
 {
   const int32_t count = t.GetNumberOfFacets();
-  auto at = [&](int32_t id) -> const Vec3& { return t.OriginalPoints[id]; };
-  // Without area: Newell's normal vanishes next to the longest edge.
-  auto collinear = [&](const int32_t* loop, size_t size) {
-    Vec3 n;
-    double longest = 0;
-    for (size_t k = 0; k < size; ++k)
-    {
-      const Vec3 d = at(loop[(k + 1) % size]) - at(loop[k]);
-      longest = std::max(longest, Dot(d, d));
-      if (k > 0 && k + 1 < size)
-      {
-        n = n + Cross(at(loop[k]) - at(loop[0]), at(loop[k + 1]) - at(loop[0]));
-      }
-    }
-    return Norm(n) <= 1e-12 * longest;
+  auto collinear = [&](const int32_t* loop, size_t size) { return WithoutArea(t, loop, size); };
+  auto difference = [&](int32_t a, int32_t b, int i) {
+    return static_cast<Int128>(t.GridPoints[a].x[i]) - t.GridPoints[b].x[i];
+  };
+  // (a - o).(b - o), exact on the grid.
+  auto dot = [&](int32_t o, int32_t a, int32_t b) {
+    return difference(a, o, 0) * difference(b, o, 0) + difference(a, o, 1) * difference(b, o, 1) +
+      difference(a, o, 2) * difference(b, o, 2);
   };
   std::vector<uint8_t> sliver(count, 0);
   tbb::parallel_for(
@@ -199,21 +185,18 @@ void AbsorbSlivers(Topology& t)
     // The loop runs from one end of its line to the other along one edge u -> w and comes
     // back through the others: that long edge is shared with the facet that absorbs them.
     size_t k = 0;
-    double longest = -1, total = 0;
-    for (size_t e = 0; e < n; ++e)
+    for (size_t e = 1; e < n; ++e)
     {
-      const double length = Norm(at(loop[(e + 1) % n]) - at(loop[e]));
-      total += length;
-      if (length > longest)
+      if (dot(loop[e], loop[(e + 1) % n], loop[(e + 1) % n]) > dot(loop[k], loop[(k + 1) % n], loop[(k + 1) % n]))
       {
-        longest = length;
         k = e;
       }
     }
     const int32_t u = loop[k], w = loop[(k + 1) % n];
+    const bool spans = std::all_of(loop.begin(), loop.end(),
+      [&](int32_t p) { return dot(u, p, w) >= 0 && dot(w, p, u) >= 0; });
     const auto across = owner.find({ w, u });
-    if (!(longest >= 0.5 * total * (1 - 1e-9)) || across == owner.end() || across->second == f ||
-      removed[across->second])
+    if (!spans || across == owner.end() || across->second == f || removed[across->second])
     {
       continue; // points on both sides, or not closed there: the checks below report it
     }
@@ -276,13 +259,13 @@ struct MeshFacets
   std::vector<int64_t> InputCells;
 };
 
-/** Facets of input `m`, triangulating those that are not planar and convex; an error message
- * for the first bad one, in facet order. */
-std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, int32_t firstPoint,
-  Tessellator& tessellator, MeshFacets& out)
+/** Facets of input `m`, triangulating those that are not planar and convex on the grid; an
+ * error message for the first bad one, in facet order. */
+std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const GridPoint* grid,
+  int32_t firstPoint, Tessellator& tessellator, MeshFacets& out)
 {
   std::ostringstream error;
-  const std::vector<FacetStatus> status = ClassifyFacets(mesh, points);
+  const std::vector<FacetStatus> status = ClassifyFacets(mesh, grid);
   out.Points.reserve(mesh.FacetVertices.size());
   out.Offsets.reserve(mesh.GetNumberOfFacets() + 1);
   out.InputCells.reserve(mesh.GetNumberOfFacets());
@@ -312,16 +295,27 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, int32_t f
       out.InputCells.push_back(f);
     };
     loopPoints.assign(mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
-    if (status[f] == FacetStatus::Convex)
+    if (status[f] == FacetStatus::Kept)
     {
       addFacet(loopPoints.data(), static_cast<int32_t>(count));
+      continue;
+    }
+    if (count == 4 && ClassifyPolygon(std::array<GridPoint, 4>{ grid[loopPoints[0]], grid[loopPoints[1]],
+                        grid[loopPoints[2]], grid[loopPoints[3]] }.data(), 4) == PolygonShape::NotPlanar)
+    {
+      // A bent quad (OBJ's usual): split at corner 0, as readers do. Neither half lacks area,
+      // since three collinear corners would make the quad planar.
+      const int32_t halves[6] = { loopPoints[0], loopPoints[1], loopPoints[2], loopPoints[0],
+        loopPoints[2], loopPoints[3] };
+      addFacet(halves, 3);
+      addFacet(halves + 3, 3);
       continue;
     }
     loopOffsets = { 0, static_cast<int32_t>(count) };
     const Plane plane = FacetPlane(points, loopPoints.data(), static_cast<int32_t>(count));
     if (Dot(plane.n, plane.n) < 0.5)
     {
-      error << "input " << m << " cell " << f << " is degenerate (zero area)";
+      error << "input " << m << " cell " << f << " is a self-intersecting polygon (no net area)";
       return error.str();
     }
     triangles.clear();
@@ -562,6 +556,16 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   {
     inputBounds.Add(b);
   }
+  // One snap to the grid of the joint box: the exact tests from here on are on these points.
+  topology.Grid = SnapGrid::Fit(inputBounds);
+  topology.GridPoints.resize(topology.OriginalPoints.size());
+  tbb::parallel_for(0, n, [&](int m) {
+    for (int32_t p = pointBegin[m]; p < pointBegin[m + 1]; ++p)
+    {
+      topology.GridPoints[p] = topology.Grid.Snap(topology.OriginalPoints[p]);
+      topology.OriginalPoints[p] = topology.Grid.ToWorld(topology.GridPoints[p]);
+    }
+  });
   transform = MakeJitter(jitter, seed, n, inputBounds);
   topology.Points.resize(topology.OriginalPoints.size());
   tbb::parallel_for(0, n, [&](int m) {
@@ -582,7 +586,7 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   tbb::enumerable_thread_specific<Tessellator> tessellators;
   tbb::parallel_for(0, n, [&](int m) {
     errors[m] = CollectFacets(inputs[m], m, topology.OriginalPoints.data() + pointBegin[m],
-      pointBegin[m], tessellators.local(), facetsOf[m]);
+      topology.GridPoints.data() + pointBegin[m], pointBegin[m], tessellators.local(), facetsOf[m]);
   });
   error = FirstError(errors);
   if (!error.empty())
@@ -632,7 +636,7 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
         const int32_t size = topology.Size(f);
         topology.Planes[f] = FacetPlane(topology.Points.data(), ids, size);
         topology.OriginalPlanes[f] = FacetPlane(topology.OriginalPoints.data(), ids, size);
-        degenerate[f] = Dot(topology.Planes[f].n, topology.Planes[f].n) < 0.5;
+        degenerate[f] = WithoutArea(topology, ids, size);
         for (int32_t k = 0; k < size; ++k)
         {
           topology.FacetBounds[f].Add(topology.Points[ids[k]]);
@@ -645,7 +649,10 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   {
     const int32_t f = static_cast<int32_t>(first - degenerate.begin());
     return "input " + std::to_string(topology.FacetMesh[f]) + " cell " +
-      std::to_string(topology.FacetInputCell[f]) + " is degenerate (zero area)";
+      std::to_string(topology.FacetInputCell[f]) +
+      " has no area on the inputs' common grid (step " +
+      std::to_string(std::ldexp(1.0, -topology.Grid.GetExponent())) +
+      "), and no neighbour can take its corners in";
   }
 
   // Edge adjacency and vertex-facet incidence.

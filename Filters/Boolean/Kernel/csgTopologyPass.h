@@ -5,6 +5,7 @@
 #include "csgGeometry.h"
 #include "csgJitter.h"
 #include "csgMesh.h"
+#include "csgPlaneGeometry.h"
 
 #include <cstdint>
 #include <string>
@@ -14,7 +15,10 @@ namespace csg
 {
 /**
  * All inputs as one set of convex facets (QuickCSG §5.1): planes, edge adjacency and
- * vertex-facet incidence, in the jittered working frame and in the input frame.
+ * vertex-facet incidence, in the jittered working frame and in the input frame. The input
+ * points are snapped once to the grid fitted to the joint box (OriginalPoints are the
+ * snapped positions, GridPoints the same in steps), and input polygons are classified on it
+ * exactly.
  * Facet f has corners FacetPoints[FacetOffsets[f] .. FacetOffsets[f+1]) counter-clockwise seen
  * from outside; the slot k of a corner also names the edge from corner k to corner k+1, and
  * FacetNeighbors[slot] is the facet across it.
@@ -23,7 +27,9 @@ struct Topology
 {
   int NumberOfMeshes = 0;
   std::vector<Vec3> Points;         // working frame
-  std::vector<Vec3> OriginalPoints; // input frame
+  std::vector<Vec3> OriginalPoints; // input frame, snapped
+  SnapGrid Grid;
+  std::vector<GridPoint> GridPoints;
   std::vector<int32_t> PointMesh;
   std::vector<int32_t> FacetOffsets{ 0 };
   std::vector<int32_t> FacetPoints;
@@ -59,9 +65,9 @@ struct Topology
 };
 
 /**
- * Validates the inputs (finite coordinates, valid ids, closed and consistently oriented,
- * non-degenerate facets), triangulates facets that are not planar and strictly convex, and
- * fills `topology`. Returns an empty string on success, else a message naming the input.
+ * Validates the inputs (finite coordinates, valid ids, closed and consistently oriented),
+ * triangulates the polygons that are not exactly planar and convex on the grid, absorbs
+ * those without area into their neighbours, and fills `topology`. Returns an empty string on success, else a message naming the input.
  */
 std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed,
   Topology& topology, Jitter& transform);

@@ -49,11 +49,12 @@ void TestLeafSizeInvariance(const char* name, int largeLeaf)
 
 int main()
 {
-  // cubes30 has 180 facets: with F_max above that, the root is the only cell, one leaf.
-  TestLeafSizeInvariance("cubes30", 200);
-  const csg::NaryBooleanResult whole = Compute(csg::MakePaperCase("cubes30", 1), 200);
+  // cubes30 has 180 quads, at most 360 facets once those that rotation left bent are split:
+  // with F_max above that, the root is the only cell, one leaf.
+  TestLeafSizeInvariance("cubes30", 400);
+  const csg::NaryBooleanResult whole = Compute(csg::MakePaperCase("cubes30", 1), 400);
   CSG_CHECK(whole.Statistics.KdNodes == 1 && whole.Statistics.KdLeaves == 1,
-    "cubes30, leaf size 200: %lld cells, %lld leaves (expected the root alone)",
+    "cubes30, leaf size 400: %lld cells, %lld leaves (expected the root alone)",
     (long long)whole.Statistics.KdNodes, (long long)whole.Statistics.KdLeaves);
   TestLeafSizeInvariance("sphere-sphere", 400);
   TestLeafSizeInvariance("t2", 300);
