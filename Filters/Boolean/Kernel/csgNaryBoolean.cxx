@@ -13,6 +13,8 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 namespace csg
@@ -432,19 +434,27 @@ NaryBooleanResult ComputeNaryBoolean(
   {
     facets += m.GetNumberOfFacets();
   }
-  std::atomic<bool> done{ false };
+  // The caller wakes every 20 ms to report, or at once when the work ends: a small boolean
+  // costs no more through a progress observer than without one.
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
   std::thread worker([&] {
     work();
+    std::lock_guard<std::mutex> lock(mutex);
     done = true;
+    finished.notify_one();
   });
-  while (!done)
+  for (std::unique_lock<std::mutex> lock(mutex);
+       !finished.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; });)
   {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    lock.unlock();
     const double fraction = facets > 0 ? std::min(0.99, 0.9 * processed.load() / facets) : 0.0;
-    if (!done && !options.Progress(fraction))
+    if (!options.Progress(fraction))
     {
       abort = true;
     }
+    lock.lock();
   }
   worker.join();
   if (abort)

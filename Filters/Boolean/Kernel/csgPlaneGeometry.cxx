@@ -139,8 +139,13 @@ int PerturbedSide(const IntPlane& plane, const GridPoint& p, int pointMesh)
 
 PolygonShape ClassifyPolygon(const GridPoint* corners, int count)
 {
-  // Two corners spanning a plane with corner 0, if any.
   const GridPoint& o = corners[0];
+  if (count == 3)
+  {
+    return PlaneThrough(o, corners[1], corners[2], -1).Degenerate() ? PolygonShape::ZeroArea
+                                                                     : PolygonShape::Convex;
+  }
+  // Two corners spanning a plane with corner 0, if any.
   IntPlane plane;
   for (int k = 1; k < count && plane.Degenerate(); ++k)
   {
