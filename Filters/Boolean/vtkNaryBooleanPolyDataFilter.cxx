@@ -187,6 +187,9 @@ void ConvertResult(const csg::NaryBooleanResult& result,
   AddFieldArray<vtkIdTypeArray>(fieldData, "Looplets", { s.Looplets });
   AddFieldArray<vtkIntArray>(fieldData, "Threads", { s.Threads });
   AddFieldArray<vtkIdTypeArray>(fieldData, "InputFacets", { s.InputFacets });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "CollapsedFacets", { s.CollapsedFacets });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesFiltered", { s.PredicatesFiltered });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesExact", { s.PredicatesExact });
 }
 }
 
@@ -195,6 +198,7 @@ vtkNaryBooleanPolyDataFilter::vtkNaryBooleanPolyDataFilter()
   : Expression("union")
   , NumberOfThreads(0)
   , Jitter(true)
+  , Exact(false)
   , Seed(0)
   , LeafSize(20)
   , OutputTriangles(true)
@@ -276,6 +280,7 @@ int vtkNaryBooleanPolyDataFilter::RequestData(vtkInformation* vtkNotUsed(request
   csg::NaryBooleanOptions options;
   options.NumberOfThreads = this->NumberOfThreads;
   options.Jitter = this->Jitter;
+  options.Exact = this->Exact;
   options.Seed = this->Seed;
   options.LeafSize = this->LeafSize;
   options.OutputTriangles = this->OutputTriangles;
@@ -309,6 +314,7 @@ void vtkNaryBooleanPolyDataFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Expression: " << this->Expression << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Jitter: " << (this->Jitter ? "On" : "Off") << "\n";
+  os << indent << "Exact: " << (this->Exact ? "On" : "Off") << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
   os << indent << "OutputTriangles: " << (this->OutputTriangles ? "On" : "Off") << "\n";

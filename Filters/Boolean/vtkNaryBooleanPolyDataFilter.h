@@ -25,7 +25,9 @@
  * one that fails is an error with an empty output), `TopologySeconds`, `KdVerticesSeconds`,
  * `FacetsSeconds`, `TotalSeconds`, `KdNodes`, `KdLeaves`, `KdPrunedCells`,
  * `KdCopiedCells`, `KdMaxDepth`, `VerticesByOrder` (3 tuples), `Looplets`,
- * `Threads` and `InputFacets`.
+ * `Threads`, `InputFacets`, and with the exact predicates `CollapsedFacets` (pieces of
+ * no area once rounded), `PredicatesFiltered` and `PredicatesExact` (side tests the
+ * floating-point filter decided, and those it left to integer arithmetic).
  *
  * Progress events come from the thread that runs RequestData; setting
  * AbortExecute from an observer stops the kernel and leaves the output empty.
@@ -83,6 +85,17 @@ public:
 
   ///@{
   /**
+   * Exact predicates on the inputs snapped to one grid, with symbolic perturbation
+   * instead of the jitter (default off while the exact kernel replaces the
+   * floating-point one).
+   */
+  vtkSetMacro(Exact, bool);
+  vtkGetMacro(Exact, bool);
+  vtkBooleanMacro(Exact, bool);
+  ///@}
+
+  ///@{
+  /**
    * KD cells with at most this many facets are solved by brute force
    * (default 20).
    */
@@ -113,6 +126,7 @@ protected:
   std::string Expression;
   int NumberOfThreads;
   bool Jitter;
+  bool Exact;
   vtkTypeUInt64 Seed;
   int LeafSize;
   bool OutputTriangles;

@@ -39,6 +39,7 @@ struct BooleanArguments
   int Threads = 0;
   vtkTypeUInt64 Seed = 0;
   bool Jitter = true;
+  bool Exact = false;
   int LeafSize = 20;
   bool Polygons = false;
 };
@@ -67,6 +68,7 @@ void PrintUsage(std::ostream& os)
         "  --threads N            worker threads (default 0: all)\n"
         "  --seed S               seed of the jitter (default 0)\n"
         "  --no-jitter            no random translation and rotation against degeneracies\n"
+        "  --exact                exact predicates with symbolic perturbation (no jitter)\n"
         "  --leaf-size N          facets per brute-force KD leaf (default 20)\n"
         "  --polygons             keep convex output facets as polygons (STL gets triangles)\n"
         "  --stats FILE.json      write the figures as JSON\n"
@@ -96,6 +98,7 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
       args.LeafSize = static_cast<int>(ParseInteger(o, v, 1));
     })
     .AddFlag({ "--no-jitter" }, [&] { args.Jitter = false; })
+    .AddFlag({ "--exact" }, [&] { args.Exact = true; })
     .AddFlag({ "--polygons" }, [&] { args.Polygons = true; })
     .OnWord([&](const std::string& word) { args.Inputs.push_back(word); })
     .Parse(argc, argv);
@@ -203,6 +206,8 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
   figures["vertices_by_order"] = { count("VerticesByOrder", 0), count("VerticesByOrder", 1),
     count("VerticesByOrder", 2) };
   figures["looplets"] = count("Looplets");
+  figures["predicates"] = { { "filtered", count("PredicatesFiltered") },
+    { "exact", count("PredicatesExact") }, { "collapsed_facets", count("CollapsedFacets") } };
   figures["threads"] = count("Threads");
   figures["kd"] = { { "nodes", count("KdNodes") }, { "leaves", count("KdLeaves") },
     { "pruned", count("KdPrunedCells") }, { "copied", count("KdCopiedCells") },
@@ -228,7 +233,16 @@ void PrintFigures(const nlohmann::json& f, std::ostream& os)
      << "kd                 " << kd["nodes"] << " nodes, " << kd["leaves"] << " leaves, "
      << kd["pruned"] << " pruned, " << kd["copied"] << " copied, depth " << kd["max_depth"]
      << "\n"
-     << "threads            " << f["threads"] << std::endl;
+     << "threads            " << f["threads"] << "\n";
+  const nlohmann::json& p = f["predicates"];
+  const long long decided = p["filtered"].get<long long>() + p["exact"].get<long long>();
+  if (decided > 0)
+  {
+    os << "exact_fallbacks    " << p["exact"] << " of " << decided << " predicates ("
+       << std::setprecision(3) << 100.0 * p["exact"].get<long long>() / decided << " %), "
+       << p["collapsed_facets"] << " collapsed facets\n";
+  }
+  os << std::flush;
 }
 }
 
@@ -280,6 +294,7 @@ int RunBoolean(int argc, char* argv[])
   boolean->SetNumberOfThreads(args.Threads);
   boolean->SetSeed(args.Seed);
   boolean->SetJitter(args.Jitter);
+  boolean->SetExact(args.Exact);
   boolean->SetLeafSize(args.LeafSize);
   boolean->SetOutputTriangles(!args.Polygons);
 

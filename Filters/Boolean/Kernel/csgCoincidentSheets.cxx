@@ -152,7 +152,7 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
     }
   }
   // Offsets carry the rounding of coordinates far from the origin, not of the model's size.
-  double magnitude = t.Bounds.Diagonal();
+  double magnitude = t.WorldDiagonal();
   for (const Vec3& q : t.OriginalPoints)
   {
     magnitude = std::max({ magnitude, std::fabs(q.x), std::fabs(q.y), std::fabs(q.z) });
@@ -212,7 +212,7 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   // Slivers the weld flattened have no area to cancel: they are dropped, not overlaid.
   std::vector<std::vector<int64_t>> members(groupNormal.size()), flat(groupNormal.size());
   std::vector<uint8_t> positive(groupNormal.size(), 0), negative(groupNormal.size(), 0);
-  const double tinyArea = 1e-12 * t.Bounds.Diagonal() * t.Bounds.Diagonal();
+  const double tinyArea = 1e-12 * t.WorldDiagonal() * t.WorldDiagonal();
   for (int64_t k = 0; k < count; ++k)
   {
     const int32_t group = facetGroup[polygons.Facet[k]];

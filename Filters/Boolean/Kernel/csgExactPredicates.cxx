@@ -4,6 +4,7 @@
 #include <boost/multiprecision/cpp_int.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace csg
@@ -28,10 +29,24 @@ Approx operator+(const Approx& a, const Approx& b) { return { a.v + b.v, a.m + b
 Approx operator-(const Approx& a, const Approx& b) { return { a.v - b.v, a.m + b.m, std::max(a.k, b.k) + 1 }; }
 Approx operator*(const Approx& a, const Approx& b) { return { a.v * b.v, a.m * b.m, a.k + b.k + 1 }; }
 
-Approx Lift(Int128 x)
+/** A plane coefficient rounded once (IntPlane::Rounded). */
+Approx Rounded(double v)
 {
-  const double v = static_cast<double>(x); // one rounding
   return { v, std::fabs(v), 1 };
+}
+
+/** A grid coordinate: exact. */
+Approx Exact(int64_t x)
+{
+  const double v = static_cast<double>(x);
+  return { v, std::fabs(v), 0 };
+}
+
+/** plane(p), filtered. */
+Approx Evaluate(const IntPlane& plane, const GridPoint& p)
+{
+  return Rounded(plane.Rounded[0]) * Exact(p.x[0]) + Rounded(plane.Rounded[1]) * Exact(p.x[1]) +
+    Rounded(plane.Rounded[2]) * Exact(p.x[2]) + Rounded(plane.Rounded[3]);
 }
 
 Int512 Wide(Int128 x)
@@ -74,16 +89,26 @@ T Det4(const T (&r)[4][4])
 
 /** The rows (n, d) of the planes a, b, c, plane: det4 / det3(normals of a, b, c) is the
  * side value of the point where a, b and c meet. */
-template <class T, class Convert>
-void PlaneRows(const IntPlane* const (&planes)[4], T (&rows)[4][4], Convert convert)
+void PlaneRows(const IntPlane* const (&planes)[4], Int512 (&rows)[4][4])
 {
   for (int i = 0; i < 4; ++i)
   {
     for (int j = 0; j < 3; ++j)
     {
-      rows[i][j] = convert(planes[i]->n[j]);
+      rows[i][j] = Wide(planes[i]->n[j]);
     }
-    rows[i][3] = convert(planes[i]->d);
+    rows[i][3] = Wide(planes[i]->d);
+  }
+}
+
+void PlaneRows(const IntPlane* const (&planes)[4], Approx (&rows)[4][4])
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      rows[i][j] = Rounded(planes[i]->Rounded[j]);
+    }
   }
 }
 
@@ -128,6 +153,76 @@ Int128 DotDifference(const IntPlane& plane, const GridPoint& a, const GridPoint&
 }
 }
 
+namespace
+{
+/**
+ * The homogeneous coordinates (x, y, z, w) of a vertex in the number type T, from its planes'
+ * coefficients (`coefficient(plane, j)`, j = 3 the offset) and grid coordinates.
+ */
+template <class T, class Coefficient, class Coordinate>
+void Homogeneous(const ImplicitPoint& x, T (&h)[4], Coefficient coefficient, Coordinate coordinate)
+{
+  if (x.Order <= 1)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      h[i] = coordinate(x.P.x[i]);
+    }
+    h[3] = coordinate(1);
+    return;
+  }
+  const IntPlane* const* planes = x.Planes;
+  if (x.Order == 2)
+  {
+    // p + t (q - p), t = E(p) / (E(p) - E(q)): (E(q) p - E(p) q, E(q) - E(p)).
+    auto evaluate = [&](const GridPoint& p) {
+      T sum = coefficient(*planes[0], 3);
+      for (int i = 0; i < 3; ++i)
+      {
+        sum = sum + coefficient(*planes[0], i) * coordinate(p.x[i]);
+      }
+      return sum;
+    };
+    const T ep = evaluate(x.P), eq = evaluate(x.Q);
+    for (int i = 0; i < 3; ++i)
+    {
+      h[i] = eq * coordinate(x.P.x[i]) - ep * coordinate(x.Q.x[i]);
+    }
+    h[3] = eq - ep;
+    return;
+  }
+  // Cramer's rule: -(d_a (n_b x n_c) + d_b (n_c x n_a) + d_c (n_a x n_b)), det(n_a, n_b, n_c).
+  T n[3][3], d[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      n[i][j] = coefficient(*planes[i], j);
+    }
+    d[i] = coefficient(*planes[i], 3);
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+    T sum = coordinate(0);
+    for (int i = 0; i < 3; ++i)
+    {
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      sum = sum - d[i] * (n[j][u] * n[k][w] - n[j][w] * n[k][u]);
+    }
+    h[axis] = sum;
+  }
+  h[3] = Det3(n);
+}
+
+/** Exact homogeneous coordinates. */
+void ExactHomogeneous(const ImplicitPoint& x, Int512 (&h)[4])
+{
+  Homogeneous(x, h, [](const IntPlane& p, int j) { return Wide(j < 3 ? p.n[j] : p.d); },
+    [](int64_t v) { return Int512(v); });
+}
+}
+
 PredicateCounts& ThreadPredicateCounts()
 {
   return counts;
@@ -137,15 +232,16 @@ PredicateCounts& ThreadPredicateCounts()
 // plane(vertex) = (E(q) P(p) - E(p) P(q)) / (E(q) - E(p)).
 int Side(const IntPlane& plane, const GridPoint& p, const GridPoint& q, const IntPlane& cut)
 {
-  const Int128 ep = cut.Eval(p), eq = cut.Eval(q), pp = plane.Eval(p), pq = plane.Eval(q);
   const int denominator = Sign(DotDifference(cut, q, p));
-  const int filtered = FilteredSign(Lift(eq) * Lift(pp) - Lift(ep) * Lift(pq));
+  const int filtered = FilteredSign(
+    Evaluate(cut, q) * Evaluate(plane, p) - Evaluate(cut, p) * Evaluate(plane, q));
   if (filtered != 2)
   {
     ++counts.Filtered;
     return filtered * denominator;
   }
   ++counts.Exact;
+  const Int128 ep = cut.Eval(p), eq = cut.Eval(q), pp = plane.Eval(p), pq = plane.Eval(q);
   return Sign(Wide(eq) * Wide(pp) - Wide(ep) * Wide(pq)) * denominator;
 }
 
@@ -181,7 +277,7 @@ int Side(const IntPlane& plane, const IntPlane& a, const IntPlane& b, const IntP
 {
   const IntPlane* const planes[4] = { &a, &b, &c, &plane };
   Approx rows[4][4];
-  PlaneRows(planes, rows, Lift);
+  PlaneRows(planes, rows);
   const int d4 = FilteredSign(Det4(rows)), d3 = FilteredSign(NormalsDet3(rows, 3));
   if (d4 != 2 && d3 != 2)
   {
@@ -190,7 +286,7 @@ int Side(const IntPlane& plane, const IntPlane& a, const IntPlane& b, const IntP
   }
   ++counts.Exact;
   Int512 exact[4][4];
-  PlaneRows(planes, exact, Wide);
+  PlaneRows(planes, exact);
   return Sign(Det4(exact)) * Sign(NormalsDet3(exact, 3));
 }
 
@@ -205,7 +301,7 @@ int PerturbedSide(const IntPlane& plane, const IntPlane& a, const IntPlane& b, c
   // offsets' column: it gains -sum_i eps_mi (n_i . v) C_i, C_i the offset's cofactor.
   const IntPlane* const planes[4] = { &a, &b, &c, &plane };
   Int512 rows[4][4], cofactor[4];
-  PlaneRows(planes, rows, Wide);
+  PlaneRows(planes, rows);
   for (int i = 0; i < 4; ++i)
   {
     cofactor[i] = (i % 2 == 1 ? 1 : -1) * NormalsDet3(rows, i); // (-1)^(i+3)
@@ -246,6 +342,165 @@ bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c)
   return Det3(rows) != 0;
 }
 
+int TripleSign(const IntPlane& a, const IntPlane& b, const IntPlane& c)
+{
+  const IntPlane* const planes[3] = { &a, &b, &c };
+  Approx rows[3][3];
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      rows[i][j] = Rounded(planes[i]->Rounded[j]);
+    }
+  }
+  const int sign = FilteredSign(Det3(rows));
+  if (sign != 2)
+  {
+    return sign;
+  }
+  Int512 exact[3][3];
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      exact[i][j] = Wide(planes[i]->n[j]);
+    }
+  }
+  return Sign(Det3(exact));
+}
+
+bool MeetInPointFiltered(const IntPlane& a, const IntPlane& b, const IntPlane& c)
+{
+  return TripleSign(a, b, c) != 0;
+}
+
+void Prepare(ImplicitPoint& x)
+{
+  Approx h[4];
+  Homogeneous(x, h, [](const IntPlane& p, int j) { return Rounded(p.Rounded[j]); }, Exact);
+  x.Rounding = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    x.H[i] = h[i].v;
+    x.Magnitude[i] = h[i].m;
+    x.Rounding = std::max(x.Rounding, h[i].k);
+  }
+  x.Prepared = true;
+}
+
+int PerturbedSide(const IntPlane& plane, const ImplicitPoint& x)
+{
+  if (x.Prepared && x.Order >= 2)
+  {
+    Approx side = Rounded(plane.Rounded[3]) * Approx{ x.H[3], x.Magnitude[3], x.Rounding };
+    for (int i = 0; i < 3; ++i)
+    {
+      side = side + Rounded(plane.Rounded[i]) * Approx{ x.H[i], x.Magnitude[i], x.Rounding };
+    }
+    const int s = FilteredSign(side), w = FilteredSign(Approx{ x.H[3], x.Magnitude[3], x.Rounding });
+    if (s != 2 && w != 2)
+    {
+      ++counts.Filtered;
+      return s * w;
+    }
+  }
+  switch (x.Order)
+  {
+    case 0:
+    case 1:
+      return PerturbedSide(plane, x.P, x.Order == 0 ? -1 : x.Mesh);
+    case 2:
+      return PerturbedSide(plane, x.P, x.Q, x.Mesh, *x.Planes[0]);
+    default:
+      return PerturbedSide(plane, *x.Planes[0], *x.Planes[1], *x.Planes[2]);
+  }
+}
+
+Vec3 ApproximatePosition(const ImplicitPoint& x)
+{
+  if (x.Prepared)
+  {
+    // |x_i - H_i / w| <= (e_i + |H_i / w| e_w) / (|w| - e_w), e the error bounds.
+    const double w = x.H[3], ew = x.Magnitude[3] * (2.0 * x.Rounding * 0x1p-53);
+    if (std::fabs(w) > 2 * ew)
+    {
+      Vec3 position;
+      bool close = true;
+      for (int i = 0; i < 3; ++i)
+      {
+        position[i] = x.H[i] / w;
+        const double error = x.Magnitude[i] * (2.0 * x.Rounding * 0x1p-53);
+        close = close && (error + std::fabs(position[i]) * ew) / (std::fabs(w) - ew) < 0.125;
+      }
+      if (close)
+      {
+        return position;
+      }
+    }
+  }
+  SnapGrid steps; // exponent 0, origin 0: positions in grid steps
+  switch (x.Order)
+  {
+    case 0:
+    case 1:
+      return steps.ToWorld(x.P);
+    case 2:
+      return Position(steps, x.P, x.Q, *x.Planes[0]);
+    default:
+      return Position(steps, *x.Planes[0], *x.Planes[1], *x.Planes[2]);
+  }
+}
+
+Vec3 RoundedPosition(const ImplicitPoint& x)
+{
+  if (x.Order <= 1)
+  {
+    return Vec3(static_cast<double>(x.P.x[0]), static_cast<double>(x.P.x[1]), static_cast<double>(x.P.x[2]));
+  }
+  const double scale = std::ldexp(1.0, PositionFractionBits);
+  Vec3 rounded;
+  bool decided = x.Prepared;
+  const double w = x.H[3], ew = x.Magnitude[3] * (2.0 * x.Rounding * 0x1p-53);
+  decided = decided && std::fabs(w) > 2 * ew;
+  for (int i = 0; i < 3 && decided; ++i)
+  {
+    // The scaled coordinate and its error bound: certain when no half-way point lies within.
+    const double value = x.H[i] / w * scale;
+    const double error = scale * (x.Magnitude[i] * (2.0 * x.Rounding * 0x1p-53) +
+                                   std::fabs(x.H[i] / w) * ew) / (std::fabs(w) - ew) +
+      std::fabs(value) * 0x1p-50; // the division's and the scaling's own rounding, widely
+    const double nearest = std::nearbyint(value);
+    decided = std::fabs(std::fabs(value - nearest) - 0.5) > error;
+    rounded[i] = nearest / scale;
+  }
+  if (decided)
+  {
+    return rounded;
+  }
+  // Exactly: round(num / w) at the fraction bits, with integer division.
+  Int512 h[4];
+  ExactHomogeneous(x, h);
+  if (h[3] < 0)
+  {
+    for (Int512& c : h)
+    {
+      c = -c;
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    // floor((2 num 2^F + w) / (2 w)), floor division for negative numerators too.
+    const Int512 numerator = (h[i] << (PositionFractionBits + 1)) + h[3], denominator = 2 * h[3];
+    Int512 quotient = numerator / denominator;
+    if (numerator < 0 && quotient * denominator != numerator)
+    {
+      --quotient;
+    }
+    rounded[i] = quotient.convert_to<double>() / scale;
+  }
+  return rounded;
+}
+
 Vec3 Position(const SnapGrid& grid, const GridPoint& p, const GridPoint& q, const IntPlane& cut)
 {
   const Int128 ep = cut.Eval(p);
@@ -260,29 +515,14 @@ Vec3 Position(const SnapGrid& grid, const GridPoint& p, const GridPoint& q, cons
 
 Vec3 Position(const SnapGrid& grid, const IntPlane& a, const IntPlane& b, const IntPlane& c)
 {
-  // Cramer's rule: x = -(d_a (n_b x n_c) + d_b (n_c x n_a) + d_c (n_a x n_b)) / det.
-  const IntPlane* planes[3] = { &a, &b, &c };
-  Int512 n[3][3], d[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      n[i][j] = Wide(planes[i]->n[j]);
-    }
-    d[i] = Wide(planes[i]->d);
-  }
-  double numerator[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    Int512 sum = 0;
-    for (int i = 0; i < 3; ++i)
-    {
-      const int j = (i + 1) % 3, k = (i + 2) % 3;
-      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-      sum -= d[i] * (n[j][u] * n[k][w] - n[j][w] * n[k][u]);
-    }
-    numerator[axis] = sum.convert_to<double>();
-  }
-  return grid.ToWorld(numerator, Det3(n).convert_to<double>());
+  ImplicitPoint x;
+  x.Order = 3;
+  x.Planes[0] = &a;
+  x.Planes[1] = &b;
+  x.Planes[2] = &c;
+  Int512 h[4];
+  ExactHomogeneous(x, h);
+  const double numerator[3] = { h[0].convert_to<double>(), h[1].convert_to<double>(), h[2].convert_to<double>() };
+  return grid.ToWorld(numerator, h[3].convert_to<double>());
 }
 }

@@ -26,6 +26,18 @@ struct PredicateCounts
 };
 PredicateCounts& ThreadPredicateCounts();
 
+/** Adds to `filtered` and `exact` what this thread decides while `work` runs (which must not
+ * wait on other tasks: a waiting thread may run them and count theirs). */
+template <class Work>
+void CountPredicates(int64_t& filtered, int64_t& exact, Work&& work)
+{
+  const PredicateCounts before = ThreadPredicateCounts();
+  work();
+  const PredicateCounts& after = ThreadPredicateCounts();
+  filtered += static_cast<int64_t>(after.Filtered - before.Filtered);
+  exact += static_cast<int64_t>(after.Exact - before.Exact);
+}
+
 /**
  * The side of the order-2 vertex where the segment p -> q crosses `cut` (the segment is not
  * parallel to it) with respect to `plane`: 1 positive, -1 negative, 0 on it.
@@ -45,10 +57,52 @@ int PerturbedSide(const IntPlane& plane, const IntPlane& a, const IntPlane& b, c
 /** Whether the normals of a, b and c are independent: the three planes meet in one point. */
 bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c);
 
+/** The sign of det(n_a, n_b, n_c) = n_a . (n_b x n_c), decided by a filter first. */
+int TripleSign(const IntPlane& a, const IntPlane& b, const IntPlane& c);
+
+/** Whether a, b and c meet in one point, decided by a filter first. */
+bool MeetInPointFiltered(const IntPlane& a, const IntPlane& b, const IntPlane& c);
+
 /** World positions of the vertices, rounded at the end (within a few units in the last
  * place of the box's largest coordinate). */
 Vec3 Position(const SnapGrid& grid, const GridPoint& p, const GridPoint& q, const IntPlane& cut);
 Vec3 Position(const SnapGrid& grid, const IntPlane& a, const IntPlane& b, const IntPlane& c);
+
+/**
+ * A vertex by what defines it: order 0 a grid point that stays put (a probe), order 1 a
+ * point of input Mesh, order 2 the segment P -> Q of input Mesh crossing Planes[0], order 3
+ * where Planes[0..2] meet. The planes are not owned.
+ */
+struct ImplicitPoint
+{
+  int Order = 0;
+  int Mesh = -1;
+  GridPoint P, Q;
+  const IntPlane* Planes[3] = { nullptr, nullptr, nullptr };
+  // Homogeneous coordinates (x, y, z, w) in doubles with their error bound's terms (see
+  // Approx in the .cxx), set by Prepare: a side test is then one filtered dot product.
+  double H[4] = { 0, 0, 0, 0 };
+  double Magnitude[4] = { 0, 0, 0, 0 };
+  int Rounding = 0;
+  bool Prepared = false;
+};
+
+/** Computes the filtered homogeneous coordinates of a vertex once defined. */
+void Prepare(ImplicitPoint& x);
+
+/** The perturbed side of any vertex (see above). */
+int PerturbedSide(const IntPlane& plane, const ImplicitPoint& x);
+
+/** Its position in grid steps, within an eighth of a step (for filters). */
+Vec3 ApproximatePosition(const ImplicitPoint& x);
+
+/** Output positions are multiples of 2^-PositionFractionBits grid steps: below 2^52 for
+ * grid coordinates below 2^40, so exact in doubles. */
+constexpr int PositionFractionBits = 12;
+
+/** Its position in grid steps rounded to the nearest such multiple, decided exactly: vertices
+ * that are the same point get the same position, whatever defines them. */
+Vec3 RoundedPosition(const ImplicitPoint& x);
 }
 
 #endif

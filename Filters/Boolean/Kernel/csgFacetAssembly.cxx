@@ -2,12 +2,17 @@
 #include "csgFacetAssembly.h"
 
 #include "csgLooplets.h"
+#include "csgExactPredicates.h"
 #include "csgTessellation.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
+#include <numeric>
+#include <tuple>
 
 namespace csg
 {
@@ -24,6 +29,8 @@ struct FacetOutput
   int64_t Looplets = 0;
   int64_t Loops = 0;
   int64_t Errors = 0;
+  int64_t Collapsed = 0;
+  int64_t PredicatesFiltered = 0, PredicatesExact = 0;
 };
 
 struct InKey
@@ -32,7 +39,80 @@ struct InKey
   int8_t Sign;
   double Position; // along the line's canonical direction
   int32_t Looplet;
+  int32_t Vertex;
 };
+
+/** Exact mode: a vertex by its definition (see OutputVertex), prepared for side tests. */
+ImplicitPoint Definition(const Topology& t, const OutputVertex& v)
+{
+  ImplicitPoint x;
+  x.Order = v.Order;
+  if (v.Order == 1)
+  {
+    x.Mesh = t.PointMesh[v.A];
+    x.P = t.GridPoints[v.A];
+    return x;
+  }
+  if (v.Order == 2)
+  {
+    const int32_t a = t.FacetPoints[v.B], b = t.SlotEnd(v.A, v.B);
+    x.Mesh = t.FacetMesh[v.A];
+    x.P = t.GridPoints[std::min(a, b)];
+    x.Q = t.GridPoints[std::max(a, b)];
+    x.Planes[0] = &t.IntPlanes[v.C];
+  }
+  else
+  {
+    x.Planes[0] = &t.IntPlanes[v.A];
+    x.Planes[1] = &t.IntPlanes[v.B];
+    x.Planes[2] = &t.IntPlanes[v.C];
+  }
+  Prepare(x);
+  return x;
+}
+
+/**
+ * Exact mode: is vertex x before vertex y along the line that facet f shares with `line`, in
+ * LineDirection's sense? Both lie on it. Along an input edge (ascending point ids) y is an
+ * end point or the edge's crossing with a plane h, and x is before it if it is on the first
+ * end point's side of h. Along a crossing d = n_f x n_g, y = f, g and a third plane h meet:
+ * y - x = lambda d with h(x) = -lambda (n_h . d), so x is before y when h(x) (n_h . d) < 0.
+ */
+bool Before(const Topology& t, const std::vector<OutputVertex>& vertices, int32_t f, int32_t line,
+  int32_t xi, int32_t yi)
+{
+  if (xi == yi)
+  {
+    return false;
+  }
+  const OutputVertex &vx = vertices[xi], &vy = vertices[yi];
+  if (t.FacetMesh[f] == t.FacetMesh[line])
+  {
+    const int32_t slot = t.EdgeSlot(f, line);
+    const int32_t first = std::min(t.FacetPoints[slot], t.SlotEnd(f, slot));
+    if (vx.Order == 1 || vy.Order == 1)
+    {
+      return vx.Order == 1 ? vx.A == first : vy.A != first;
+    }
+    const IntPlane& h = t.IntPlanes[vy.C];
+    const int mesh = t.FacetMesh[f];
+    return PerturbedSide(h, Definition(t, vx)) == PerturbedSide(h, t.GridPoints[first], mesh);
+  }
+  // The third plane through y.
+  int32_t third;
+  if (vy.Order == 3)
+  {
+    third = vy.A != f && vy.A != line ? vy.A : (vy.B != f && vy.B != line ? vy.B : vy.C);
+  }
+  else
+  {
+    const int32_t e1 = vy.A, e2 = t.FacetNeighbors[vy.B];
+    const int32_t other = vy.C == line ? f : line; // the facet whose edge crosses
+    third = e1 == other ? e2 : e1;
+  }
+  const IntPlane& h = t.IntPlanes[third];
+  return PerturbedSide(h, Definition(t, vx)) * TripleSign(h, t.IntPlanes[f], t.IntPlanes[line]) < 0;
+}
 
 bool StrictlyConvex(const std::vector<Vec3>& points, const std::vector<int32_t>& loop, const Vec3& n)
 {
@@ -50,12 +130,59 @@ bool StrictlyConvex(const std::vector<Vec3>& points, const std::vector<int32_t>&
   return true;
 }
 
+/** Directed edges (a, b), each cancelled by one (b, a), sorted: what a surface's boundary
+ * walks. */
+std::vector<std::pair<int32_t, int32_t>> Boundary(std::vector<std::pair<int32_t, int32_t>> edges)
+{
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::pair<int32_t, int32_t>> left;
+  for (const auto& e : edges)
+  {
+    const std::pair<int32_t, int32_t> reverse{ e.second, e.first };
+    const auto it = std::equal_range(edges.begin(), edges.end(), reverse);
+    const auto same = std::equal_range(edges.begin(), edges.end(), e);
+    // Of k uses and r reverses, |k - r| remain in the direction used more.
+    if (same.second - same.first > it.second - it.first && e.first != e.second)
+    {
+      left.push_back(e);
+    }
+  }
+  left.erase(std::unique(left.begin(), left.end()), left.end());
+  return left;
+}
+
+/** Whether the triangles have the loops' boundary: a tessellation that lost part of it (a
+ * fin of no area) does not. */
+bool SameBoundary(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
+  const std::vector<int32_t>& triangles)
+{
+  std::vector<std::pair<int32_t, int32_t>> loops, tiles;
+  for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
+  {
+    for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
+    {
+      loops.emplace_back(loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]);
+    }
+  }
+  for (size_t t = 0; t < triangles.size(); t += 3)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      tiles.emplace_back(triangles[t + k], triangles[t + (k + 1) % 3]);
+    }
+  }
+  return Boundary(loops) == Boundary(tiles);
+}
+
 class FacetBuilder
 {
 public:
-  FacetBuilder(const Topology& t, const std::vector<Vec3>& positions, bool triangles)
+  FacetBuilder(const Topology& t, const std::vector<OutputVertex>& vertices,
+    const std::vector<Vec3>& positions, const std::vector<int32_t>& same, bool triangles)
     : T(t)
+    , Vertices(vertices)
     , Positions(positions)
+    , Same(same)
     , Triangles(triangles)
   {
   }
@@ -70,12 +197,11 @@ public:
     {
       const Looplet& l = looplets[i];
       this->Keys[i] = { l.InLine, l.InSign,
-        Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.InLine)), i };
+        this->T.Exact ? 0.0 : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.InLine)), i,
+        l.Vertex };
     }
-    std::sort(this->Keys.begin(), this->Keys.end(), [](const InKey& a, const InKey& b) {
-      return a.Line != b.Line ? a.Line < b.Line
-                              : (a.Sign != b.Sign ? a.Sign < b.Sign : a.Position < b.Position);
-    });
+    std::sort(this->Keys.begin(), this->Keys.end(),
+      [&](const InKey& a, const InKey& b) { return this->KeyBefore(facet, a, b); });
 
     // Chain looplets into loops: from each, the FIRST looplet entering along its way out.
     this->Visited.assign(count, 0);
@@ -112,6 +238,14 @@ public:
         this->LoopPoints.resize(loopBegin);
         continue;
       }
+      if (!this->Same.empty() && this->Merge(loopBegin) < 3)
+      {
+        // Exact mode: a loop around nothing but points at one output position (a sliver the
+        // perturbation opened, of no area at ε = 0) leaves no polygon.
+        ++out.Collapsed;
+        this->LoopPoints.resize(loopBegin);
+        continue;
+      }
       this->LoopOffsets.push_back(static_cast<int32_t>(this->LoopPoints.size()));
       ++out.Loops;
     }
@@ -126,12 +260,10 @@ private:
   int32_t First(int32_t facet, const Looplet* looplets, int32_t i) const
   {
     const Looplet& l = looplets[i];
-    const double position = Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.OutLine));
-    auto before = [](const InKey& k, const InKey& probe) {
-      return k.Line != probe.Line ? k.Line < probe.Line
-                                  : (k.Sign != probe.Sign ? k.Sign < probe.Sign : k.Position < probe.Position);
-    };
-    const InKey probe{ l.OutLine, l.OutSign, position, -1 };
+    const double position =
+      this->T.Exact ? 0.0 : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.OutLine));
+    auto before = [&](const InKey& k, const InKey& probe) { return this->KeyBefore(facet, k, probe); };
+    const InKey probe{ l.OutLine, l.OutSign, position, -1, l.Vertex };
     if (l.OutSign > 0)
     {
       // The nearest entry strictly further along the line.
@@ -147,6 +279,68 @@ private:
     }
     --it;
     return (it->Line == l.OutLine && it->Sign == l.OutSign) ? it->Looplet : -1;
+  }
+
+  /** The loop from `begin` with each vertex replaced by the first at its output position,
+   * repeats in a row dropped and spikes (a -> b -> a, which walk one edge both ways) cut off;
+   * its new length. */
+  size_t Merge(size_t begin)
+  {
+    // A stack: each point either repeats the last one, closes a spike with the one before it,
+    // or goes on the loop.
+    size_t kept = begin;
+    auto push = [&](int32_t id) {
+      if (kept > begin && this->LoopPoints[kept - 1] == id)
+      {
+        return;
+      }
+      if (kept - begin >= 2 && this->LoopPoints[kept - 2] == id)
+      {
+        --kept;
+        return;
+      }
+      this->LoopPoints[kept++] = id;
+    };
+    for (size_t k = begin; k < this->LoopPoints.size(); ++k)
+    {
+      push(this->Same[this->LoopPoints[k]]);
+    }
+    // Around the join of the loop's end and start.
+    for (bool changed = true; changed && kept - begin >= 2;)
+    {
+      changed = false;
+      if (this->LoopPoints[kept - 1] == this->LoopPoints[begin])
+      {
+        --kept;
+        changed = true;
+      }
+      else if (kept - begin >= 3 && this->LoopPoints[kept - 2] == this->LoopPoints[begin])
+      {
+        kept -= 2; // ... a, b | a ...: the spike to b
+        changed = true;
+      }
+      else if (kept - begin >= 3 && this->LoopPoints[kept - 1] == this->LoopPoints[begin + 1])
+      {
+        // ... b | a, b ...: the spike to a, at the start
+        std::rotate(this->LoopPoints.begin() + begin, this->LoopPoints.begin() + begin + 1,
+          this->LoopPoints.begin() + kept);
+        kept -= 2;
+        changed = true;
+      }
+    }
+    this->LoopPoints.resize(kept);
+    return kept - begin;
+  }
+
+  /** Keys by line, sign, then place along the line (exact mode: by the vertices' definitions). */
+  bool KeyBefore(int32_t facet, const InKey& a, const InKey& b) const
+  {
+    if (a.Line != b.Line || a.Sign != b.Sign)
+    {
+      return a.Line != b.Line ? a.Line < b.Line : a.Sign < b.Sign;
+    }
+    return this->T.Exact ? Before(this->T, this->Vertices, facet, a.Line, a.Vertex, b.Vertex)
+                         : a.Position < b.Position;
   }
 
   void Emit(int32_t facet, bool flipped, Tessellator& tessellator, FacetOutput& out)
@@ -187,6 +381,18 @@ private:
       }
       return;
     }
+    if (!this->Same.empty() && !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
+    {
+      // Exact mode: loops of no area in part (a fin the rounding flattened onto a line) give
+      // fewer triangles; kept as the polygons they are, and counted, never dropped.
+      ++out.Collapsed;
+      for (size_t l = 0; l < loops; ++l)
+      {
+        this->AddPolygon(&this->LoopPoints[this->LoopOffsets[l]],
+          this->LoopOffsets[l + 1] - this->LoopOffsets[l], out);
+      }
+      return;
+    }
     for (size_t k = 0; k < this->Tessellated.size(); k += 3)
     {
       this->AddPolygon(&this->Tessellated[k], 3, out);
@@ -202,7 +408,9 @@ private:
   }
 
   const Topology& T;
+  const std::vector<OutputVertex>& Vertices;
   const std::vector<Vec3>& Positions;
+  const std::vector<int32_t>& Same; // exact mode: the first vertex at each output position
   const bool Triangles;
   int32_t CurrentFacet = -1;
   uint8_t CurrentFlipped = 0;
@@ -223,6 +431,24 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
       positions[v] = vertices[v].Position;
     }
   });
+  // Exact mode: vertices at one output position are one output point (positions are rounded
+  // exactly, so the same point always gets the same one).
+  std::vector<int32_t> same;
+  if (topology.Exact)
+  {
+    std::vector<int32_t> order(vertices.size());
+    std::iota(order.begin(), order.end(), 0);
+    auto key = [&](int32_t v) { return std::make_tuple(positions[v].x, positions[v].y, positions[v].z, v); };
+    tbb::parallel_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return key(a) < key(b); });
+    same.resize(vertices.size());
+    for (size_t k = 0; k < order.size(); ++k)
+    {
+      const bool repeat = k > 0 && std::get<0>(key(order[k])) == std::get<0>(key(order[k - 1])) &&
+        std::get<1>(key(order[k])) == std::get<1>(key(order[k - 1])) &&
+        std::get<2>(key(order[k])) == std::get<2>(key(order[k - 1]));
+      same[order[k]] = repeat ? same[order[k - 1]] : order[k];
+    }
+  }
   constexpr size_t blockSize = 64; // groups per block: few allocations, enough blocks to balance
   const size_t blockCount = (groupCount + blockSize - 1) / blockSize;
   std::vector<FacetOutput> outputs(blockCount);
@@ -230,7 +456,7 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
   // Built by a function: given the arguments themselves, the container would keep copies of
   // them (the whole topology) to construct from.
   tbb::enumerable_thread_specific<FacetBuilder> builders(
-    [&] { return FacetBuilder(topology, positions, outputTriangles); });
+    [&] { return FacetBuilder(topology, vertices, positions, same, outputTriangles); });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, blockCount, 1), [&](const tbb::blocked_range<size_t>& r) {
     FacetBuilder& builder = builders.local();
     Tessellator& tessellator = tessellators.local();
@@ -244,7 +470,8 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
         std::sort(begin, end);
         end = std::unique(begin, end, [](const Looplet& a, const Looplet& b) { return a.SameAs(b); });
         out.Looplets += end - begin;
-        builder.Build(begin, static_cast<int32_t>(end - begin), tessellator, out);
+        CountPredicates(out.PredicatesFiltered, out.PredicatesExact,
+          [&] { builder.Build(begin, static_cast<int32_t>(end - begin), tessellator, out); });
       }
     }
   });
@@ -259,6 +486,9 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
     result.Looplets += o.Looplets;
     result.Loops += o.Loops;
     result.Errors += o.Errors;
+    result.Collapsed += o.Collapsed;
+    result.PredicatesFiltered += o.PredicatesFiltered;
+    result.PredicatesExact += o.PredicatesExact;
     vertexStart[b + 1] = vertexStart[b] + static_cast<int64_t>(o.Vertices.size());
     polygonStart[b + 1] = polygonStart[b] + static_cast<int64_t>(o.Facet.size());
   }

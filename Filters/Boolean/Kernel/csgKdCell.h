@@ -104,6 +104,7 @@ struct ExplorationBuffers
   LoopletList Looplets; // Vertex indexes Vertices of the same buffer
   int64_t Nodes = 0, Leaves = 0, Pruned = 0, Copied = 0;
   int MaxDepth = 0;
+  int64_t PredicatesFiltered = 0, PredicatesExact = 0; // exact mode
 };
 }
 

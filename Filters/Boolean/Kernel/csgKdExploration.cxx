@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include <cmath>
 #include <limits>
 
 namespace csg
@@ -22,7 +23,17 @@ enum class Side : uint8_t
   Both = 3
 };
 
-/** Which children of the split (axis, s) facet f meets, within the parent's closed region. */
+/** Exact mode: how far, in grid steps, a clipped polygon may be off (its round-off is below
+ * 2^-10 steps for coordinates below 2^40), so that a facet is never left out of a child it
+ * meets: keeping one too many only costs a few tests. */
+constexpr double ClipSlack = 1.0;
+
+/**
+ * Which children of the split (axis, s) facet f meets, within the parent's closed region. In
+ * exact mode the bounds are exact (grid points) and the symbolic perturbation moves every
+ * input towards +x, +y, +z, so a facet whose corners are all at or above s is above it, and
+ * the polygon test below errs towards both.
+ */
 Side Classify(const Topology& t, int32_t f, const Box& region, int axis, double s,
   std::vector<Vec3>& polygon)
 {
@@ -56,13 +67,18 @@ Side Classify(const Topology& t, int32_t f, const Box& region, int axis, double 
     return Side::Both;
   }
   ClipFacet(t, f, region, polygon);
+  if (t.Exact && polygon.empty())
+  {
+    return Side::Both;
+  }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Vec3& p : polygon)
   {
     lo = std::min(lo, p[axis]);
     hi = std::max(hi, p[axis]);
   }
-  return static_cast<Side>((lo < s ? 1 : 0) | (hi >= s ? 2 : 0));
+  const double slack = t.Exact ? ClipSlack : 0.0;
+  return static_cast<Side>((lo < s + slack ? 1 : 0) | (hi >= s - slack ? 2 : 0));
 }
 
 class Exploration
@@ -105,7 +121,8 @@ public:
       if (b0 != this->F.Evaluate(bits))
       {
         ++out.Copied;
-        CopyVertices(this->T, this->F, cell, out);
+        CountPredicates(out.PredicatesFiltered, out.PredicatesExact,
+          [&] { CopyVertices(this->T, this->F, cell, out); });
       }
       else
       {
@@ -115,12 +132,13 @@ public:
     else if (size <= this->Options.LeafSize || cell.Depth >= this->Options.MaxDepth)
     {
       ++out.Leaves;
-      CsgVertices(this->T, this->F, cell, out);
+      CountPredicates(out.PredicatesFiltered, out.PredicatesExact,
+        [&] { CsgVertices(this->T, this->F, cell, out); });
     }
     else
     {
       KdCell children[2];
-      this->Split(cell, children);
+      this->Split(cell, children, out);
       cell.Facets = FacetList(); // only the branch being explored is kept in memory
       for (KdCell& child : children)
       {
@@ -170,7 +188,7 @@ private:
   }
 
   /** SPLIT and ISINSIDE: one pass over the facets fills both children and their bounds. */
-  void Split(const KdCell& cell, KdCell children[2])
+  void Split(const KdCell& cell, KdCell children[2], ExplorationBuffers& out)
   {
     int axis = 0;
     const Vec3 extent = cell.Bounds.hi - cell.Bounds.lo;
@@ -178,7 +196,9 @@ private:
       axis = 1;
     if (extent.z > extent[axis])
       axis = 2;
-    const double s = 0.5 * (cell.Bounds.lo[axis] + cell.Bounds.hi[axis]);
+    // Exact mode: splits on the grid, so that they are planes of the exact geometry.
+    const double middle = 0.5 * (cell.Bounds.lo[axis] + cell.Bounds.hi[axis]);
+    const double s = this->T.Exact ? std::floor(middle) : middle;
     for (int c = 0; c < 2; ++c)
     {
       children[c].Region = cell.Region;
@@ -233,6 +253,8 @@ private:
         }
       }
     }
+    // The probes below wait on no other task, so their predicates are this cell's.
+    const PredicateCounts before = ThreadPredicateCounts();
     for (int c = 0; c < 2; ++c)
     {
       KdCell& child = children[c];
@@ -241,8 +263,21 @@ private:
       {
         continue; // no surface at all: pruned whatever its indicator
       }
-      // Inputs that left the cell are decided, by a ray inside the parent (ISINSIDE).
+      // Inputs that left the cell are decided, by a ray inside the parent (ISINSIDE); in exact
+      // mode by the winding number at a grid point of the child.
       const Vec3 probe = child.Bounds.Center();
+      ImplicitPoint exactProbe;
+      Vec3 gridProbe;
+      if (this->T.Exact)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          double at = std::floor(probe[i]);
+          at = std::min(std::max(at, child.Region.lo[i]), child.Region.hi[i] - 1);
+          gridProbe[i] = at;
+          exactProbe.P.x[i] = static_cast<int64_t>(at);
+        }
+      }
       size_t k = 0;
       for (int m = 0; m < this->T.NumberOfMeshes; ++m)
       {
@@ -258,6 +293,11 @@ private:
         if (!active)
         {
           child.Indicator.Known.Set(m, true);
+          if (this->T.Exact)
+          {
+            child.Indicator.Value.Set(m, this->T.Winding.Inside(this->T, m, exactProbe, gridProbe));
+            continue;
+          }
           if (targets[m].Facet < 0)
           {
             targets[m] = FindRayTarget(this->T, cell.Facets, cell.Region, m);
@@ -266,6 +306,8 @@ private:
         }
       }
     }
+    out.PredicatesFiltered += static_cast<int64_t>(ThreadPredicateCounts().Filtered - before.Filtered);
+    out.PredicatesExact += static_cast<int64_t>(ThreadPredicateCounts().Exact - before.Exact);
   }
 
   const Topology& T;

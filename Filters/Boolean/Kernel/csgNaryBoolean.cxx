@@ -292,7 +292,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
 
   Topology topology;
   Jitter jitter;
-  result.ErrorMessage = BuildTopology(inputs, options.Jitter, options.Seed, topology, jitter);
+  result.ErrorMessage = BuildTopology(inputs, options.Jitter, options.Seed, options.Exact, topology, jitter);
   if (!result.ErrorMessage.empty())
   {
     return;
@@ -317,6 +317,8 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
     stats.KdPrunedCells += b.Pruned;
     stats.KdCopiedCells += b.Copied;
     stats.KdMaxDepth = std::max(stats.KdMaxDepth, b.MaxDepth);
+    stats.PredicatesFiltered += b.PredicatesFiltered;
+    stats.PredicatesExact += b.PredicatesExact;
   }
   buffers.clear();
   for (const OutputVertex& v : vertices)
@@ -333,6 +335,9 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   const auto facetStart = std::chrono::steady_clock::now();
   AssembledFacets facets = AssembleFacets(topology, vertices, looplets, options.OutputTriangles);
   stats.Errors += facets.Errors;
+  stats.CollapsedFacets = facets.Collapsed;
+  stats.PredicatesFiltered += facets.PredicatesFiltered;
+  stats.PredicatesExact += facets.PredicatesExact;
   stats.Looplets = facets.Looplets;
   stats.OutputFacets = facets.Loops;
 
@@ -354,7 +359,9 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   tbb::parallel_for(tbb::blocked_range<size_t>(0, used.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k < r.end(); ++k)
     {
-      const Vec3 x = InputFramePosition(topology, jitter, vertices[used[k]]);
+      const OutputVertex& v = vertices[used[k]];
+      const double steps[3] = { v.Position.x, v.Position.y, v.Position.z };
+      const Vec3 x = topology.Exact ? topology.Grid.ToWorld(steps, 1.0) : InputFramePosition(topology, jitter, v);
       output.Points[3 * k] = x.x;
       output.Points[3 * k + 1] = x.y;
       output.Points[3 * k + 2] = x.z;
@@ -364,7 +371,8 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   output.Ids.assign(facets.Vertices.begin(), facets.Vertices.end());
   output.Facet = std::move(facets.Facet);
   output.Flipped = std::move(facets.Flipped);
-  const double weldTolerance = 1e-10 * topology.Bounds.Diagonal();
+  const double diagonal = topology.WorldDiagonal();
+  const double weldTolerance = 1e-10 * diagonal;
   stats.CollapsedVertices = WeldPolygons(output, weldTolerance);
   const bool cancelled = CancelCoincidentSheets(topology, output);
   if (cancelled)
@@ -374,7 +382,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   }
   if (stats.CollapsedVertices > 0 || cancelled)
   {
-    RepairCollapses(output, topology.Bounds.Diagonal(), weldTolerance);
+    RepairCollapses(output, diagonal, weldTolerance);
   }
   result.Points = std::move(output.Points);
   result.PolygonOffsets = std::move(output.Offsets);

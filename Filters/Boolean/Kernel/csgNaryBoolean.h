@@ -18,6 +18,9 @@ struct NaryBooleanOptions
 {
   int NumberOfThreads = 0;      // 0: all hardware threads
   bool Jitter = true;           // random per-mesh translation + global rotation, reverted on output
+  /** Exact predicates on the snapped grid with symbolic perturbation instead of the jitter
+   * (which is then off): the exact kernel, while it replaces the floating-point one. */
+  bool Exact = false;
   uint64_t Seed = 0;            // seed of the jitter
   int LeafSize = 20;            // F_max: brute-force CSGVERTICES at or below this many facets
   int ParallelThreshold = 80;   // cells with fewer facets are explored sequentially
@@ -43,6 +46,9 @@ struct NaryBooleanStatistics
   int64_t OutputFacets = 0;     // loops with holes, before tessellation
   int64_t Errors = 0;           // inconsistencies met (unclosed loops, failed tessellations, ...)
   int64_t CollapsedVertices = 0; // merged where degenerate inputs made features vanish
+  int64_t CollapsedFacets = 0;   // exact mode: pieces of no area once rounded, left out
+  int64_t PredicatesFiltered = 0; // exact mode: side tests the floating-point filter decided
+  int64_t PredicatesExact = 0;    // ... and those it could not, decided in integers
   int Threads = 1;
 };
 

@@ -77,6 +77,7 @@ IntPlane PlaneThrough(const GridPoint& a, const GridPoint& b, const GridPoint& c
   plane.n[2] = u[0] * v[1] - u[1] * v[0];
   plane.d = -(plane.n[0] * a.x[0] + plane.n[1] * a.x[1] + plane.n[2] * a.x[2]);
   plane.Mesh = mesh;
+  plane.Round();
   return plane;
 }
 
@@ -85,6 +86,7 @@ IntPlane AxisPlane(int axis, int64_t position)
   IntPlane plane;
   plane.n[axis] = 1;
   plane.d = -static_cast<Int128>(position);
+  plane.Round();
   return plane;
 }
 
@@ -115,6 +117,7 @@ IntPlane EdgePlane(const GridPoint& a, const GridPoint& b, const IntPlane& facet
   plane.n[k2] = -s * t[k1];
   plane.d = -(plane.n[k1] * a.x[k1] + plane.n[k2] * a.x[k2]);
   plane.Mesh = facet.Mesh;
+  plane.Round();
   return plane;
 }
 

@@ -62,6 +62,17 @@ struct IntPlane
   Int128 n[3] = { 0, 0, 0 };
   Int128 d = 0;
   int Mesh = -1;
+  /** n and d rounded to doubles (once: converting 128-bit integers is slow), for the filters;
+   * Round() sets them, and every function making a plane calls it. */
+  double Rounded[4] = { 0, 0, 0, 0 };
+  void Round()
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Rounded[i] = static_cast<double>(this->n[i]);
+    }
+    this->Rounded[3] = static_cast<double>(this->d);
+  }
   Int128 Eval(const GridPoint& p) const { return n[0] * p.x[0] + n[1] * p.x[1] + n[2] * p.x[2] + d; }
   bool Degenerate() const { return n[0] == 0 && n[1] == 0 && n[2] == 0; }
 };

@@ -495,6 +495,25 @@ void LinkPointFacets(Topology& t, int m, int32_t firstPoint, int32_t endPoint)
   }
 }
 
+/** Each facet's plane through its first corner and the first two after it that span one: a
+ * convex facet turns its way at every corner, so the plane faces out of the solid. */
+void ExactPlanes(Topology& t)
+{
+  t.IntPlanes.resize(t.GetNumberOfFacets());
+  tbb::parallel_for(tbb::blocked_range<int32_t>(0, t.GetNumberOfFacets(), 4096),
+    [&](const tbb::blocked_range<int32_t>& r) {
+      for (int32_t f = r.begin(); f < r.end(); ++f)
+      {
+        const GridPoint& o = t.GridPoints[t.FacetPoints[t.Begin(f)]];
+        IntPlane& plane = t.IntPlanes[f];
+        for (int32_t s = t.Begin(f) + 1; s + 1 < t.End(f) && plane.Degenerate(); ++s)
+        {
+          plane = PlaneThrough(o, t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.FacetPoints[s + 1]], t.FacetMesh[f]);
+        }
+      }
+    });
+}
+
 /** The first error in input order, or an empty string. */
 std::string FirstError(const std::vector<std::string>& errors)
 {
@@ -503,7 +522,7 @@ std::string FirstError(const std::vector<std::string>& errors)
 }
 }
 
-std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed,
+std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed, bool exact,
   Topology& topology, Jitter& transform)
 {
   const int n = static_cast<int>(inputs.size());
@@ -566,13 +585,17 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
       topology.OriginalPoints[p] = topology.Grid.ToWorld(topology.GridPoints[p]);
     }
   });
-  transform = MakeJitter(jitter, seed, n, inputBounds);
+  topology.Exact = exact;
+  transform = MakeJitter(jitter && !exact, seed, n, inputBounds);
   topology.Points.resize(topology.OriginalPoints.size());
   tbb::parallel_for(0, n, [&](int m) {
     bounds[m] = Box();
     for (int32_t p = pointBegin[m]; p < pointBegin[m + 1]; ++p)
     {
-      topology.Points[p] = transform.Apply(m, topology.OriginalPoints[p]);
+      const GridPoint& q = topology.GridPoints[p];
+      topology.Points[p] = exact ? Vec3(static_cast<double>(q.x[0]), static_cast<double>(q.x[1]),
+                                     static_cast<double>(q.x[2]))
+                                 : transform.Apply(m, topology.OriginalPoints[p]);
       bounds[m].Add(topology.Points[p]);
     }
   });
@@ -655,6 +678,11 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
     return error.str();
   }
 
+  if (exact)
+  {
+    ExactPlanes(topology);
+  }
+
   // Edge adjacency and vertex-facet incidence.
   topology.FacetNeighbors.assign(topology.FacetPoints.size(), -1);
   topology.PointFacetOffsets.assign(topology.Points.size() + 1, 0);
@@ -663,6 +691,11 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
     errors[m] = LinkEdges(topology, m, pointBegin[m], pointBegin[m + 1], slotFacet);
     LinkPointFacets(topology, m, pointBegin[m], pointBegin[m + 1]);
   });
-  return FirstError(errors);
+  error = FirstError(errors);
+  if (error.empty() && exact)
+  {
+    topology.Winding.Build(topology);
+  }
+  return error;
 }
 }

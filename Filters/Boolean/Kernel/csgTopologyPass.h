@@ -6,7 +6,9 @@
 #include "csgJitter.h"
 #include "csgMesh.h"
 #include "csgPlaneGeometry.h"
+#include "csgWindingNumbers.h"
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +32,11 @@ struct Topology
   std::vector<Vec3> OriginalPoints; // input frame, snapped
   SnapGrid Grid;
   std::vector<GridPoint> GridPoints;
+  /** Exact mode: the working frame is the grid (Points are GridPoints in steps), each facet
+   * has its exact plane, and the predicates are exact with symbolic perturbation. */
+  bool Exact = false;
+  std::vector<IntPlane> IntPlanes;
+  WindingNumbers Winding;
   std::vector<int32_t> PointMesh;
   std::vector<int32_t> FacetOffsets{ 0 };
   std::vector<int32_t> FacetPoints;
@@ -45,6 +52,11 @@ struct Topology
   Box Bounds;                       // working frame
 
   int32_t GetNumberOfFacets() const { return static_cast<int32_t>(FacetOffsets.size()) - 1; }
+  /** The diagonal of Bounds in world units (the working frame of exact mode is in steps). */
+  double WorldDiagonal() const
+  {
+    return Exact ? std::ldexp(Bounds.Diagonal(), -Grid.GetExponent()) : Bounds.Diagonal();
+  }
   int32_t Begin(int32_t f) const { return FacetOffsets[f]; }
   int32_t End(int32_t f) const { return FacetOffsets[f + 1]; }
   int32_t Size(int32_t f) const { return FacetOffsets[f + 1] - FacetOffsets[f]; }
@@ -67,9 +79,11 @@ struct Topology
 /**
  * Validates the inputs (finite coordinates, valid ids, closed and consistently oriented),
  * triangulates the polygons that are not exactly planar and convex on the grid, absorbs
- * those without area into their neighbours, and fills `topology`. Returns an empty string on success, else a message naming the input.
+ * those without area into their neighbours, and fills `topology`. With `exact` the jitter
+ * is off and the working frame is the grid (Topology::Exact). Returns an empty string on
+ * success, else a message naming the input.
  */
-std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed,
+std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed, bool exact,
   Topology& topology, Jitter& transform);
 }
 

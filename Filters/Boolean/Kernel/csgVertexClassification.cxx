@@ -34,6 +34,46 @@ bool InsideConvexFacet(const Topology& t, int32_t f, const Vec3& x)
   return true;
 }
 
+/** Exact mode: is the vertex strictly inside convex facet f (it lies on f's plane)? */
+bool InsideFacetExact(const Topology& t, int32_t f, const ImplicitPoint& x)
+{
+  for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+  {
+    const IntPlane edge =
+      EdgePlane(t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.SlotEnd(f, s)], t.IntPlanes[f]);
+    if (PerturbedSide(edge, x) >= 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** Exact mode: does the cell own the vertex (lo <= x < hi, perturbed)? Its rounded position,
+ * within a step of it, settles the sides it is far from. */
+bool OwnsExact(const KdCell& cell, const ImplicitPoint& x, const Vec3& approximate)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double lo = cell.Region.lo[axis], hi = cell.Region.hi[axis];
+    if (approximate[axis] < lo - 1 || approximate[axis] > hi + 1)
+    {
+      return false;
+    }
+    if (approximate[axis] < lo + 1 &&
+      PerturbedSide(AxisPlane(axis, static_cast<int64_t>(lo)), x) < 0)
+    {
+      return false;
+    }
+    if (approximate[axis] > hi - 1 &&
+      PerturbedSide(AxisPlane(axis, static_cast<int64_t>(hi)), x) > 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 /**
  * Does the segment lo -> hi (point ids, lo < hi) cross facet f? The side of each facet edge is
  * one signed volume computed with the edge's points in ascending order, so the two facets
@@ -107,13 +147,20 @@ struct Classifier
     return scratch;
   }
 
+  /** Exact mode: the vertex being considered. */
+  const ImplicitPoint* Exact = nullptr;
+
   /** Sets the bits of the undecided inputs other than the vertex's own `inputs`. */
   void LocalIndicator(const Vec3& x, const int* inputs, int count)
   {
     for (size_t k = 0; k < this->Undecided.size(); ++k)
     {
       const int m = this->Undecided[k];
-      if (std::find(inputs, inputs + count, m) == inputs + count)
+      if (std::find(inputs, inputs + count, m) == inputs + count && this->Exact)
+      {
+        this->Indicator.Set(m, this->T.Winding.Inside(this->T, m, *this->Exact, x));
+      }
+      else if (std::find(inputs, inputs + count, m) == inputs + count)
       {
         if (this->Targets[k].Facet < 0)
         {
@@ -143,6 +190,11 @@ struct Classifier
   {
     const int32_t index = static_cast<int32_t>(this->Out.Vertices.size());
     this->Out.Vertices.push_back(v);
+    if (this->Exact)
+    {
+      // Exact mode: the output position, the same for every vertex at the same point.
+      this->Out.Vertices.back().Position = RoundedPosition(*this->Exact);
+    }
     GenerateLooplets(this->T, v, index, local, this->Out.Looplets);
   }
 
@@ -173,18 +225,29 @@ struct Classifier
   void Order1(int32_t p)
   {
     const int m = this->T.PointMesh[p];
+    ImplicitPoint exact;
+    if (this->T.Exact)
+    {
+      exact.Order = 1;
+      exact.Mesh = m;
+      exact.P = this->T.GridPoints[p];
+      this->Exact = &exact;
+    }
     this->Consider(OutputVertex{ this->T.Points[p], 1, p }, &m, 1);
+    this->Exact = nullptr;
   }
 
-  void Order2(const Vec3& x, int32_t owner, int32_t slot, int32_t f2)
+  void Order2(const Vec3& x, int32_t owner, int32_t slot, int32_t f2, const ImplicitPoint* exact)
   {
     const int m[2] = { this->T.FacetMesh[owner], this->T.FacetMesh[f2] };
+    this->Exact = exact;
     this->Consider(OutputVertex{ x, 2, owner, slot, f2 }, m, 2);
   }
 
-  void Order3(const Vec3& x, int32_t fa, int32_t fb, int32_t fc)
+  void Order3(const Vec3& x, int32_t fa, int32_t fb, int32_t fc, const ImplicitPoint* exact)
   {
     const int m[3] = { this->T.FacetMesh[fa], this->T.FacetMesh[fb], this->T.FacetMesh[fc] };
+    this->Exact = exact;
     this->Consider(OutputVertex{ x, 3, fa, fb, fc }, m, 3);
   }
 };
@@ -207,9 +270,18 @@ void OwnedPoints(const Topology& t, const KdCell& cell, std::vector<int32_t>& po
   points.erase(std::unique(points.begin(), points.end()), points.end());
 }
 
-bool Straddles(const Topology& t, int32_t f, const Plane& plane)
+bool Straddles(const Topology& t, int32_t f, int32_t by)
 {
   bool below = false, above = false;
+  if (t.Exact)
+  {
+    for (int32_t s = t.Begin(f); s < t.End(f) && !(below && above); ++s)
+    {
+      (PerturbedSide(t.IntPlanes[by], t.GridPoints[t.FacetPoints[s]], t.FacetMesh[f]) < 0 ? below : above) = true;
+    }
+    return below && above;
+  }
+  const Plane& plane = t.Planes[by];
   for (int32_t s = t.Begin(f); s < t.End(f) && !(below && above); ++s)
   {
     (plane.Eval(t.Points[t.FacetPoints[s]]) < 0 ? below : above) = true;
@@ -252,11 +324,11 @@ public:
         {
           continue;
         }
-        if (Straddles(t, fj, t.Planes[fi]))
+        if (Straddles(t, fj, fi))
         {
           this->Set(i, j);
         }
-        if (Straddles(t, fi, t.Planes[fj]))
+        if (Straddles(t, fi, fj))
         {
           this->Set(j, i);
         }
@@ -476,14 +548,19 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
         return;
       }
       const int32_t f1 = facets[j], begin = t.Begin(f1), end = t.End(f1);
-      // Each corner's side of f2's plane once, carried along the edges around f1.
+      // Each corner's side of f2's plane once, carried along the edges around f1 (exact mode:
+      // perturbed signs, never 0).
+      auto sideOf = [&](int32_t point) {
+        return t.Exact ? PerturbedSide(t.IntPlanes[f2], t.GridPoints[point], t.PointMesh[point])
+                       : plane.Eval(t.Points[point]);
+      };
       int32_t a = t.FacetPoints[begin];
-      const double first = plane.Eval(t.Points[a]);
+      const double first = sideOf(a);
       double sa = first;
       for (int32_t slot = begin; slot < end; ++slot)
       {
         const int32_t b = slot + 1 < end ? t.FacetPoints[slot + 1] : t.FacetPoints[begin];
-        const double sb = slot + 1 < end ? plane.Eval(t.Points[b]) : first;
+        const double sb = slot + 1 < end ? sideOf(b) : first;
         const int32_t from = a;
         const double sFrom = sa;
         a = b;
@@ -497,9 +574,24 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
         const double sLo = forward ? sFrom : sb, sHi = forward ? sb : sFrom;
         // The cheap tests first: most crossings of f2's plane are outside the cell. f3 is of
         // f1's input: if in the cell, among the facets just below f1.
-        const Vec3 x = t.Points[lo] + (sLo / (sLo - sHi)) * (t.Points[hi] - t.Points[lo]);
+        ImplicitPoint exact;
+        Vec3 x;
+        if (t.Exact)
+        {
+          exact.Order = 2;
+          exact.Mesh = t.PointMesh[lo];
+          exact.P = t.GridPoints[lo];
+          exact.Q = t.GridPoints[hi];
+          exact.Planes[0] = &t.IntPlanes[f2];
+          Prepare(exact);
+          x = ApproximatePosition(exact);
+        }
+        else
+        {
+          x = t.Points[lo] + (sLo / (sLo - sHi)) * (t.Points[hi] - t.Points[lo]);
+        }
         const int32_t f3 = t.FacetNeighbors[slot];
-        if (!cell.Owns(x))
+        if (t.Exact ? !OwnsExact(cell, exact, x) : !cell.Owns(x))
         {
           continue;
         }
@@ -512,12 +604,12 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
             continue;
           }
         }
-        if (!SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
+        if (t.Exact ? !InsideFacetExact(t, f2, exact) : !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
         {
           continue;
         }
         const int32_t owner = std::min(f1, f3);
-        classifier.Order2(x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2);
+        classifier.Order2(x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2, t.Exact ? &exact : nullptr);
       }
     });
   }
@@ -535,10 +627,29 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
       crossing.ForEach(i, after, after, [&](size_t k) {
         const int32_t fc = facets[k];
         Vec3 x;
-        if (IntersectPlanes(t.Planes[fa], t.Planes[fb], t.Planes[fc], x) && cell.Owns(x) &&
+        if (t.Exact)
+        {
+          if (!MeetInPointFiltered(t.IntPlanes[fa], t.IntPlanes[fb], t.IntPlanes[fc]))
+          {
+            return;
+          }
+          ImplicitPoint exact;
+          exact.Order = 3;
+          exact.Planes[0] = &t.IntPlanes[fa];
+          exact.Planes[1] = &t.IntPlanes[fb];
+          exact.Planes[2] = &t.IntPlanes[fc];
+          Prepare(exact);
+          x = ApproximatePosition(exact);
+          if (OwnsExact(cell, exact, x) && InsideFacetExact(t, fa, exact) &&
+            InsideFacetExact(t, fb, exact) && InsideFacetExact(t, fc, exact))
+          {
+            classifier.Order3(x, fa, fb, fc, &exact);
+          }
+        }
+        else if (IntersectPlanes(t.Planes[fa], t.Planes[fb], t.Planes[fc], x) && cell.Owns(x) &&
           InsideConvexFacet(t, fa, x) && InsideConvexFacet(t, fb, x) && InsideConvexFacet(t, fc, x))
         {
-          classifier.Order3(x, fa, fb, fc);
+          classifier.Order3(x, fa, fb, fc, nullptr);
         }
       });
     });

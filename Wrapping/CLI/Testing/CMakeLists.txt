@@ -88,6 +88,10 @@ vtkcsg_add_cli_test(SphereSphere
 vtkcsg_add_cli_test(SphereSpherePolygonsSTL
   ARGS boolean --case sphere-sphere --polygons -o sphere-sphere.stl --stats polygons.json
   STATS polygons.json)
+# The exact predicates: the same volume as the jitter's, and the filter's figures printed.
+vtkcsg_add_cli_test(SphereSphereExact
+  ARGS boolean --case sphere-sphere --exact -o sphere-sphere-exact.vtp --stats exact.json
+  STATS exact.json VOLUME 1.99051448 1.99051449 STDOUT "exact_fallbacks +[0-9]+ of [0-9]+ predicates")
 # The result read back (OFF) is itself a valid closed input.
 vtkcsg_add_cli_test(ReadBack
   ARGS boolean -e 0 --no-jitter -o read-back.vtp --stats read-back.json sphere-sphere.off

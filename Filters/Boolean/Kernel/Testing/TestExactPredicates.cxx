@@ -169,6 +169,7 @@ IntPlane Flipped(IntPlane p)
     n = -n;
   }
   p.d = -p.d;
+  p.Round();
   return p;
 }
 

@@ -5,10 +5,10 @@
 // with the same boolean function) and a closed surface (every directed edge walked as often as
 // its reverse; solids touching along an edge are fine). Also a sweep tool:
 //
-//   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated]]]
+//   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated|exact|rotated-exact]]]
 //
 // Without arguments: fixed regression cases, then 100 cases of 6 boxes on a 4-grid and of 8 on
-// a 6-grid.
+// a 6-grid, once with the jitter and once with the exact predicates (`exact`).
 //
 // `rotated` turns every box by one rotation with rational entries: the faces stay coplanar
 // but their coordinates are no longer exact in floating point.
@@ -33,6 +33,9 @@
 namespace
 {
 using Boxes = std::vector<std::array<int, 6>>;
+
+/** Every boolean runs with the exact predicates instead of the jitter. */
+bool ExactMode = false;
 
 /**
  * Whether the boolean `expression` of the boxes (integer corners; `rotated`: all turned by
@@ -83,6 +86,7 @@ bool ExactAndClosed(const std::string& name, const Boxes& corners, const std::st
   }
   csg::NaryBooleanOptions options;
   options.Seed = seed;
+  options.Exact = ExactMode;
   const auto start = std::chrono::steady_clock::now();
   const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, options);
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -180,16 +184,26 @@ int main(int argc, char* argv[])
   {
     const int cases = std::atoi(argv[1]), boxes = std::atoi(argv[2]), grid = std::atoi(argv[3]);
     const unsigned seed = argc >= 5 ? static_cast<unsigned>(std::atoi(argv[4])) : 7u;
-    const bool rotated = argc == 6 && std::string(argv[5]) == "rotated";
-    if (cases >= 1 && boxes >= 2 && grid >= 2 && (argc < 6 || rotated))
+    const std::string mode = argc == 6 ? argv[5] : "";
+    const bool rotated = mode == "rotated" || mode == "rotated-exact";
+    ExactMode = mode == "exact" || mode == "rotated-exact";
+    if (cases >= 1 && boxes >= 2 && grid >= 2 && (argc < 6 || rotated || ExactMode))
     {
       return Sweep(cases, boxes, grid, seed, rotated) == 0 ? 0 : 1;
     }
   }
   if (argc != 1)
   {
-    std::fprintf(stderr, "usage: %s [CASES BOXES GRID [SEED [rotated]]] (at least 1, 2, 2)\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s [CASES BOXES GRID [SEED [rotated|exact|rotated-exact]]] (at least 1, 2, 2)\n", argv[0]);
     return 2;
   }
-  return Regressions() + Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false) == 0 ? 0 : 1;
+  int failures = 0;
+  for (bool exact : { false, true })
+  {
+    ExactMode = exact;
+    std::printf("%s:\n", exact ? "exact predicates" : "jitter");
+    failures += Regressions() + Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false);
+  }
+  return failures == 0 ? 0 : 1;
 }

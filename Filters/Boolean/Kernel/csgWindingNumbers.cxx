@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "csgWindingNumbers.h"
+
+#include "csgTopologyPass.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace csg
+{
+namespace
+{
+/** The vertical plane through p -> q (containing +z), facing right of the edge seen from
+ * above; a facet facing up contains, in projection, what is left of all its edges. */
+IntPlane VerticalPlane(const GridPoint& p, const GridPoint& q, int mesh)
+{
+  IntPlane plane;
+  plane.n[0] = static_cast<Int128>(q.x[1]) - p.x[1];
+  plane.n[1] = static_cast<Int128>(p.x[0]) - q.x[0];
+  plane.d = -(plane.n[0] * p.x[0] + plane.n[1] * p.x[1]);
+  plane.Mesh = mesh;
+  plane.Round();
+  return plane;
+}
+}
+
+void WindingNumbers::Build(const Topology& t)
+{
+  this->PerMesh.assign(t.NumberOfMeshes, Bins());
+  tbb::parallel_for(0, t.NumberOfMeshes, [&](int m) {
+    Bins& bins = this->PerMesh[m];
+    const int32_t first = t.MeshFacetBegin[m], end = t.MeshFacetBegin[m + 1];
+    Box box;
+    for (int32_t f = first; f < end; ++f)
+    {
+      box.Add(t.FacetBounds[f]);
+    }
+    // About two facets per bin.
+    const int side = std::max(1, static_cast<int>(std::sqrt(0.5 * (end - first))));
+    for (int i = 0; i < 2; ++i)
+    {
+      bins.Origin[i] = box.lo[i] - 1;
+      bins.Count[i] = side;
+      bins.Size[i] = std::max(1.0, (box.hi[i] + 1 - bins.Origin[i]) / side);
+    }
+    auto forEachBin = [&](int32_t f, auto&& visit) {
+      const Box& b = t.FacetBounds[f];
+      int range[2][2];
+      for (int i = 0; i < 2; ++i)
+      {
+        for (int e = 0; e < 2; ++e)
+        {
+          const double at = ((e == 0 ? b.lo[i] - 1 : b.hi[i] + 1) - bins.Origin[i]) / bins.Size[i];
+          range[i][e] = std::min(side - 1, std::max(0, static_cast<int>(at)));
+        }
+      }
+      for (int y = range[1][0]; y <= range[1][1]; ++y)
+      {
+        for (int x = range[0][0]; x <= range[0][1]; ++x)
+        {
+          visit(y * side + x);
+        }
+      }
+    };
+    bins.Offsets.assign(static_cast<size_t>(side) * side + 1, 0);
+    for (int32_t f = first; f < end; ++f)
+    {
+      if (t.IntPlanes[f].n[2] != 0) // a vertical facet is never crossed by a vertical ray
+      {
+        forEachBin(f, [&](int bin) { ++bins.Offsets[bin + 1]; });
+      }
+    }
+    for (size_t k = 1; k < bins.Offsets.size(); ++k)
+    {
+      bins.Offsets[k] += bins.Offsets[k - 1];
+    }
+    bins.Facets.resize(bins.Offsets.back());
+    std::vector<int32_t> fill(bins.Offsets.begin(), bins.Offsets.end() - 1);
+    for (int32_t f = first; f < end; ++f)
+    {
+      if (t.IntPlanes[f].n[2] != 0)
+      {
+        forEachBin(f, [&](int bin) { bins.Facets[fill[bin]++] = f; });
+      }
+    }
+  });
+}
+
+int WindingNumbers::At(const Topology& t, int mesh, const ImplicitPoint& x, const Vec3& approximate) const
+{
+  const Bins& bins = this->PerMesh[mesh];
+  int bin[2];
+  for (int i = 0; i < 2; ++i)
+  {
+    const double at = (approximate[i] - bins.Origin[i]) / bins.Size[i];
+    if (!(at >= 0 && at < bins.Count[i]))
+    {
+      return 0; // beyond the input's box in (x, y): no facet above or below
+    }
+    bin[i] = static_cast<int>(at);
+  }
+  const int b = bin[1] * bins.Count[0] + bin[0];
+  int winding = 0;
+  for (int32_t k = bins.Offsets[b]; k < bins.Offsets[b + 1]; ++k)
+  {
+    const int32_t f = bins.Facets[k];
+    const Box& box = t.FacetBounds[f];
+    // The rounded position is within a step of the vertex: outside the box widened by one
+    // step, the facet is not above or below it.
+    if (approximate.x < box.lo.x - 1 || approximate.x > box.hi.x + 1 || approximate.y < box.lo.y - 1 ||
+      approximate.y > box.hi.y + 1 || approximate.z > box.hi.z + 1)
+    {
+      continue;
+    }
+    const IntPlane& plane = t.IntPlanes[f];
+    const int up = Sign(plane.n[2]);
+    bool inside = true;
+    for (int32_t s = t.Begin(f); s < t.End(f) && inside; ++s)
+    {
+      const IntPlane edge = VerticalPlane(t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.SlotEnd(f, s)], mesh);
+      inside = PerturbedSide(edge, x) == -up;
+    }
+    if (inside && PerturbedSide(plane, x) == -up)
+    {
+      winding += up; // leaving the solid upwards through a facet facing up
+    }
+  }
+  return winding;
+}
+}
