@@ -10,7 +10,8 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkMassProperties.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkNaryBooleanPolyDataFilter.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -183,13 +184,25 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
   auto count = [&](const char* name, int tuple = 0) {
     return static_cast<long long>(FieldValue(output, name, tuple));
   };
+  // The enclosed volume by the divergence theorem over each polygon's fan: exact for any
+  // closed oriented surface, whatever its polygons (the exact kernel keeps a polygon whole
+  // where a tessellation would lose a fin of no area).
   double volume = 0;
-  if (triangles->GetNumberOfPolys() > 0)
+  auto polygons = vtk::TakeSmartPointer(output->GetPolys()->NewIterator());
+  for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
   {
-    vtkNew<vtkMassProperties> mass;
-    mass->SetInputData(triangles);
-    mass->Update();
-    volume = mass->GetVolume();
+    vtkIdType size;
+    const vtkIdType* ids;
+    polygons->GetCurrentCell(size, ids);
+    double a[3], b[3], c[3];
+    output->GetPoint(ids[0], a);
+    for (vtkIdType k = 1; k + 1 < size; ++k)
+    {
+      output->GetPoint(ids[k], b);
+      output->GetPoint(ids[k + 1], c);
+      volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                  a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+    }
   }
   nlohmann::json figures;
   figures["time_s"] = seconds;

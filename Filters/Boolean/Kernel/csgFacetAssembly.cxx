@@ -11,6 +11,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <tuple>
 
@@ -98,20 +99,27 @@ bool Before(const Topology& t, const std::vector<OutputVertex>& vertices, int32_
     const int mesh = t.FacetMesh[f];
     return PerturbedSide(h, Definition(t, vx)) == PerturbedSide(h, t.GridPoints[first], mesh);
   }
-  // The third plane through y.
-  int32_t third;
+  // A third plane through y: of order 3, its third facet; of order 2, the other facet of its
+  // edge, or where that one is coplanar (the flat diagonal of a quad) a plane through the edge
+  // along an axis, either way one that cuts the line.
+  const IntPlane &pf = t.IntPlanes[f], &pl = t.IntPlanes[line];
+  IntPlane h;
   if (vy.Order == 3)
   {
-    third = vy.A != f && vy.A != line ? vy.A : (vy.B != f && vy.B != line ? vy.B : vy.C);
+    h = t.IntPlanes[vy.A != f && vy.A != line ? vy.A : (vy.B != f && vy.B != line ? vy.B : vy.C)];
   }
   else
   {
     const int32_t e1 = vy.A, e2 = t.FacetNeighbors[vy.B];
     const int32_t other = vy.C == line ? f : line; // the facet whose edge crosses
-    third = e1 == other ? e2 : e1;
+    h = t.IntPlanes[e1 == other ? e2 : e1];
+    const int32_t a = t.FacetPoints[vy.B], b = t.SlotEnd(vy.A, vy.B);
+    for (int axis = 0; axis < 3 && TripleSign(h, pf, pl) == 0; ++axis)
+    {
+      h = AxisEdgePlane(t.GridPoints[a], t.GridPoints[b], axis, t.FacetMesh[vy.A]);
+    }
   }
-  const IntPlane& h = t.IntPlanes[third];
-  return PerturbedSide(h, Definition(t, vx)) * TripleSign(h, t.IntPlanes[f], t.IntPlanes[line]) < 0;
+  return PerturbedSide(h, Definition(t, vx)) * TripleSign(h, pf, pl) < 0;
 }
 
 bool StrictlyConvex(const std::vector<Vec3>& points, const std::vector<int32_t>& loop, const Vec3& n)
@@ -174,6 +182,11 @@ bool SameBoundary(const std::vector<int32_t>& loopOffsets, const std::vector<int
   return Boundary(loops) == Boundary(tiles);
 }
 
+/** How far, relative to the loops' size squared, merged loops' area may stray from the
+ * unmerged ones' by round-off alone (positions are exact lattice points, sums of products of
+ * about 2^41 rounded once each). */
+constexpr double AreaSlack = 1e-12;
+
 class FacetBuilder
 {
 public:
@@ -235,14 +248,6 @@ public:
       if (!closed || this->LoopPoints.size() - loopBegin < 3)
       {
         ++out.Errors;
-        this->LoopPoints.resize(loopBegin);
-        continue;
-      }
-      if (!this->Same.empty() && this->Merge(loopBegin) < 3)
-      {
-        // Exact mode: a loop around nothing but points at one output position (a sliver the
-        // perturbation opened, of no area at ε = 0) leaves no polygon.
-        ++out.Collapsed;
         this->LoopPoints.resize(loopBegin);
         continue;
       }
@@ -343,54 +348,149 @@ private:
                          : a.Position < b.Position;
   }
 
+  /** A single loop that is a triangle or strictly convex, output directly; false otherwise. */
+  bool EmitConvex(const Vec3& normal, FacetOutput& out)
+  {
+    if (this->LoopOffsets.size() != 2)
+    {
+      return false;
+    }
+    const std::vector<Vec3>& at = this->Positions;
+    this->Loop.assign(this->LoopPoints.begin(), this->LoopPoints.end());
+    if (this->Loop.size() == 3 || (!this->Triangles && StrictlyConvex(at, this->Loop, normal)))
+    {
+      this->AddPolygon(this->Loop.data(), this->Loop.size(), out);
+      return true;
+    }
+    if (!StrictlyConvex(at, this->Loop, normal))
+    {
+      return false;
+    }
+    for (size_t k = 1; k + 1 < this->Loop.size(); ++k)
+    {
+      const int32_t triangle[3] = { this->Loop[0], this->Loop[k], this->Loop[k + 1] };
+      this->AddPolygon(triangle, 3, out);
+    }
+    return true;
+  }
+
+  /** Exact mode: every loop through Merge; those left with fewer than 3 points (slivers the
+   * perturbation opened, of no area at ε = 0) dropped and counted. */
+  void MergeLoops(FacetOutput& out)
+  {
+    std::vector<int32_t> offsets{ 0 }, points;
+    for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
+    {
+      const size_t begin = this->LoopPoints.size();
+      this->LoopPoints.insert(this->LoopPoints.end(), this->LoopPoints.begin() + this->LoopOffsets[l],
+        this->LoopPoints.begin() + this->LoopOffsets[l + 1]);
+      if (this->Merge(begin) < 3)
+      {
+        ++out.Collapsed;
+      }
+      else
+      {
+        points.insert(points.end(), this->LoopPoints.begin() + begin, this->LoopPoints.end());
+        offsets.push_back(static_cast<int32_t>(points.size()));
+      }
+      this->LoopPoints.resize(begin);
+    }
+    this->LoopOffsets.swap(offsets);
+    this->LoopPoints.swap(points);
+  }
+
+  /** Twice the loops' area along `normal` (Newell), and the scale of its round-off. */
+  double LoopArea(const Vec3& normal) const
+  {
+    double area = 0;
+    for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
+    {
+      for (int32_t k = this->LoopOffsets[l]; k < this->LoopOffsets[l + 1]; ++k)
+      {
+        const int32_t next = k + 1 < this->LoopOffsets[l + 1] ? k + 1 : this->LoopOffsets[l];
+        area += Dot(Cross(this->Positions[this->LoopPoints[k]], this->Positions[this->LoopPoints[next]]), normal);
+      }
+    }
+    return area;
+  }
+  double LoopScale() const
+  {
+    double scale = 0;
+    for (int32_t id : this->LoopPoints)
+    {
+      scale = std::max(scale, Norm(this->Positions[id]));
+    }
+    return scale * scale * static_cast<double>(this->LoopPoints.size());
+  }
+  double TriangleArea(const Vec3& normal) const
+  {
+    double area = 0;
+    for (size_t t = 0; t < this->Tessellated.size(); t += 3)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        area += Dot(Cross(this->Positions[this->Tessellated[t + k]],
+                      this->Positions[this->Tessellated[t + (k + 1) % 3]]), normal);
+      }
+    }
+    return area;
+  }
+
+  void AddLoops(FacetOutput& out)
+  {
+    for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
+    {
+      this->AddPolygon(&this->LoopPoints[this->LoopOffsets[l]],
+        this->LoopOffsets[l + 1] - this->LoopOffsets[l], out);
+    }
+  }
+
   void Emit(int32_t facet, bool flipped, Tessellator& tessellator, FacetOutput& out)
   {
     // Tessellated in the working frame, where the loops are in general position: points that
     // coincide only in the input frame (an edge through another input's diagonal) may give
     // zero-area triangles there, which the topology pass takes back in as they are.
     const Vec3 normal = flipped ? -this->T.Planes[facet].n : this->T.Planes[facet].n;
-    const std::vector<Vec3>& at = this->Positions;
-    const size_t loops = this->LoopOffsets.size() - 1;
-    if (loops == 1)
+    if (this->EmitConvex(normal, out))
     {
-      this->Loop.assign(this->LoopPoints.begin(), this->LoopPoints.end());
-      if (this->Loop.size() == 3 || (!this->Triangles && StrictlyConvex(at, this->Loop, normal)))
-      {
-        this->AddPolygon(this->Loop.data(), this->Loop.size(), out);
-        return;
-      }
-      if (StrictlyConvex(at, this->Loop, normal))
-      {
-        for (size_t k = 1; k + 1 < this->Loop.size(); ++k)
-        {
-          const int32_t triangle[3] = { this->Loop[0], this->Loop[k], this->Loop[k + 1] };
-          this->AddPolygon(triangle, 3, out);
-        }
-        return;
-      }
-    }
-    this->Tessellated.clear();
-    if (!tessellator.Tessellate(this->LoopOffsets, this->LoopPoints, at.data(), normal,
-          this->Tessellated))
-    {
-      ++out.Errors;
-      for (size_t l = 0; l < loops; ++l)
-      {
-        this->AddPolygon(&this->LoopPoints[this->LoopOffsets[l]],
-          this->LoopOffsets[l + 1] - this->LoopOffsets[l], out);
-      }
       return;
     }
-    if (!this->Same.empty() && !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
+    auto tessellate = [&] {
+      this->Tessellated.clear();
+      return tessellator.Tessellate(this->LoopOffsets, this->LoopPoints, this->Positions.data(),
+        normal, this->Tessellated);
+    };
+    bool tessellated = tessellate();
+    if (!this->Same.empty() &&
+      !(tessellated && SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated)))
     {
-      // Exact mode: loops of no area in part (a fin the rounding flattened onto a line) give
-      // fewer triangles; kept as the polygons they are, and counted, never dropped.
-      ++out.Collapsed;
-      for (size_t l = 0; l < loops; ++l)
+      const double before = this->LoopArea(normal);
+      // Exact mode: points that are distinct but share their output position (where the
+      // perturbation opened slivers) defeat the tessellation; merged, they leave the loops
+      // of the limit, tessellated again.
+      this->MergeLoops(out);
+      if (this->LoopOffsets.size() < 2 || this->EmitConvex(normal, out))
       {
-        this->AddPolygon(&this->LoopPoints[this->LoopOffsets[l]],
-          this->LoopOffsets[l + 1] - this->LoopOffsets[l], out);
+        return;
       }
+      tessellated = tessellate();
+      if (tessellated && std::fabs(this->TriangleArea(normal) - before) > AreaSlack * this->LoopScale())
+      {
+        tessellated = false; // merging lost area: an error, not a quietly smaller result
+      }
+      if (tessellated && !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
+      {
+        // Loops of no area in part (a fin flattened onto a line) give fewer triangles: kept
+        // as the polygons they are, and counted, never dropped.
+        ++out.Collapsed;
+        this->AddLoops(out);
+        return;
+      }
+    }
+    if (!tessellated)
+    {
+      ++out.Errors;
+      this->AddLoops(out);
       return;
     }
     for (size_t k = 0; k < this->Tessellated.size(); k += 3)

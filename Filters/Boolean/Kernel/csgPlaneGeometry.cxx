@@ -104,21 +104,25 @@ int DominantAxis(const IntPlane& facet)
   return axis;
 }
 
+IntPlane AxisEdgePlane(const GridPoint& a, const GridPoint& b, int axis, int mesh)
+{
+  const Int128 t[3] = { b.x[0] - a.x[0], b.x[1] - a.x[1], b.x[2] - a.x[2] };
+  const int k1 = (axis + 1) % 3, k2 = (axis + 2) % 3;
+  IntPlane plane;
+  plane.n[k1] = t[k2];
+  plane.n[k2] = -t[k1];
+  plane.d = -(plane.n[k1] * a.x[k1] + plane.n[k2] * a.x[k2]);
+  plane.Mesh = mesh;
+  plane.Round();
+  return plane;
+}
+
 IntPlane EdgePlane(const GridPoint& a, const GridPoint& b, const IntPlane& facet)
 {
   // (b - a) x e_k points out of the facet when the facet's normal has n_k > 0:
   // ((b-a) x e_k).(n x (b-a)) = -|b-a|^2 n_k for an edge in the facet.
   const int k = DominantAxis(facet);
-  const int s = facet.n[k] > 0 ? 1 : -1;
-  const Int128 t[3] = { b.x[0] - a.x[0], b.x[1] - a.x[1], b.x[2] - a.x[2] };
-  const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-  IntPlane plane;
-  plane.n[k1] = s * t[k2];
-  plane.n[k2] = -s * t[k1];
-  plane.d = -(plane.n[k1] * a.x[k1] + plane.n[k2] * a.x[k2]);
-  plane.Mesh = facet.Mesh;
-  plane.Round();
-  return plane;
+  return facet.n[k] > 0 ? AxisEdgePlane(a, b, k, facet.Mesh) : AxisEdgePlane(b, a, k, facet.Mesh);
 }
 
 int PerturbedSide(const IntPlane& plane, const GridPoint& p, int pointMesh)

@@ -95,6 +95,10 @@ int DominantAxis(const IntPlane& facet);
  */
 IntPlane EdgePlane(const GridPoint& a, const GridPoint& b, const IntPlane& facet);
 
+/** The plane through a and b that contains the direction of `axis`, normal (b - a) x e_axis,
+ * moving with input `mesh`; degenerate when a -> b is along the axis. */
+IntPlane AxisEdgePlane(const GridPoint& a, const GridPoint& b, int axis, int mesh);
+
 /** The sign of v: -1, 0 or 1. */
 template <class T>
 int Sign(const T& v)
