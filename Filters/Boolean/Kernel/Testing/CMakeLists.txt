@@ -13,3 +13,5 @@ target_link_libraries(TestCGALAgreement PRIVATE CGAL::CGAL)
 
 # The reference for the exact predicates: GMP's rationals.
 target_link_libraries(TestExactPredicates PRIVATE gmpxx gmp)
+# Manifold's regression pairs against CGAL's corefinement (exact constructions).
+target_link_libraries(TestDegenerateCorpus PRIVATE CGAL::CGAL)
