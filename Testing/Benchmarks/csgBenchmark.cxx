@@ -57,6 +57,7 @@ struct Options
   bool Cgal = true;
   bool Manifold = true;
   double CgalBudget = 60; // seconds per case; CGAL's time is a lower bound beyond
+  bool Exact = false;     // the exact kernel instead of the jitter
 };
 
 struct Case
@@ -564,6 +565,7 @@ int RunCase(const std::string& name, const Options& options)
     csg::NaryBooleanOptions o;
     o.NumberOfThreads = threads;
     o.Seed = options.Seed;
+    o.Exact = options.Exact;
     csg::NaryBooleanResult result; // of the fastest run, so that its stages add up to its time
     double fastest = 1e300;
     const double t = Best(
@@ -603,6 +605,13 @@ int RunCase(const std::string& name, const Options& options)
         (long long)s.KdNodes, (long long)s.KdLeaves, (long long)s.KdPrunedCells,
         (long long)s.KdCopiedCells, s.KdMaxDepth, (long long)s.VerticesByOrder[0],
         (long long)s.VerticesByOrder[1], (long long)s.VerticesByOrder[2], (long long)s.Looplets);
+      if (options.Exact)
+      {
+        const long long decided = s.PredicatesFiltered + s.PredicatesExact;
+        std::printf("  exact fallback  : %lld of %lld predicates (%.3f %%), %lld collapsed facets\n",
+          (long long)s.PredicatesExact, decided, decided > 0 ? 100.0 * s.PredicatesExact / decided : 0.0,
+          (long long)s.CollapsedFacets);
+      }
     }
   }
   rusage usage;
@@ -661,6 +670,10 @@ int main(int argc, char* argv[])
     {
       options.Manifold = false;
     }
+    else if (arg == "--exact")
+    {
+      options.Exact = true;
+    }
     else if (arg == "--cgal-budget" && i + 1 < argc)
     {
       options.CgalBudget = std::strtod(argv[++i], nullptr);
@@ -672,7 +685,7 @@ int main(int argc, char* argv[])
     else if (arg.rfind("--", 0) == 0)
     {
       std::fprintf(stderr,
-        "usage: %s [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [CASE...]\n",
+        "usage: %s [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [--exact] [CASE...]\n",
         argv[0]);
       return 2;
     }
@@ -696,6 +709,7 @@ int main(int argc, char* argv[])
   std::string flags = " --seed " + std::to_string(options.Seed);
   flags += options.Cgal ? " --cgal-budget " + std::to_string(options.CgalBudget) : " --no-cgal";
   flags += options.Manifold ? "" : " --no-manifold";
+  flags += options.Exact ? " --exact" : "";
   std::map<std::string, Figures> figures;
   for (const std::string& name : names)
   {
