@@ -21,7 +21,33 @@ struct PlaneKey
   int32_t Facet;
   std::array<int64_t, 4> Cell; // of the sorting grid
   uint64_t Hash;               // of Cell, compared first
+  std::array<Int128, 4> Exact; // exact mode: the plane's coefficients over their gcd, same sign rule
 };
+
+/** Exact mode: the plane's coefficients divided by their greatest common divisor and signed so
+ * that the normal's largest component is positive: equal exactly for one plane. */
+std::array<Int128, 4> CanonicalPlane(const IntPlane& plane, int8_t& sign)
+{
+  using Unsigned = unsigned __int128;
+  auto magnitude = [](Int128 v) { return v < 0 ? -static_cast<Unsigned>(v) : static_cast<Unsigned>(v); };
+  Unsigned divisor = 0;
+  for (Int128 c : { plane.n[0], plane.n[1], plane.n[2], plane.d })
+  {
+    for (Unsigned a = magnitude(c); a != 0;)
+    {
+      const Unsigned r = divisor % a;
+      divisor = a;
+      a = r;
+    }
+  }
+  sign = plane.n[DominantAxis(plane)] > 0 ? 1 : -1;
+  std::array<Int128, 4> key;
+  for (int i = 0; i < 4; ++i)
+  {
+    key[i] = sign * ((i < 3 ? plane.n[i] : plane.d) / static_cast<Int128>(divisor));
+  }
+  return key;
+}
 
 Vec3 Point(const OutputPolygons& p, int64_t id)
 {
@@ -148,7 +174,16 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
         p.n = -p.n;
         p.d = -p.d;
       }
-      keys.push_back({ p, sign, f, {}, 0 });
+      keys.push_back({ p, sign, f, {}, 0, {} });
+      if (t.Exact)
+      {
+        keys.back().Exact = CanonicalPlane(t.IntPlanes[f], keys.back().Sign);
+        if (keys.back().Sign != sign)
+        {
+          keys.back().Canonical.n = -keys.back().Canonical.n;
+          keys.back().Canonical.d = -keys.back().Canonical.d;
+        }
+      }
     }
   }
   // Offsets carry the rounding of coordinates far from the origin, not of the model's size.
@@ -174,10 +209,20 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
                     (key.Hash >> 2))) * 0xbf58476d1ce4e5b9ull;
     }
   }
-  tbb::parallel_sort(keys.begin(), keys.end(), [](const PlaneKey& a, const PlaneKey& b) {
+  // Exact mode: sorted by the exact plane instead, and only one plane is grouped.
+  tbb::parallel_sort(keys.begin(), keys.end(), [&](const PlaneKey& a, const PlaneKey& b) {
+    if (t.Exact)
+    {
+      return a.Exact != b.Exact ? a.Exact < b.Exact : a.Facet < b.Facet;
+    }
     return a.Hash != b.Hash ? a.Hash < b.Hash
                             : (a.Cell != b.Cell ? a.Cell < b.Cell : a.Facet < b.Facet);
   });
+  auto samePlane = [&](const PlaneKey& a, const PlaneKey& b) {
+    return t.Exact ? a.Exact == b.Exact
+                   : Norm(a.Canonical.n - b.Canonical.n) <= 1e-10 &&
+        std::fabs(a.Canonical.d - b.Canonical.d) <= distance;
+  };
   std::vector<int32_t> facetGroup(t.GetNumberOfFacets(), -1);
   std::vector<int8_t> facetSign(t.GetNumberOfFacets(), 0);
   std::vector<Vec3> groupNormal;
@@ -185,8 +230,7 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   {
     size_t end = g + 1;
     bool severalInputs = false;
-    while (end < keys.size() && Norm(keys[end].Canonical.n - keys[g].Canonical.n) <= 1e-10 &&
-      std::fabs(keys[end].Canonical.d - keys[g].Canonical.d) <= distance)
+    while (end < keys.size() && samePlane(keys[end], keys[g]))
     {
       severalInputs |= t.FacetMesh[keys[end].Facet] != t.FacetMesh[keys[g].Facet];
       ++end;

@@ -182,11 +182,6 @@ bool SameBoundary(const std::vector<int32_t>& loopOffsets, const std::vector<int
   return Boundary(loops) == Boundary(tiles);
 }
 
-/** How far, relative to the loops' size squared, merged loops' area may stray from the
- * unmerged ones' by round-off alone (positions are exact lattice points, sums of products of
- * about 2^41 rounded once each). */
-constexpr double AreaSlack = 1e-12;
-
 class FacetBuilder
 {
 public:
@@ -248,6 +243,15 @@ public:
       if (!closed || this->LoopPoints.size() - loopBegin < 3)
       {
         ++out.Errors;
+        this->LoopPoints.resize(loopBegin);
+        continue;
+      }
+      if (!this->Same.empty() && this->Merge(loopBegin) < 3)
+      {
+        // Exact mode: one point per output position, the same in every facet so that edges
+        // still pair up; a loop left with fewer than 3 (a sliver the perturbation opened, of
+        // no area at ε = 0) gives no polygon.
+        ++out.Collapsed;
         this->LoopPoints.resize(loopBegin);
         continue;
       }
@@ -374,68 +378,6 @@ private:
     return true;
   }
 
-  /** Exact mode: every loop through Merge; those left with fewer than 3 points (slivers the
-   * perturbation opened, of no area at ε = 0) dropped and counted. */
-  void MergeLoops(FacetOutput& out)
-  {
-    std::vector<int32_t> offsets{ 0 }, points;
-    for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
-    {
-      const size_t begin = this->LoopPoints.size();
-      this->LoopPoints.insert(this->LoopPoints.end(), this->LoopPoints.begin() + this->LoopOffsets[l],
-        this->LoopPoints.begin() + this->LoopOffsets[l + 1]);
-      if (this->Merge(begin) < 3)
-      {
-        ++out.Collapsed;
-      }
-      else
-      {
-        points.insert(points.end(), this->LoopPoints.begin() + begin, this->LoopPoints.end());
-        offsets.push_back(static_cast<int32_t>(points.size()));
-      }
-      this->LoopPoints.resize(begin);
-    }
-    this->LoopOffsets.swap(offsets);
-    this->LoopPoints.swap(points);
-  }
-
-  /** Twice the loops' area along `normal` (Newell), and the scale of its round-off. */
-  double LoopArea(const Vec3& normal) const
-  {
-    double area = 0;
-    for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
-    {
-      for (int32_t k = this->LoopOffsets[l]; k < this->LoopOffsets[l + 1]; ++k)
-      {
-        const int32_t next = k + 1 < this->LoopOffsets[l + 1] ? k + 1 : this->LoopOffsets[l];
-        area += Dot(Cross(this->Positions[this->LoopPoints[k]], this->Positions[this->LoopPoints[next]]), normal);
-      }
-    }
-    return area;
-  }
-  double LoopScale() const
-  {
-    double scale = 0;
-    for (int32_t id : this->LoopPoints)
-    {
-      scale = std::max(scale, Norm(this->Positions[id]));
-    }
-    return scale * scale * static_cast<double>(this->LoopPoints.size());
-  }
-  double TriangleArea(const Vec3& normal) const
-  {
-    double area = 0;
-    for (size_t t = 0; t < this->Tessellated.size(); t += 3)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        area += Dot(Cross(this->Positions[this->Tessellated[t + k]],
-                      this->Positions[this->Tessellated[t + (k + 1) % 3]]), normal);
-      }
-    }
-    return area;
-  }
-
   void AddLoops(FacetOutput& out)
   {
     for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
@@ -460,32 +402,15 @@ private:
       return tessellator.Tessellate(this->LoopOffsets, this->LoopPoints, this->Positions.data(),
         normal, this->Tessellated);
     };
-    bool tessellated = tessellate();
-    if (!this->Same.empty() &&
-      !(tessellated && SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated)))
+    const bool tessellated = tessellate();
+    if (tessellated && !this->Same.empty() &&
+      !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
     {
-      const double before = this->LoopArea(normal);
-      // Exact mode: points that are distinct but share their output position (where the
-      // perturbation opened slivers) defeat the tessellation; merged, they leave the loops
-      // of the limit, tessellated again.
-      this->MergeLoops(out);
-      if (this->LoopOffsets.size() < 2 || this->EmitConvex(normal, out))
-      {
-        return;
-      }
-      tessellated = tessellate();
-      if (tessellated && std::fabs(this->TriangleArea(normal) - before) > AreaSlack * this->LoopScale())
-      {
-        tessellated = false; // merging lost area: an error, not a quietly smaller result
-      }
-      if (tessellated && !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
-      {
-        // Loops of no area in part (a fin flattened onto a line) give fewer triangles: kept
-        // as the polygons they are, and counted, never dropped.
-        ++out.Collapsed;
-        this->AddLoops(out);
-        return;
-      }
+      // Exact mode: loops of no area in part (a fin flattened onto a line) give fewer
+      // triangles; kept as the polygons they are, and counted, never dropped.
+      ++out.Collapsed;
+      this->AddLoops(out);
+      return;
     }
     if (!tessellated)
     {

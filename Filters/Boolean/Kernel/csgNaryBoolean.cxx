@@ -373,7 +373,9 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   output.Flipped = std::move(facets.Flipped);
   const double diagonal = topology.WorldDiagonal();
   const double weldTolerance = 1e-10 * diagonal;
-  stats.CollapsedVertices = WeldPolygons(output, weldTolerance);
+  // Exact mode: points are already one per output position; a weld could only merge distinct
+  // ones.
+  stats.CollapsedVertices = topology.Exact ? 0 : WeldPolygons(output, weldTolerance);
   const bool cancelled = CancelCoincidentSheets(topology, output);
   if (cancelled)
   {
