@@ -378,6 +378,155 @@ private:
     return true;
   }
 
+  /**
+   * Exact mode: cuts the fins off the loops (a corner B whose neighbours A and C are on its line
+   * and on one side of it: the rounding flattened a sliver there). Each goes out as the
+   * triangle A, B, C without area, which walks A -> B -> C as the loop did and C -> A against
+   * the loop left: the boundary is kept, the fin counted.
+   */
+  /** Exact mode: b - a and c - b between output positions, exact (they are lattice points). */
+  void Differences(int32_t a, int32_t b, int32_t c, Int128 (&u)[3], Int128 (&v)[3]) const
+  {
+    const double scale = std::ldexp(1.0, PositionFractionBits); // lattice points to integers
+    auto lattice = [&](int32_t id, int axis) {
+      return static_cast<Int128>(static_cast<int64_t>(this->Positions[id][axis] * scale));
+    };
+    for (int i = 0; i < 3; ++i)
+    {
+      u[i] = lattice(b, i) - lattice(a, i);
+      v[i] = lattice(c, i) - lattice(b, i);
+    }
+  }
+
+  /** Whether a, b, c are on one line, and the sign of (b - a) . (c - b). */
+  int Straight(int32_t a, int32_t b, int32_t c, bool& collinear) const
+  {
+    Int128 u[3], v[3];
+    this->Differences(a, b, c, u, v);
+    collinear = u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
+    return Sign(u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
+  }
+
+  void CutFins(FacetOutput& out)
+  {
+    auto fin = [&](int32_t a, int32_t b, int32_t c) {
+      bool collinear;
+      return this->Straight(a, b, c, collinear) < 0 && collinear;
+    };
+    std::vector<int32_t> offsets{ 0 }, points;
+    for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
+    {
+      std::vector<int32_t> loop(this->LoopPoints.begin() + this->LoopOffsets[l],
+        this->LoopPoints.begin() + this->LoopOffsets[l + 1]);
+      for (size_t k = 0; loop.size() >= 3 && k < loop.size();)
+      {
+        const size_t n = loop.size();
+        const int32_t a = loop[(k + n - 1) % n], b = loop[k], c = loop[(k + 1) % n];
+        if (a == c)
+        {
+          // A spike walks one edge both ways: it goes, leaving one a.
+          const size_t next = (k + 1) % n;
+          loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(std::max(k, next)));
+          loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(std::min(k, next)));
+          k = 0;
+          continue;
+        }
+        if (!fin(a, b, c))
+        {
+          ++k;
+          continue;
+        }
+        const int32_t triangle[3] = { a, b, c };
+        this->AddPolygon(triangle, 3, out);
+        ++out.Collapsed;
+        loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
+        k = k == 0 ? 0 : k - 1; // the corner before may be a fin's tip now
+      }
+      if (loop.size() >= 3)
+      {
+        points.insert(points.end(), loop.begin(), loop.end());
+        offsets.push_back(static_cast<int32_t>(points.size()));
+      }
+    }
+    this->LoopOffsets.swap(offsets);
+    this->LoopPoints.swap(points);
+  }
+
+  /**
+   * Exact mode: where the rounding made loops touch, a corner v strictly inside an edge x -> y
+   * of a loop of the facet: the edge goes through v, with the triangle x, y, v (no area: it
+   * walks x -> y and takes back the two halves), and loops through a corner twice are split
+   * there, so that each tessellates on its own. Whether anything changed.
+   */
+  bool ResolveTouches(FacetOutput& out)
+  {
+    std::vector<std::vector<int32_t>> loops;
+    for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
+    {
+      loops.emplace_back(this->LoopPoints.begin() + this->LoopOffsets[l],
+        this->LoopPoints.begin() + this->LoopOffsets[l + 1]);
+    }
+    auto inside = [&](int32_t v, int32_t x, int32_t y) {
+      bool collinear;
+      // x -> v -> y goes straight on: v between them on their line.
+      return v != x && v != y && this->Straight(x, v, y, collinear) > 0 && collinear;
+    };
+    bool changed = false;
+    for (bool again = true; again;)
+    {
+      again = false;
+      for (auto& loop : loops)
+      {
+        for (size_t k = 0; k < loop.size() && !again; ++k)
+        {
+          const int32_t x = loop[k], y = loop[(k + 1) % loop.size()];
+          for (const auto& other : loops)
+          {
+            const auto v = std::find_if(other.begin(), other.end(), [&](int32_t c) { return inside(c, x, y); });
+            if (v != other.end())
+            {
+              const int32_t corner = *v, triangle[3] = { x, y, corner };
+              this->AddPolygon(triangle, 3, out);
+              ++out.Collapsed;
+              loop.insert(loop.begin() + static_cast<std::ptrdiff_t>(k + 1), corner);
+              again = changed = true;
+              break;
+            }
+          }
+        }
+      }
+    }
+    // Split at repeated corners: [.. v, piece .., v ..] leaves the piece as a loop of its own.
+    for (size_t l = 0; l < loops.size(); ++l)
+    {
+      for (size_t i = 0; i < loops[l].size();)
+      {
+        const auto j = std::find(loops[l].begin() + static_cast<std::ptrdiff_t>(i) + 1, loops[l].end(), loops[l][i]);
+        if (j == loops[l].end())
+        {
+          ++i;
+          continue;
+        }
+        std::vector<int32_t> piece(loops[l].begin() + static_cast<std::ptrdiff_t>(i), j);
+        loops[l].erase(loops[l].begin() + static_cast<std::ptrdiff_t>(i), j);
+        loops.push_back(std::move(piece));
+        changed = true;
+        i = 0;
+      }
+    }
+    this->LoopOffsets.assign(1, 0);
+    this->LoopPoints.clear();
+    for (const auto& loop : loops)
+    {
+      if (loop.size() >= 3)
+      {
+        this->LoopPoints.insert(this->LoopPoints.end(), loop.begin(), loop.end());
+        this->LoopOffsets.push_back(static_cast<int32_t>(this->LoopPoints.size()));
+      }
+    }
+    return changed;
+  }
+
   void AddLoops(FacetOutput& out)
   {
     for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
@@ -393,6 +542,14 @@ private:
     // coincide only in the input frame (an edge through another input's diagonal) may give
     // zero-area triangles there, which the topology pass takes back in as they are.
     const Vec3 normal = flipped ? -this->T.Planes[facet].n : this->T.Planes[facet].n;
+    if (!this->Same.empty())
+    {
+      this->CutFins(out);
+      if (this->LoopOffsets.size() < 2)
+      {
+        return;
+      }
+    }
     if (this->EmitConvex(normal, out))
     {
       return;
@@ -402,7 +559,17 @@ private:
       return tessellator.Tessellate(this->LoopOffsets, this->LoopPoints, this->Positions.data(),
         normal, this->Tessellated);
     };
-    const bool tessellated = tessellate();
+    bool tessellated = tessellate();
+    if (tessellated && !this->Same.empty() &&
+      !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated) &&
+      this->ResolveTouches(out))
+    {
+      if (this->LoopOffsets.size() < 2 || this->EmitConvex(normal, out))
+      {
+        return;
+      }
+      tessellated = tessellate();
+    }
     if (tessellated && !this->Same.empty() &&
       !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
     {
