@@ -47,13 +47,11 @@ void Check(const std::string& name, const std::vector<csg::Mesh>& inputs, const 
       (long long)r.Statistics.Errors);
     CSG_CHECK(std::abs(v - volume) <= 1e-12, "%s seed %d: volume %.15g, expected %.15g",
       name.c_str(), int(seed), v, volume);
-    // The exact predicates leave the zero-area pieces of coincident sheets to the overlay
-    // for now (a fin may stay in a polygon): closed and exact, not yet free of them.
-    CSG_CHECK(seed == ExactSeed ? t.UnmatchedEdges == 0 && t.RepeatedEdges == 0 : t.IsClosedManifold(),
+    CSG_CHECK(t.IsClosedManifold(),
       "%s seed %d: not a closed manifold (unmatched %lld, repeated %lld, duplicate points %lld)",
       name.c_str(), int(seed), (long long)t.UnmatchedEdges, (long long)t.RepeatedEdges,
       (long long)t.DuplicatePoints);
-    CSG_CHECK(seed == ExactSeed || t.EulerCharacteristic() == 2 * genus0Shells,
+    CSG_CHECK(t.EulerCharacteristic() == 2 * genus0Shells,
       "%s seed %d: Euler characteristic %lld", name.c_str(), int(seed),
       (long long)t.EulerCharacteristic());
   }

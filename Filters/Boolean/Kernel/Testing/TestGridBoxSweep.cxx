@@ -92,14 +92,19 @@ bool ExactAndClosed(const std::string& name, const Boxes& corners, const std::st
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double volume = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
   const int64_t unmatched = r.Ok ? csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) : -1;
-  if (r.Ok && r.Statistics.Errors == 0 && unmatched == 0 &&
+  // The exact predicates also leave no polygon without area (fins the rounding flattened).
+  const int64_t flat = r.Ok && ExactMode
+    ? csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices).DegenerateFacets
+    : 0;
+  if (r.Ok && r.Statistics.Errors == 0 && unmatched == 0 && flat == 0 &&
     std::fabs(volume - cells) <= std::max(absolute, relative * cells))
   {
     return true;
   }
-  std::printf("%s seed %llu %-20s volume %.12g of %g, %lld unmatched edges, %lld errors %s\n",
+  std::printf("%s seed %llu %-20s volume %.12g of %g, %lld unmatched edges, %lld without area, "
+              "%lld errors %s\n",
     name.c_str(), (unsigned long long)seed, expression.c_str(), volume, cells, (long long)unmatched,
-    (long long)r.Statistics.Errors, r.ErrorMessage.c_str());
+    (long long)flat, (long long)r.Statistics.Errors, r.ErrorMessage.c_str());
   return false;
 }
 
