@@ -328,20 +328,6 @@ int PerturbedSide(const IntPlane& plane, const IntPlane& a, const IntPlane& b, c
   return 0;
 }
 
-bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c)
-{
-  Int512 rows[3][3];
-  const IntPlane* planes[3] = { &a, &b, &c };
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      rows[i][j] = Wide(planes[i]->n[j]);
-    }
-  }
-  return Det3(rows) != 0;
-}
-
 int TripleSign(const IntPlane& a, const IntPlane& b, const IntPlane& c)
 {
   const IntPlane* const planes[3] = { &a, &b, &c };
@@ -369,7 +355,7 @@ int TripleSign(const IntPlane& a, const IntPlane& b, const IntPlane& c)
   return Sign(Det3(exact));
 }
 
-bool MeetInPointFiltered(const IntPlane& a, const IntPlane& b, const IntPlane& c)
+bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c)
 {
   return TripleSign(a, b, c) != 0;
 }

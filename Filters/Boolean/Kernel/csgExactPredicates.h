@@ -54,14 +54,11 @@ int Side(const IntPlane& plane, const IntPlane& a, const IntPlane& b, const IntP
 /** The same under the perturbation. */
 int PerturbedSide(const IntPlane& plane, const IntPlane& a, const IntPlane& b, const IntPlane& c);
 
-/** Whether the normals of a, b and c are independent: the three planes meet in one point. */
-bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c);
-
 /** The sign of det(n_a, n_b, n_c) = n_a . (n_b x n_c), decided by a filter first. */
 int TripleSign(const IntPlane& a, const IntPlane& b, const IntPlane& c);
 
-/** Whether a, b and c meet in one point, decided by a filter first. */
-bool MeetInPointFiltered(const IntPlane& a, const IntPlane& b, const IntPlane& c);
+/** Whether the normals of a, b and c are independent: the three planes meet in one point. */
+bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c);
 
 /** World positions of the vertices, rounded at the end (within a few units in the last
  * place of the box's largest coordinate). */

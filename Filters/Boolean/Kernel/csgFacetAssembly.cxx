@@ -4,6 +4,7 @@
 #include "csgLooplets.h"
 #include "csgExactPredicates.h"
 #include "csgTessellation.h"
+#include "csgVertexClassification.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -43,35 +44,6 @@ struct InKey
   int32_t Vertex;
 };
 
-/** Exact mode: a vertex by its definition (see OutputVertex), prepared for side tests. */
-ImplicitPoint Definition(const Topology& t, const OutputVertex& v)
-{
-  ImplicitPoint x;
-  x.Order = v.Order;
-  if (v.Order == 1)
-  {
-    x.Mesh = t.PointMesh[v.A];
-    x.P = t.GridPoints[v.A];
-    return x;
-  }
-  if (v.Order == 2)
-  {
-    const int32_t a = t.FacetPoints[v.B], b = t.SlotEnd(v.A, v.B);
-    x.Mesh = t.FacetMesh[v.A];
-    x.P = t.GridPoints[std::min(a, b)];
-    x.Q = t.GridPoints[std::max(a, b)];
-    x.Planes[0] = &t.IntPlanes[v.C];
-  }
-  else
-  {
-    x.Planes[0] = &t.IntPlanes[v.A];
-    x.Planes[1] = &t.IntPlanes[v.B];
-    x.Planes[2] = &t.IntPlanes[v.C];
-  }
-  Prepare(x);
-  return x;
-}
-
 /**
  * Exact mode: is vertex x before vertex y along the line that facet f shares with `line`, in
  * LineDirection's sense? Both lie on it. Along an input edge (ascending point ids) y is an
@@ -97,7 +69,7 @@ bool Before(const Topology& t, const std::vector<OutputVertex>& vertices, int32_
     }
     const IntPlane& h = t.IntPlanes[vy.C];
     const int mesh = t.FacetMesh[f];
-    return PerturbedSide(h, Definition(t, vx)) == PerturbedSide(h, t.GridPoints[first], mesh);
+    return PerturbedSide(h, ExactVertex(t, vx)) == PerturbedSide(h, t.GridPoints[first], mesh);
   }
   // A third plane through y: of order 3, its third facet; of order 2, the other facet of its
   // edge, or where that one is coplanar (the flat diagonal of a quad) a plane through the edge
@@ -119,7 +91,7 @@ bool Before(const Topology& t, const std::vector<OutputVertex>& vertices, int32_
       h = AxisEdgePlane(t.GridPoints[a], t.GridPoints[b], axis, t.FacetMesh[vy.A]);
     }
   }
-  return PerturbedSide(h, Definition(t, vx)) * TripleSign(h, pf, pl) < 0;
+  return PerturbedSide(h, ExactVertex(t, vx)) * TripleSign(h, pf, pl) < 0;
 }
 
 bool StrictlyConvex(const std::vector<Vec3>& points, const std::vector<int32_t>& loop, const Vec3& n)

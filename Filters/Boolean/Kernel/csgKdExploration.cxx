@@ -254,60 +254,59 @@ private:
       }
     }
     // The probes below wait on no other task, so their predicates are this cell's.
-    const PredicateCounts before = ThreadPredicateCounts();
-    for (int c = 0; c < 2; ++c)
-    {
-      KdCell& child = children[c];
-      child.Bounds = child.Region.Intersection(facetBounds[c]);
-      if (child.Facets.empty())
+    CountPredicates(out.PredicatesFiltered, out.PredicatesExact, [&] {
+      for (int c = 0; c < 2; ++c)
       {
-        continue; // no surface at all: pruned whatever its indicator
-      }
-      // Inputs that left the cell are decided, by a ray inside the parent (ISINSIDE); in exact
-      // mode by the winding number at a grid point of the child.
-      const Vec3 probe = child.Bounds.Center();
-      ImplicitPoint exactProbe;
-      Vec3 gridProbe;
-      if (this->T.Exact)
-      {
-        for (int i = 0; i < 3; ++i)
+        KdCell& child = children[c];
+        child.Bounds = child.Region.Intersection(facetBounds[c]);
+        if (child.Facets.empty())
         {
-          double at = std::floor(probe[i]);
-          at = std::min(std::max(at, child.Region.lo[i]), child.Region.hi[i] - 1);
-          gridProbe[i] = at;
-          exactProbe.P.x[i] = static_cast<int64_t>(at);
+          continue; // no surface at all: pruned whatever its indicator
         }
-      }
-      size_t k = 0;
-      for (int m = 0; m < this->T.NumberOfMeshes; ++m)
-      {
-        if (cell.Indicator.Known.Get(m))
+        // Inputs that left the cell are decided, by a ray inside the parent (ISINSIDE); in exact
+        // mode by the winding number at a grid point of the child.
+        const Vec3 probe = child.Bounds.Center();
+        ImplicitPoint exactProbe;
+        Vec3 gridProbe;
+        if (this->T.Exact)
         {
-          continue;
-        }
-        while (k < child.Facets.size() && child.Facets[k] < this->T.MeshFacetBegin[m])
-        {
-          ++k;
-        }
-        const bool active = k < child.Facets.size() && child.Facets[k] < this->T.MeshFacetBegin[m + 1];
-        if (!active)
-        {
-          child.Indicator.Known.Set(m, true);
-          if (this->T.Exact)
+          for (int i = 0; i < 3; ++i)
           {
-            child.Indicator.Value.Set(m, this->T.Winding.Inside(this->T, m, exactProbe, gridProbe));
+            double at = std::floor(probe[i]);
+            at = std::min(std::max(at, child.Region.lo[i]), child.Region.hi[i] - 1);
+            gridProbe[i] = at;
+            exactProbe.P.x[i] = static_cast<int64_t>(at);
+          }
+        }
+        size_t k = 0;
+        for (int m = 0; m < this->T.NumberOfMeshes; ++m)
+        {
+          if (cell.Indicator.Known.Get(m))
+          {
             continue;
           }
-          if (targets[m].Facet < 0)
+          while (k < child.Facets.size() && child.Facets[k] < this->T.MeshFacetBegin[m])
           {
-            targets[m] = FindRayTarget(this->T, cell.Facets, cell.Region, m);
+            ++k;
           }
-          child.Indicator.Value.Set(m, IsInside(this->T, targets[m], probe));
+          const bool active = k < child.Facets.size() && child.Facets[k] < this->T.MeshFacetBegin[m + 1];
+          if (!active)
+          {
+            child.Indicator.Known.Set(m, true);
+            if (this->T.Exact)
+            {
+              child.Indicator.Value.Set(m, this->T.Winding.Inside(this->T, m, exactProbe, gridProbe));
+              continue;
+            }
+            if (targets[m].Facet < 0)
+            {
+              targets[m] = FindRayTarget(this->T, cell.Facets, cell.Region, m);
+            }
+            child.Indicator.Value.Set(m, IsInside(this->T, targets[m], probe));
+          }
         }
       }
-    }
-    out.PredicatesFiltered += static_cast<int64_t>(ThreadPredicateCounts().Filtered - before.Filtered);
-    out.PredicatesExact += static_cast<int64_t>(ThreadPredicateCounts().Exact - before.Exact);
+    });
   }
 
   const Topology& T;

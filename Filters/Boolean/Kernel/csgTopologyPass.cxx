@@ -130,7 +130,6 @@ bool WithoutArea(const Topology& t, const int32_t* loop, size_t size)
 void AbsorbSlivers(Topology& t)
 {
   const int32_t count = t.GetNumberOfFacets();
-  auto collinear = [&](const int32_t* loop, size_t size) { return WithoutArea(t, loop, size); };
   auto difference = [&](int32_t a, int32_t b, int i) {
     return static_cast<Int128>(t.GridPoints[a].x[i]) - t.GridPoints[b].x[i];
   };
@@ -144,7 +143,7 @@ void AbsorbSlivers(Topology& t)
     tbb::blocked_range<int32_t>(0, count, 4096), [&](const tbb::blocked_range<int32_t>& r) {
       for (int32_t f = r.begin(); f < r.end(); ++f)
       {
-        sliver[f] = collinear(&t.FacetPoints[t.Begin(f)], t.Size(f));
+        sliver[f] = WithoutArea(t, &t.FacetPoints[t.Begin(f)], t.Size(f));
       }
     });
   std::vector<int32_t> work;
@@ -178,7 +177,7 @@ void AbsorbSlivers(Topology& t)
     const int32_t f = work[i];
     const std::vector<int32_t> loop = loops[f];
     const size_t n = loop.size();
-    if (removed[f] || !collinear(loop.data(), n))
+    if (removed[f] || !WithoutArea(t, loop.data(), n))
     {
       continue;
     }

@@ -225,15 +225,14 @@ struct Classifier
   void Order1(int32_t p)
   {
     const int m = this->T.PointMesh[p];
+    const OutputVertex v{ this->T.Points[p], 1, p };
     ImplicitPoint exact;
     if (this->T.Exact)
     {
-      exact.Order = 1;
-      exact.Mesh = m;
-      exact.P = this->T.GridPoints[p];
+      exact = ExactVertex(this->T, v);
       this->Exact = &exact;
     }
-    this->Consider(OutputVertex{ this->T.Points[p], 1, p }, &m, 1);
+    this->Consider(v, &m, 1);
     this->Exact = nullptr;
   }
 
@@ -373,6 +372,34 @@ private:
     this->Bits[i * this->Words + (j >> 6)] |= uint64_t(1) << (j & 63);
   }
 };
+}
+
+ImplicitPoint ExactVertex(const Topology& t, const OutputVertex& v)
+{
+  ImplicitPoint x;
+  x.Order = v.Order;
+  if (v.Order == 1)
+  {
+    x.Mesh = t.PointMesh[v.A];
+    x.P = t.GridPoints[v.A];
+    return x;
+  }
+  if (v.Order == 2)
+  {
+    const int32_t a = t.FacetPoints[v.B], b = t.SlotEnd(v.A, v.B);
+    x.Mesh = t.FacetMesh[v.A];
+    x.P = t.GridPoints[std::min(a, b)];
+    x.Q = t.GridPoints[std::max(a, b)];
+    x.Planes[0] = &t.IntPlanes[v.C];
+  }
+  else
+  {
+    x.Planes[0] = &t.IntPlanes[v.A];
+    x.Planes[1] = &t.IntPlanes[v.B];
+    x.Planes[2] = &t.IntPlanes[v.C];
+  }
+  Prepare(x);
+  return x;
 }
 
 void ClipFacet(const Topology& t, int32_t f, const Box& box, std::vector<Vec3>& polygon)
@@ -578,12 +605,7 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
         Vec3 x;
         if (t.Exact)
         {
-          exact.Order = 2;
-          exact.Mesh = t.PointMesh[lo];
-          exact.P = t.GridPoints[lo];
-          exact.Q = t.GridPoints[hi];
-          exact.Planes[0] = &t.IntPlanes[f2];
-          Prepare(exact);
+          exact = ExactVertex(t, OutputVertex{ Vec3(), 2, f1, slot, f2 });
           x = ApproximatePosition(exact);
         }
         else
@@ -629,16 +651,11 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
         Vec3 x;
         if (t.Exact)
         {
-          if (!MeetInPointFiltered(t.IntPlanes[fa], t.IntPlanes[fb], t.IntPlanes[fc]))
+          if (!MeetInPoint(t.IntPlanes[fa], t.IntPlanes[fb], t.IntPlanes[fc]))
           {
             return;
           }
-          ImplicitPoint exact;
-          exact.Order = 3;
-          exact.Planes[0] = &t.IntPlanes[fa];
-          exact.Planes[1] = &t.IntPlanes[fb];
-          exact.Planes[2] = &t.IntPlanes[fc];
-          Prepare(exact);
+          const ImplicitPoint exact = ExactVertex(t, OutputVertex{ Vec3(), 3, fa, fb, fc });
           x = ApproximatePosition(exact);
           if (OwnsExact(cell, exact, x) && InsideFacetExact(t, fa, exact) &&
             InsideFacetExact(t, fb, exact) && InsideFacetExact(t, fc, exact))

@@ -41,6 +41,10 @@ bool IsInside(const Topology& topology, const RayTarget& target, const Vec3& x);
 void CsgVertices(const Topology& topology, const BooleanFunction& f, const KdCell& cell,
   ExplorationBuffers& out);
 
+/** Exact mode: a vertex by its definition (see OutputVertex) as an exact point, prepared for
+ * side tests. */
+ImplicitPoint ExactVertex(const Topology& topology, const OutputVertex& vertex);
+
 /** The cell has one input undecided: every vertex of it that the cell owns is final (order 1). */
 void CopyVertices(const Topology& topology, const BooleanFunction& f, const KdCell& cell,
   ExplorationBuffers& out);

@@ -90,6 +90,12 @@ void Compare(const std::string& name, const csg::Mesh& a, const csg::Mesh& b)
     {
       continue;
     }
+    // CGAL's result once; both kernels against it.
+    SurfaceMesh ca = ToSurfaceMesh(a), cb = ToSurfaceMesh(b), reference;
+    const bool done = op.Label[0] == 'u' ? PMP::corefine_and_compute_union(ca, cb, reference)
+      : op.Label[0] == 'i'              ? PMP::corefine_and_compute_intersection(ca, cb, reference)
+                                        : PMP::corefine_and_compute_difference(ca, cb, reference);
+    CSG_CHECK(done, "%s %s: CGAL failed", name.c_str(), op.Label);
     for (bool exact : { false, true })
     {
       csg::NaryBooleanOptions options;
@@ -106,12 +112,6 @@ void Compare(const std::string& name, const csg::Mesh& a, const csg::Mesh& b)
         csgtest::CheckTopology(result.Points, result.PolygonOffsets, result.PolygonVertices);
       CSG_CHECK(topology.IsClosedManifold(), "%s %s: output not a closed manifold", name.c_str(),
         op.Label);
-
-      SurfaceMesh ca = ToSurfaceMesh(a), cb = ToSurfaceMesh(b), reference;
-      const bool done = op.Label[0] == 'u' ? PMP::corefine_and_compute_union(ca, cb, reference)
-        : op.Label[0] == 'i'              ? PMP::corefine_and_compute_intersection(ca, cb, reference)
-                                          : PMP::corefine_and_compute_difference(ca, cb, reference);
-      CSG_CHECK(done, "%s %s: CGAL failed", name.c_str(), op.Label);
 
       const SurfaceMesh ours =
         ToSurfaceMesh(result.Points, result.PolygonOffsets, result.PolygonVertices);
