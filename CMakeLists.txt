@@ -71,5 +71,11 @@ vtk_module_build(
   TEST_DIRECTORY_NAME "Testing")
 
 add_subdirectory(Wrapping/CLI)
-add_subdirectory(Wrapping/Python)
+option(VTKCSG_WRAP_PYTHON "Wrap the modules for Debian's /usr/bin/python3" ON)
+if (VTKCSG_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif ()
 add_subdirectory(Examples/VisualHull)
+if (BUILD_TESTING)
+  add_subdirectory(Testing/Fuzz)
+endif ()

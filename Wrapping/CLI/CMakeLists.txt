@@ -4,13 +4,19 @@ find_package(nlohmann_json 3 REQUIRED)
 # MPI::MPI_C must be visible where the top level imported VTK: hence GLOBAL.
 find_package(MPI REQUIRED COMPONENTS C GLOBAL)
 
+# Mesh files in and out, checked before VTK's readers trust them, and the messages: also
+# linked by the mesh-file fuzz target (Testing/Fuzz).
+add_library(vtkcsgFiles STATIC vtkcsgMeshFileCheck.cxx vtkcsgMeshIO.cxx vtkcsgMessages.cxx)
+target_include_directories(vtkcsgFiles PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(vtkcsgFiles
+  PUBLIC csgKernel VTK::CommonCore VTK::CommonDataModel
+  PRIVATE VTK::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML)
+
 add_executable(vtkcsg
   vtkcsg.cxx
   vtkcsgBoolean.cxx
   vtkcsgGLScene.cxx
   vtkcsgMesh.cxx
-  vtkcsgMeshIO.cxx
-  vtkcsgMessages.cxx
   vtkcsgOffscreenMasks.cxx
   vtkcsgOptimize.cxx
   vtkcsgRender.cxx
@@ -23,6 +29,7 @@ add_executable(vtkcsg
 find_package(X11 REQUIRED)
 target_link_libraries(vtkcsg
   PRIVATE
+    vtkcsgFiles
     vtkCSG::FiltersBoolean
     vtkCSG::FiltersCSGTree
     vtkCSG::FiltersVisualHull

@@ -2,6 +2,7 @@
 #include "vtkcsgMeshIO.h"
 
 #include "vtkcsgCommands.h"
+#include "vtkcsgMeshFileCheck.h"
 #include "vtkcsgMessages.h"
 
 #include "csgMesh.h"
@@ -107,6 +108,18 @@ vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
   {
     Fail(path, "bad point and face counts");
   }
+  // A point takes at least 6 bytes ("0 0 0\n"), a face at least 4 ("0\n" would be empty):
+  // counts the file cannot hold are refused before anything is allocated for them.
+  const std::streamoff body = in.tellg();
+  in.seekg(0, std::ios::end);
+  const long long size = static_cast<long long>(in.tellg() - body);
+  in.seekg(body);
+  if (numberOfPoints > size / 6 || numberOfFaces > size / 4)
+  {
+    Fail(path, "claims " + std::to_string(numberOfPoints) + " points and " +
+        std::to_string(numberOfFaces) + " faces but has " + std::to_string(size) +
+        " bytes left");
+  }
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -131,8 +144,8 @@ vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
     {
       Fail(path, "face " + std::to_string(f) + " is missing or has no vertex count");
     }
-    ids.resize(n);
-    for (vtkIdType& id : ids)
+    ids.clear();
+    for (vtkIdType id; static_cast<long long>(ids.size()) < n; ids.push_back(id))
     {
       if (!(line >> id) || id < 0 || id >= numberOfPoints)
       {
@@ -223,6 +236,14 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, MessageWindow* me
   }
   const std::string extension = Extension(path);
   vtkSmartPointer<vtkPolyData> mesh;
+  // VTK 9.1's PLY and binary STL readers trust the counts they read: check them first.
+  const std::string problem = extension == "ply" ? CheckPLYFile(path)
+    : extension == "stl"                         ? CheckSTLFile(path)
+                                                 : std::string();
+  if (!problem.empty())
+  {
+    Fail(path, problem);
+  }
   if (extension == "ply")
   {
     mesh = ReadWith<vtkPLYReader>(path, messages);

@@ -7,8 +7,11 @@
 #include "vtkObjectFactory.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <regex>
+
+#include <unistd.h>
 
 namespace vtkcsg
 {
@@ -97,6 +100,32 @@ void MessageWindow::ThrowIfError(const std::string& context)
     std::cerr << "vtkcsg: warning: " << warning << std::endl;
   }
   this->Warnings.clear();
+}
+
+LibraryOutputSilencer::LibraryOutputSilencer()
+{
+  std::FILE* sink = std::tmpfile();
+  std::fflush(stderr);
+  this->SavedStandardError = sink ? dup(STDERR_FILENO) : -1;
+  if (this->SavedStandardError >= 0)
+  {
+    dup2(fileno(sink), STDERR_FILENO);
+  }
+  if (sink)
+  {
+    std::fclose(sink); // stderr's copy keeps it open until restored
+  }
+}
+
+LibraryOutputSilencer::~LibraryOutputSilencer()
+{
+  if (this->SavedStandardError >= 0)
+  {
+    std::cerr.flush();
+    std::fflush(stderr);
+    dup2(this->SavedStandardError, STDERR_FILENO);
+    close(this->SavedStandardError);
+  }
 }
 
 CommandLine::CommandLine(std::string command)

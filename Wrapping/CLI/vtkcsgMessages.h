@@ -46,6 +46,23 @@ private:
 };
 
 /**
+ * While alive, what C libraries print on stderr themselves (libpng's "libpng error: ..."
+ * before OpenCV reports the image unreadable) goes to a temporary file and is dropped:
+ * the command's own error, raised after, is then its one line.
+ */
+class LibraryOutputSilencer
+{
+public:
+  LibraryOutputSilencer();
+  ~LibraryOutputSilencer();
+  LibraryOutputSilencer(const LibraryOutputSilencer&) = delete;
+  void operator=(const LibraryOutputSilencer&) = delete;
+
+private:
+  int SavedStandardError = -1;
+};
+
+/**
  * A subcommand's command line as a table: each option's names and what it does, and what
  * becomes of the words that are not options, in the order they come. Every subcommand
  * parses through one, so they answer -h, unknown options and missing values alike.

@@ -171,7 +171,10 @@ int RunVisualHull(int argc, char* argv[])
     hull->UseBoundingBoxOn();
     hull->SetBounds(args.Box[0], args.Box[3], args.Box[1], args.Box[4], args.Box[2], args.Box[5]);
   }
-  hull->Update();
+  {
+    LibraryOutputSilencer imageDecoders;
+    hull->Update();
+  }
   messages->ThrowIfError("");
   vtkPolyData* output = hull->GetOutput();
 

@@ -2,6 +2,7 @@
 #       [-DKEYS=<k^^...>] [-DFILES=<f^^...>] [-DSTDOUT=<regex^^...>]
 #       [-DCOMPARE=<vtkcsgCompareImages> [-DBUFFERS=<test.vti^^reference.vti>]
 #        [-DBASELINE=<image.png^^baseline.png>]] -P RunVtkcsg.cmake
+# FAIL: a non-zero exit, one line on stderr containing <text>, and none of FILES written.
 # KEYS: the statistics keys to check instead of the boolean's figures (VOLUME still checks
 # `volume`). FILES: outputs that must exist, non-empty, after the run (removed before it,
 # so none is left from a last run; so are the compared test images). STDOUT: regular
@@ -43,6 +44,11 @@ if (FAIL)
   if (at EQUAL -1)
     message(FATAL_ERROR "stderr does not mention '${FAIL}'")
   endif ()
+  foreach (output IN LISTS outputs)
+    if (EXISTS "${output}")
+      message(FATAL_ERROR "${output} was written by a command that failed")
+    endif ()
+  endforeach ()
   return ()
 endif ()
 

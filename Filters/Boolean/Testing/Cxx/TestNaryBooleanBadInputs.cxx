@@ -3,6 +3,8 @@
 #include "vtkNaryBooleanPolyDataFilter.h"
 #include "vtkNaryBooleanTestUtilities.h"
 
+#include "vtkCallbackCommand.h"
+
 #include <functional>
 #include <limits>
 
@@ -41,6 +43,47 @@ vtkSmartPointer<vtkPolyData> EditSphere(vtkIdType skip, vtkIdType reverse, vtkId
   edited->SetPoints(sphere->GetPoints());
   edited->SetPolys(polys);
   return edited;
+}
+
+// An abort requested mid-way (at the first progress report past 0) stops the boolean: an
+// empty output, no error event, and no report of completion.
+bool TestAbort()
+{
+  vtkNew<vtkNaryBooleanPolyDataFilter> boolean;
+  for (int i = 0; i < 12; ++i)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(0.3 * i, 0.1 * i, 0);
+    sphere->SetThetaResolution(160);
+    sphere->SetPhiResolution(120);
+    sphere->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    sphere->Update();
+    boolean->AddInputData(sphere->GetOutput());
+  }
+  struct Reports
+  {
+    std::vector<double> Fractions;
+    bool Aborted = false;
+  } reports;
+  vtkNew<vtkCallbackCommand> stop;
+  stop->SetClientData(&reports);
+  stop->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void* callData) {
+    auto* r = static_cast<Reports*>(clientData);
+    r->Fractions.push_back(*static_cast<double*>(callData));
+    if (r->Fractions.back() > 0 && !r->Aborted)
+    {
+      r->Aborted = true;
+      static_cast<vtkAlgorithm*>(caller)->AbortExecuteOn();
+    }
+  });
+  vtkNew<ErrorObserver> errors;
+  boolean->AddObserver(vtkCommand::ProgressEvent, stop);
+  boolean->AddObserver(vtkCommand::ErrorEvent, errors);
+  boolean->Update();
+  return Check(reports.Aborted, "abort: a progress report past 0 came") &&
+    Check(boolean->GetOutput()->GetNumberOfCells() == 0 && errors->Errors.empty(),
+      "abort: an empty output and no error") &&
+    Check(reports.Fractions.back() < 1, "abort: no report of completion");
 }
 
 struct BadCase
@@ -124,5 +167,6 @@ int TestNaryBooleanBadInputs(int, char*[])
     ok &= Check(output->GetNumberOfPoints() == 0 && output->GetNumberOfCells() == 0,
       name + ": an empty output");
   }
+  ok &= TestAbort();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

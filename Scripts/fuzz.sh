@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets of the sanitizer build (Scripts/build-sanitizers.sh) for as long
+# as asked, each on its own corpus (build-asan/Testing/Fuzz/Corpus/<name>, seeded from
+# Testing/Data/Fuzz/<name>); a crash leaves crash-* beside the corpus and stops that target.
+#   Scripts/fuzz.sh [--seconds S | --runs N] [NAME...]   (names: Expression Boolean SceneJSON
+#                                                        OpenSCAD Cameras MeshFile; default all)
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${root}/build-asan"
+limit=(-max_total_time=60)
+names=()
+while (($#)); do
+  case "$1" in
+    --seconds) limit=("-max_total_time=$2"); shift 2 ;;
+    --runs) limit=("-runs=$2"); shift 2 ;;
+    *) names+=("$1"); shift ;;
+  esac
+done
+((${#names[@]})) || names=(Expression Boolean SceneJSON OpenSCAD Cameras MeshFile)
+
+status=0
+for name in "${names[@]}"; do
+  target="${build}/bin/csgFuzz${name}"
+  [[ -x "${target}" ]] || { echo "fuzz: ${target} missing: run Scripts/build-sanitizers.sh" >&2; exit 1; }
+  corpus="${build}/Testing/Fuzz/Corpus/${name}"
+  mkdir -p "${corpus}"
+  echo "== ${name}"
+  (cd "${build}/Testing/Fuzz" && "${target}" "${limit[@]}" -max_len=4096 -print_final_stats=1 \
+    "${corpus}" "${root}/Testing/Data/Fuzz/${name}" 2>&1 |
+    grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY|property violated)" ) ||
+    status=1
+done
+exit "${status}"

@@ -1,0 +1,465 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkcsgMeshFileCheck.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace vtkcsg
+{
+namespace
+{
+// vtkPLY reads an ascii row with one fgets into a buffer of this size (BIG_STRING).
+constexpr size_t PLYLineBuffer = 4096;
+
+struct PLYType
+{
+  const char* Name;
+  int Size;
+  bool Signed;
+  bool Float;
+};
+
+// The scalar types of the PLY format, under both of their names.
+constexpr PLYType PLYTypes[] = { { "char", 1, true, false }, { "int8", 1, true, false },
+  { "uchar", 1, false, false }, { "uint8", 1, false, false }, { "short", 2, true, false },
+  { "int16", 2, true, false }, { "ushort", 2, false, false }, { "uint16", 2, false, false },
+  { "int", 4, true, false }, { "int32", 4, true, false }, { "uint", 4, false, false },
+  { "uint32", 4, false, false }, { "float", 4, true, true }, { "float32", 4, true, true },
+  { "double", 8, true, true }, { "float64", 8, true, true } };
+
+const PLYType* FindPLYType(const std::string& name)
+{
+  for (const PLYType& type : PLYTypes)
+  {
+    if (name == type.Name)
+    {
+      return &type;
+    }
+  }
+  return nullptr;
+}
+
+struct PLYProperty
+{
+  std::string Name;
+  const PLYType* Type = nullptr;  // the value's, a list's items'
+  const PLYType* Count = nullptr; // a list's length, null for a scalar
+  bool IsFaceIndex = false;       // checked against the vertex count
+};
+
+struct PLYElement
+{
+  std::string Name;
+  uint64_t Rows = 0;
+  std::vector<PLYProperty> Properties;
+};
+
+enum class PLYFormat
+{
+  Ascii,
+  LittleEndian,
+  BigEndian
+};
+
+// The vertex count face indices are checked against; the header check ensures the element.
+uint64_t VertexCount(const std::vector<PLYElement>& elements)
+{
+  for (const PLYElement& element : elements)
+  {
+    if (element.Name == "vertex")
+    {
+      return element.Rows;
+    }
+  }
+  return 0;
+}
+
+std::string RowName(const PLYElement& element, uint64_t row)
+{
+  return "element '" + element.Name + "' row " + std::to_string(row);
+}
+
+// A PLY body in binary: every row is walked, values decoded only where they must be checked.
+class BinaryBody
+{
+public:
+  BinaryBody(std::istream& in, uint64_t size, bool bigEndian)
+    : In(in)
+    , Remaining(size)
+    , BigEndian(bigEndian)
+  {
+  }
+
+  bool Skip(uint64_t bytes)
+  {
+    if (bytes > this->Remaining)
+    {
+      return false;
+    }
+    this->Remaining -= bytes;
+    this->In.seekg(static_cast<std::streamoff>(bytes), std::ios::cur);
+    return true;
+  }
+
+  // The next value as an integer; false when the file ends first.
+  bool Integer(const PLYType& type, int64_t& value)
+  {
+    unsigned char bytes[8];
+    if (static_cast<uint64_t>(type.Size) > this->Remaining ||
+      !this->In.read(reinterpret_cast<char*>(bytes), type.Size))
+    {
+      return false;
+    }
+    this->Remaining -= type.Size;
+    uint64_t bits = 0;
+    for (int k = 0; k < type.Size; ++k)
+    {
+      bits |= static_cast<uint64_t>(bytes[this->BigEndian ? type.Size - 1 - k : k]) << (8 * k);
+    }
+    const int unused = 64 - 8 * type.Size;
+    value = type.Signed ? static_cast<int64_t>(bits << unused) >> unused
+                        : static_cast<int64_t>(bits);
+    return true;
+  }
+
+  uint64_t GetRemaining() const { return this->Remaining; }
+
+private:
+  std::istream& In;
+  uint64_t Remaining;
+  bool BigEndian;
+};
+
+std::string CheckBinaryBody(
+  std::istream& in, uint64_t size, bool bigEndian, const std::vector<PLYElement>& elements)
+{
+  BinaryBody body(in, size, bigEndian);
+  const uint64_t vertices = VertexCount(elements);
+  for (const PLYElement& element : elements)
+  {
+    uint64_t rowSize = 0;
+    bool hasList = false;
+    for (const PLYProperty& property : element.Properties)
+    {
+      hasList = hasList || property.Count;
+      rowSize += property.Count ? 0 : property.Type->Size;
+    }
+    if (!hasList)
+    {
+      if (rowSize != 0 && element.Rows > body.GetRemaining() / rowSize)
+      {
+        return "element '" + element.Name + "' claims " + std::to_string(element.Rows) +
+          " rows of " + std::to_string(rowSize) + " bytes; the file ends before";
+      }
+      body.Skip(rowSize * element.Rows);
+      continue;
+    }
+    for (uint64_t row = 0; row < element.Rows; ++row)
+    {
+      for (const PLYProperty& property : element.Properties)
+      {
+        int64_t length = 1;
+        if (property.Count && !body.Integer(*property.Count, length))
+        {
+          return RowName(element, row) + ": the file ends before it";
+        }
+        if (length < 0)
+        {
+          return RowName(element, row) + ": a list of negative length";
+        }
+        if (!property.IsFaceIndex)
+        {
+          if (static_cast<uint64_t>(length) > body.GetRemaining() / property.Type->Size ||
+            !body.Skip(length * property.Type->Size))
+          {
+            return RowName(element, row) + ": the file ends before it";
+          }
+          continue;
+        }
+        for (int64_t k = 0; k < length; ++k)
+        {
+          int64_t index;
+          if (!body.Integer(*property.Type, index))
+          {
+            return RowName(element, row) + ": the file ends before it";
+          }
+          if (index < 0 || static_cast<uint64_t>(index) >= vertices)
+          {
+            return RowName(element, row) + ": vertex index " + std::to_string(index) +
+              " out of range (" + std::to_string(vertices) + " vertices)";
+          }
+        }
+      }
+    }
+  }
+  return std::string();
+}
+
+// One word of an ascii row as a number; integers are required where the reader wants one.
+bool AsciiValue(const std::string& word, bool integer, double& value)
+{
+  constexpr double IntegerLimit = 0x1p63;
+  char* end = nullptr;
+  value = std::strtod(word.c_str(), &end);
+  if (end == word.c_str() || *end != '\0')
+  {
+    return false;
+  }
+  return !integer || (std::abs(value) < IntegerLimit && value == std::trunc(value));
+}
+
+// vtkPLY splits a line read by fgets at its newline: a line must fit the buffer, hold no NUL
+// and end with a newline.
+std::string CheckAsciiLine(const std::string& line, const std::istream& in)
+{
+  if (line.size() + 2 > PLYLineBuffer)
+  {
+    return "a line longer than the reader's " + std::to_string(PLYLineBuffer - 2) + " characters";
+  }
+  if (line.find('\0') != std::string::npos)
+  {
+    return "a NUL byte in an ascii line";
+  }
+  return in.eof() ? "the line does not end with a newline" : std::string();
+}
+
+std::string CheckAsciiBody(std::istream& in, const std::vector<PLYElement>& elements)
+{
+  const uint64_t vertices = VertexCount(elements);
+  std::string line, word;
+  for (const PLYElement& element : elements)
+  {
+    for (uint64_t row = 0; row < element.Rows; ++row)
+    {
+      if (!std::getline(in, line))
+      {
+        return RowName(element, row) + ": the file ends before it";
+      }
+      const std::string problem = CheckAsciiLine(line, in);
+      if (!problem.empty())
+      {
+        return RowName(element, row) + ": " + problem;
+      }
+      std::istringstream words(line);
+      for (const PLYProperty& property : element.Properties)
+      {
+        double length = 1, value;
+        if (property.Count && !(words >> word && AsciiValue(word, true, length) && length >= 0))
+        {
+          return RowName(element, row) + ": missing or bad list length";
+        }
+        for (double k = 0; k < length; ++k)
+        {
+          const bool index = property.IsFaceIndex;
+          if (!(words >> word) || !AsciiValue(word, index || !property.Type->Float, value))
+          {
+            return RowName(element, row) + ": missing or bad value of '" + property.Name + "'";
+          }
+          if (index && (value < 0 || value >= static_cast<double>(vertices)))
+          {
+            return RowName(element, row) + ": vertex index " + word + " out of range (" +
+              std::to_string(vertices) + " vertices)";
+          }
+        }
+      }
+    }
+  }
+  return std::string();
+}
+
+// What vtkPLYReader needs of the elements: a vertex element with x, y and z, and, where
+// there is a face element, its index list (it crashes without).
+std::string CheckPLYElements(const std::vector<PLYElement>& elements)
+{
+  bool coordinates = false;
+  for (size_t e = 0; e < elements.size(); ++e)
+  {
+    const PLYElement& element = elements[e];
+    for (size_t other = 0; other < e; ++other)
+    {
+      if (elements[other].Name == element.Name)
+      {
+        return "element '" + element.Name + "' is declared twice";
+      }
+    }
+    int xyz = 0, indices = 0;
+    for (const PLYProperty& property : element.Properties)
+    {
+      xyz += !property.Count &&
+        (property.Name == "x" || property.Name == "y" || property.Name == "z");
+      indices += property.IsFaceIndex;
+    }
+    coordinates = coordinates || (element.Name == "vertex" && xyz == 3);
+    if (element.Name == "face" && indices != 1)
+    {
+      return "element 'face' needs one list 'vertex_indices' (or 'vertex_index')";
+    }
+  }
+  return coordinates ? std::string() : "no 'vertex' element with properties x, y and z";
+}
+
+std::string CheckPLYHeader(std::istream& in, PLYFormat& format, std::vector<PLYElement>& elements)
+{
+  std::string line, keyword;
+  bool formatSeen = false;
+  for (int number = 1; std::getline(in, line); ++number)
+  {
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    const std::string problem = CheckAsciiLine(line, in);
+    if (!problem.empty())
+    {
+      return "header line " + std::to_string(number) + ": " + problem;
+    }
+    std::istringstream words(line);
+    keyword.clear();
+    words >> keyword;
+    const std::string where = "header line " + std::to_string(number) + ": ";
+    if (number == 1)
+    {
+      if (keyword != "ply")
+      {
+        return "not a PLY file (the first line must be 'ply')";
+      }
+      continue;
+    }
+    if (keyword == "comment" || keyword == "obj_info" || keyword.empty())
+    {
+      continue;
+    }
+    if (keyword == "end_header")
+    {
+      if (!formatSeen)
+      {
+        return "the header has no format line";
+      }
+      return CheckPLYElements(elements);
+    }
+    if (keyword == "format")
+    {
+      std::string name, version;
+      words >> name >> version;
+      formatSeen = version == "1.0";
+      format = name == "binary_little_endian" ? PLYFormat::LittleEndian
+        : name == "binary_big_endian"         ? PLYFormat::BigEndian
+                                              : PLYFormat::Ascii;
+      if (!formatSeen || (format == PLYFormat::Ascii && name != "ascii"))
+      {
+        return where + "unknown format '" + name + " " + version + "'";
+      }
+    }
+    else if (keyword == "element")
+    {
+      PLYElement element;
+      std::string count;
+      double rows;
+      if (!(words >> element.Name >> count) || !AsciiValue(count, true, rows) || rows < 0)
+      {
+        return where + "an element needs a name and a count of rows";
+      }
+      element.Rows = static_cast<uint64_t>(rows);
+      elements.push_back(element);
+    }
+    else if (keyword == "property")
+    {
+      if (elements.empty())
+      {
+        return where + "a property before any element";
+      }
+      PLYProperty property;
+      std::string type, count;
+      words >> type;
+      if (type == "list")
+      {
+        words >> count >> type;
+        property.Count = FindPLYType(count);
+        if (!property.Count || property.Count->Float)
+        {
+          return where + "a list's length must have an integer type, not '" + count + "'";
+        }
+      }
+      property.Type = FindPLYType(type);
+      if (!property.Type || !(words >> property.Name))
+      {
+        return where + "unknown property type '" + type + "'";
+      }
+      property.IsFaceIndex = property.Count && elements.back().Name == "face" &&
+        (property.Name == "vertex_indices" || property.Name == "vertex_index");
+      if (property.IsFaceIndex && property.Type->Float)
+      {
+        return where + "vertex indices must have an integer type";
+      }
+      elements.back().Properties.push_back(property);
+    }
+    else
+    {
+      return where + "unknown keyword '" + keyword + "'";
+    }
+  }
+  return "the header has no end_header line";
+}
+}
+
+std::string CheckPLYFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return std::strerror(errno);
+  }
+  PLYFormat format = PLYFormat::Ascii;
+  std::vector<PLYElement> elements;
+  std::string problem = CheckPLYHeader(in, format, elements);
+  if (!problem.empty() || format == PLYFormat::Ascii)
+  {
+    return problem.empty() ? CheckAsciiBody(in, elements) : problem;
+  }
+  const std::streamoff body = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(body);
+  return CheckBinaryBody(in, static_cast<uint64_t>(size - body),
+    format == PLYFormat::BigEndian, elements);
+}
+
+std::string CheckSTLFile(const std::string& path)
+{
+  // Binary STL: an 80-byte header, the triangle count, then 50 bytes a triangle.
+  constexpr uint64_t HeaderSize = 84, TriangleSize = 50;
+  if (vtksys::SystemTools::DetectFileType(path.c_str()) == vtksys::SystemTools::FileTypeText)
+  {
+    return std::string(); // vtkSTLReader's ascii parser reports its own errors
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return std::strerror(errno);
+  }
+  in.seekg(0, std::ios::end);
+  const uint64_t size = static_cast<uint64_t>(in.tellg());
+  unsigned char count[4] = { 0, 0, 0, 0 };
+  in.seekg(80);
+  if (size < HeaderSize || !in.read(reinterpret_cast<char*>(count), 4))
+  {
+    return "a binary STL file shorter than its 84-byte header";
+  }
+  const uint64_t triangles = count[0] | count[1] << 8 | count[2] << 16 |
+    static_cast<uint64_t>(count[3]) << 24;
+  if (triangles > (size - HeaderSize) / TriangleSize)
+  {
+    return "a binary STL file that claims " + std::to_string(triangles) +
+      " triangles but holds " + std::to_string((size - HeaderSize) / TriangleSize);
+  }
+  return std::string();
+}
+}

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Structure checks of mesh files that VTK 9.1's readers trust: run before the reader.
+#ifndef vtkcsgMeshFileCheck_h
+#define vtkcsgMeshFileCheck_h
+
+#include <string>
+
+namespace vtkcsg
+{
+/**
+ * What is wrong with the PLY file at `path`, or an empty string when its structure holds:
+ * a header vtkPLYReader understands, every element row present (counts against the file's
+ * size, lists' lengths included), every value a number, face indices within the vertex
+ * count, ascii lines short enough for the reader's line buffer.
+ */
+std::string CheckPLYFile(const std::string& path);
+
+/**
+ * What is wrong with the STL file at `path`, or an empty string: a file vtkSTLReader takes
+ * for binary must hold the triangles its header counts.
+ */
+std::string CheckSTLFile(const std::string& path);
+}
+
+#endif
