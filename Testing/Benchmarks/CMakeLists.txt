@@ -7,6 +7,7 @@ target_compile_definitions(csgBenchmark PRIVATE VTKCSG_SOURCE_DIR="${PROJECT_SOU
 
 # The visual hull case: polyhedral hull against OpenVDB voxel carving (a program too).
 add_executable(csgVisualHullBenchmark csgVisualHullBenchmark.cxx)
+target_include_directories(csgVisualHullBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 target_link_libraries(csgVisualHullBenchmark PRIVATE csgVisualHullKernel)
 
 # The CSG ray-tracing paper's scenes through the reference traversal, the GLSL traversal and

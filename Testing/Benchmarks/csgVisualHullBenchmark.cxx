@@ -12,6 +12,7 @@
 // alone is set by the concavities no view sees, the same for both); its time and size are
 // printed as ratios to the polyhedral hull's.
 #include "csgSyntheticViews.h"
+#include "csgTestRandom.h"
 #include "csgVisualHull.h"
 #include "csgVoxelCarving.h"
 
@@ -223,15 +224,14 @@ std::vector<Vec3> Samples(const csg::Mesh& mesh, int count)
     cumulative[t] = total;
   }
   std::mt19937_64 random(1);
-  std::uniform_real_distribution<double> unit(0, 1);
   std::vector<Vec3> points;
   for (int i = 0; i < count && total > 0; ++i)
   {
     const size_t t = std::min<size_t>(
-      std::lower_bound(cumulative.begin(), cumulative.end(), unit(random) * total) -
+      std::lower_bound(cumulative.begin(), cumulative.end(), csgtest::Uniform(random) * total) -
         cumulative.begin(),
       triangles.size() - 1);
-    double u = unit(random), v = unit(random);
+    double u = csgtest::Uniform(random), v = csgtest::Uniform(random);
     if (u + v > 1)
     {
       u = 1 - u;

@@ -4,9 +4,10 @@ file(GLOB csg_tree_kernel_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/T
 foreach (test_source IN LISTS csg_tree_kernel_tests)
   get_filename_component(test_name "${test_source}" NAME_WE)
   add_executable(CSGTree${test_name} "${test_source}")
-  # csgTestCheck.h is shared with the boolean kernel's tests.
+  # csgTestCheck.h is shared with the boolean kernel's tests, csgTestRandom.h with all tests.
   target_include_directories(CSGTree${test_name} PRIVATE
-    "${CMAKE_CURRENT_SOURCE_DIR}/../../../Boolean/Kernel/Testing")
+    "${CMAKE_CURRENT_SOURCE_DIR}/../../../Boolean/Kernel/Testing"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../../../../Testing/Cxx")
   target_link_libraries(CSGTree${test_name} PRIVATE csgTreeKernel)
   add_test(NAME CSGTree.${test_name} COMMAND CSGTree${test_name})
 endforeach ()

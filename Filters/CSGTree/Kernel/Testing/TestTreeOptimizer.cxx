@@ -35,15 +35,17 @@ std::vector<Vec3> TestPoints(std::mt19937_64& rng, const Scene& scene, int count
   {
     points.push_back(csgtest::UniformPoint(rng, lo, hi));
   }
-  std::uniform_int_distribution<size_t> pick(0, scene.Primitives.size() - 1);
   while (points.size() < static_cast<size_t>(2 * count))
   {
-    const csg::Primitive& p = scene.Primitives[pick(rng)];
+    const csg::Primitive& p = scene.Primitives[csgtest::Index(rng, scene.Primitives.size())];
+    // The pair is drawn from the bounds grown by a quarter each way: an axis-aligned box
+    // fills its own bounds, where no pair would ever straddle its boundary.
     csg::Box b = csg::PrimitiveBounds(p);
     for (int k = 0; k < 3; ++k)
     {
-      b.lo[k] = std::max(lo, b.lo[k]);
-      b.hi[k] = std::min(hi, b.hi[k]);
+      const double pad = 0.25 * (b.hi[k] - b.lo[k]);
+      b.lo[k] = std::max(lo, b.lo[k] - pad);
+      b.hi[k] = std::min(hi, b.hi[k] + pad);
     }
     if (b.Empty())
     {

@@ -49,8 +49,7 @@ csg::Scene RandomBoxTree(uint64_t seed, int leaves)
   for (int k = 0; k < leaves; ++k)
   {
     const csg::Vec3 c = csgtest::UniformPoint(rng, -1, 1);
-    const csg::Vec3 h(csgtest::Uniform(rng, 0.3, 0.9), csgtest::Uniform(rng, 0.3, 0.9),
-      csgtest::Uniform(rng, 0.3, 0.9));
+    const csg::Vec3 h = csgtest::UniformPoint(rng, 0.3, 0.9);
     csg::Primitive box = csg::MakeBox(c - h, c + h);
     double r[9];
     csgtest::RandomRotation(rng, r);

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Random primitives, transforms and trees for the CSG tree kernel tests: every primitive
 // type, general affine transforms (rotations, anisotropic scales, mirrors), and random,
-// left-deep and right-deep trees over the three operations.
+// left-deep and right-deep trees over the three operations. One draw per full expression:
+// the order in which a call's arguments or an operator's operands are evaluated is
+// unspecified (GCC and Clang differ), so two draws in one would give different scenes.
 #ifndef csgRandomScene_h
 #define csgRandomScene_h
 
 #include "csgScene.h"
+#include "csgTestRandom.h"
 
 #include <cmath>
 #include <random>
@@ -15,11 +18,6 @@ namespace csgtest
 {
 using csg::Vec3;
 
-inline double Uniform(std::mt19937_64& rng, double lo, double hi)
-{
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
 inline Vec3 UniformPoint(std::mt19937_64& rng, double lo, double hi)
 {
   return { Uniform(rng, lo, hi), Uniform(rng, lo, hi), Uniform(rng, lo, hi) };
@@ -27,15 +25,25 @@ inline Vec3 UniformPoint(std::mt19937_64& rng, double lo, double hi)
 
 inline Vec3 UnitVector(std::mt19937_64& rng)
 {
-  std::normal_distribution<double> normal;
-  return csg::Normalized(Vec3(normal(rng), normal(rng), normal(rng)));
+  const double x = Normal(rng), y = Normal(rng), z = Normal(rng);
+  return csg::Normalized(Vec3(x, y, z));
+}
+
+/** A random direction with a length uniform in [lo, hi). */
+inline Vec3 RandomVector(std::mt19937_64& rng, double lo, double hi)
+{
+  const double length = Uniform(rng, lo, hi);
+  return length * UnitVector(rng);
 }
 
 /** Random rotation (unit quaternion) as a 3x3 row-major matrix. */
 inline void RandomRotation(std::mt19937_64& rng, double r[9])
 {
-  std::normal_distribution<double> normal;
-  double q[4] = { normal(rng), normal(rng), normal(rng), normal(rng) };
+  double q[4];
+  for (double& c : q)
+  {
+    c = Normal(rng);
+  }
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   const double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
   const double m[9] = { 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
@@ -56,7 +64,8 @@ inline void RandomTransform(std::mt19937_64& rng, csg::Primitive& p)
   double s[3];
   for (double& si : s)
   {
-    si = Uniform(rng, 0.6, 1.6) * (Uniform(rng, 0, 1) < 0.15 ? -1 : 1);
+    const double magnitude = Uniform(rng, 0.6, 1.6);
+    si = Uniform(rng) < 0.15 ? -magnitude : magnitude;
   }
   double m[16] = { 0 };
   for (int i = 0; i < 3; ++i)
@@ -90,27 +99,33 @@ inline csg::Primitive RandomPrimitive(std::mt19937_64& rng, csg::PrimitiveType t
       break;
     }
     case csg::PrimitiveType::Cylinder:
-      p = csg::MakeCylinder(c, c + Uniform(rng, 0.2, 1.2) * UnitVector(rng), Uniform(rng, 0.1, 0.5));
+    {
+      const Vec3 axis = RandomVector(rng, 0.2, 1.2);
+      p = csg::MakeCylinder(c, c + axis, Uniform(rng, 0.1, 0.5));
       break;
+    }
     case csg::PrimitiveType::Cone:
     {
       // Sometimes pointed: one radius zero.
       const double pointed = Uniform(rng, 0, 1);
       const double r0 = pointed < 0.2 ? 0 : Uniform(rng, 0.05, 0.5);
       const double r1 = pointed > 0.8 ? 0 : Uniform(rng, 0.05, 0.5);
-      p = csg::MakeCone(c, c + Uniform(rng, 0.2, 1.2) * UnitVector(rng), r0, r1);
+      const Vec3 axis = RandomVector(rng, 0.2, 1.2);
+      p = csg::MakeCone(c, c + axis, r0, r1);
       break;
     }
     case csg::PrimitiveType::Torus:
     {
       const double major = Uniform(rng, 0.3, 0.7);
-      p = csg::MakeTorus(c, Uniform(rng, 0.5, 2) * UnitVector(rng), major,
-        Uniform(rng, 0.05, 0.8) * major);
+      const Vec3 axis = RandomVector(rng, 0.5, 2);
+      p = csg::MakeTorus(c, axis, major, Uniform(rng, 0.05, 0.8) * major);
       break;
     }
     case csg::PrimitiveType::Halfspace:
-      p = csg::MakeHalfspace(c, Uniform(rng, 0.5, 2) * UnitVector(rng));
+    {
+      p = csg::MakeHalfspace(c, RandomVector(rng, 0.5, 2));
       break;
+    }
   }
   if (Uniform(rng, 0, 1) < 0.5)
   {
@@ -126,7 +141,7 @@ inline csg::Primitive RandomPrimitive(std::mt19937_64& rng, double halfspaceProb
   {
     return RandomPrimitive(rng, csg::PrimitiveType::Halfspace);
   }
-  return RandomPrimitive(rng, static_cast<csg::PrimitiveType>(std::uniform_int_distribution<int>(0, 4)(rng)));
+  return RandomPrimitive(rng, static_cast<csg::PrimitiveType>(Index(rng, 5)));
 }
 
 enum class TreeShape
@@ -157,11 +172,11 @@ inline csg::Scene RandomScene(
   {
     while (pool.size() > 1)
     {
-      const size_t i = std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng);
+      const size_t i = Index(rng, pool.size());
       std::swap(pool[i], pool.back());
       const int32_t a = pool.back();
       pool.pop_back();
-      const size_t j = std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng);
+      const size_t j = Index(rng, pool.size());
       pool[j] = scene.AddOperation(RandomOperation(rng), a, pool[j]);
     }
   }

@@ -134,9 +134,9 @@ bool TestAgainstBruteForce()
     bool found = false;
     for (int attempt = 0; attempt < 200 && !found; ++attempt)
     {
-      target = box.lo + Vec3(csgtest::Uniform(rng, 0, 1) * (box.hi.x - box.lo.x),
-                          csgtest::Uniform(rng, 0, 1) * (box.hi.y - box.lo.y),
-                          csgtest::Uniform(rng, 0, 1) * (box.hi.z - box.lo.z));
+      const Vec3 u = csgtest::UniformPoint(rng, 0, 1);
+      target = box.lo + Vec3(u.x * (box.hi.x - box.lo.x), u.y * (box.hi.y - box.lo.y),
+                          u.z * (box.hi.z - box.lo.z));
       found = scene.Contains(scene.Root, target);
     }
     if (!found)

@@ -23,6 +23,7 @@
 #include "vtkPolyData.h"
 
 #include "csgSceneOpenSCAD.h"
+#include "csgTestRandom.h"
 
 #include <algorithm>
 #include <cmath>
@@ -118,13 +119,12 @@ csg::Scene RandomBoxTree(std::mt19937_64& rng, int n)
 {
   csg::Scene s;
   std::vector<int32_t> roots;
-  auto coordinate = [&] { return std::uniform_real_distribution<double>(0, 2)(rng); };
   for (int i = 0; i < n; ++i)
   {
     Vec3 lo, hi;
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double a = coordinate(), b = coordinate();
+      const double a = csgtest::Uniform(rng, 0, 2), b = csgtest::Uniform(rng, 0, 2);
       lo[axis] = std::min(a, b);
       hi[axis] = std::max(a, b) + 0.25;
     }

@@ -3,6 +3,7 @@
 // Middlebury camera files (written here), and the messages for malformed files.
 #include "csgCamera.h"
 #include "csgTestCheck.h"
+#include "csgTestRandom.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,11 +36,11 @@ void TestRoundTrip()
   CSG_CHECK(csg::ValidateCamera(camera, &error), "%s", error.c_str());
   const auto p = camera.ProjectionMatrix();
   std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> pixel(-50, 700), depth(0.5, 20);
   double worstPixel = 0, worstDepth = 0, worstMatrix = 0;
   for (int i = 0; i < 1000; ++i)
   {
-    const double u = pixel(random), v = pixel(random), d = depth(random);
+    const double u = csgtest::Uniform(random, -50, 700), v = csgtest::Uniform(random, -50, 700),
+                 d = csgtest::Uniform(random, 0.5, 20);
     const csg::Vec3 x = camera.BackProject(u, v, d);
     double pu = 0, pv = 0;
     CSG_CHECK(camera.Project(x, pu, pv), "point %d not in front", i);

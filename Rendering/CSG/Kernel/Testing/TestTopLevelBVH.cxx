@@ -8,13 +8,13 @@
 #include "csgTopLevelBVH.h"
 
 #include "csgPrimitiveIntersection.h" // Ray
+#include "csgTestRandom.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <set>
 #include <string>
 
@@ -84,9 +84,15 @@ std::set<int32_t> Walk(const csg::TopLevelBVH& bvh, const std::vector<csg::Box>&
   return met;
 }
 
-double Uniform(std::mt19937_64& rng, double lo, double hi)
+/** Uniform in [lo, hi)^3, the coordinates drawn in order (a constructor's arguments are not). */
+csg::Vec3 UniformPoint(std::mt19937_64& rng, const csg::Vec3& lo, const csg::Vec3& hi)
 {
-  return lo + (hi - lo) * std::uniform_real_distribution<double>(0, 1)(rng);
+  csg::Vec3 p;
+  for (int k = 0; k < 3; ++k)
+  {
+    p[k] = csgtest::Uniform(rng, lo[k], hi[k]);
+  }
+  return p;
 }
 }
 
@@ -100,8 +106,8 @@ int main()
     std::vector<csg::Box> boxes(n);
     for (csg::Box& b : boxes)
     {
-      const csg::Vec3 c(Uniform(rng, -5, 5), Uniform(rng, -5, 5), Uniform(rng, -1, 1));
-      const double r = Uniform(rng, 0.01, 0.5);
+      const csg::Vec3 c = UniformPoint(rng, csg::Vec3(-5, -5, -1), csg::Vec3(5, 5, 1));
+      const double r = csgtest::Uniform(rng, 0.01, 0.5);
       b.Add(c - csg::Vec3(r, r, r));
       b.Add(c + csg::Vec3(r, r, r));
     }
@@ -138,8 +144,9 @@ int main()
         std::to_string(bound));
     for (int r = 0; r < 200; ++r)
     {
-      const csg::Ray ray{ csg::Vec3(Uniform(rng, -6, 6), Uniform(rng, -6, 6), 8),
-        csg::Vec3(Uniform(rng, -0.3, 0.3), Uniform(rng, -0.3, 0.3), -1) };
+      const csg::Vec3 origin = UniformPoint(rng, csg::Vec3(-6, -6, 8), csg::Vec3(6, 6, 8));
+      const csg::Vec3 direction = UniformPoint(rng, csg::Vec3(-0.3, -0.3, -1), csg::Vec3(0.3, 0.3, -1));
+      const csg::Ray ray{ origin, direction };
       std::set<int32_t> brute;
       for (int32_t i = 0; i < n; ++i)
       {
@@ -168,8 +175,7 @@ int main()
     const csg::Box& local = object.Bounds[object.Root];
     for (int k = 0; k < 200; ++k)
     {
-      const csg::Vec3 p(Uniform(rng, local.lo.x, local.hi.x), Uniform(rng, local.lo.y, local.hi.y),
-        Uniform(rng, local.lo.z, local.hi.z));
+      const csg::Vec3 p = UniformPoint(rng, local.lo, local.hi);
       if (object.Contains(object.Root, p))
       {
         const csg::Vec3 q = csg::TransformPoint(instance.Transform, p);

@@ -45,9 +45,11 @@ int TestCSGMapperReference(int, char*[])
     if (trial % 2)
     {
       window.Actor->RotateWXYZ(csgtest::Uniform(rng, 0, 180), 0.3, 1, 0.2);
-      window.Actor->SetPosition(
-        csgtest::Uniform(rng, -0.3, 0.3), csgtest::Uniform(rng, -0.3, 0.3), 0);
-      window.Actor->SetScale(csgtest::Uniform(rng, 0.7, 1.2), csgtest::Uniform(rng, 0.7, 1.2), 1);
+      // One draw per statement: the order of a call's arguments is unspecified.
+      const csg::Vec3 shift = csgtest::UniformPoint(rng, -0.3, 0.3);
+      const csg::Vec3 scale = csgtest::UniformPoint(rng, 0.7, 1.2);
+      window.Actor->SetPosition(shift.x, shift.y, 0);
+      window.Actor->SetScale(scale.x, scale.y, 1);
     }
     window.RenderWindow->Render();
     ok &= Check(ids->Capture(window.Renderer), "capture");
