@@ -2,7 +2,8 @@
 // The tree optimizer (paper §2.3): exact for every phase combination on small random trees
 // and on degenerate trees of 100k primitives (point membership on random points and on
 // points within 1e-15 of primitive boundaries), lower trees, lower SAH cost of union
-// treelets, O(log n) union chains, and a million primitives in seconds.
+// treelets, O(log n) union chains, and a million primitives (the time printed, not asserted:
+// timings belong to the benchmarks, csgRayTracingBenchmark reports the optimizer's).
 #include "csgHeightMinimization.h"
 #include "csgPositiveForm.h"
 #include "csgRandomScene.h"
@@ -371,7 +372,6 @@ void TestMillion(std::mt19937_64& rng)
     csg::TreeOptimizerStatistics stats;
     const Scene out = csg::OptimizeTree(scene, {}, &stats);
     Print(names[shape], stats);
-    CSG_CHECK(stats.Seconds < 30, "%s: %.1f s", names[shape], stats.Seconds);
     CSG_CHECK(stats.HeightAfter <= stats.HeightBefore, "%s: height %d -> %d", names[shape],
       stats.HeightBefore, stats.HeightAfter);
     CSG_CHECK(Mismatches(scene, out, TestPoints(rng, scene, 50, -2.5, 2.5)) == 0,

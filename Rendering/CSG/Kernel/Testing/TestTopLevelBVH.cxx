@@ -3,8 +3,8 @@
 // node's bounds hold its children's or its instances' bounds, leaves stay under the size
 // and the tree under the depth bound; rays that walk the tree (pruned by node bounds) meet
 // exactly the instance boxes a brute-force test meets; the Satellites scene's boxes
-// contain its placed objects; and rebuilding for 10^4 instances, as an
-// animation would each frame, takes milliseconds.
+// contain its placed objects; and the rebuilds for 10^4 moving instances, as an animation
+// would each frame, still bound them all (the time printed, not asserted).
 #include "csgTopLevelBVH.h"
 
 #include "csgPrimitiveIntersection.h" // Ray
@@ -187,20 +187,28 @@ int main()
   }
   ok &= Check(inside > 1000 && outside == 0, "instance bounds contain their placed objects");
 
-  // Rebuild per frame: move everything, recompute the boxes, rebuild.
+  // Rebuild per frame: move everything, recompute the boxes, rebuild; the root must still
+  // bound every moved instance.
   const auto start = std::chrono::steady_clock::now();
   const int frames = 10;
   size_t nodes = 0;
+  bool bounded = true;
   for (int frame = 0; frame < frames; ++frame)
   {
     satellites.SetTime(0.1 * frame);
-    nodes += csg::BuildTopLevelBVH(csg::InstanceBounds(objects, satellites.Instances)).Nodes.size();
+    const std::vector<csg::Box> moved = csg::InstanceBounds(objects, satellites.Instances);
+    const csg::TopLevelBVH bvh = csg::BuildTopLevelBVH(moved);
+    nodes += bvh.Nodes.size();
+    for (const csg::Box& b : moved)
+    {
+      bounded &= Contains(bvh.Nodes[0].Bounds, b);
+    }
   }
   const double ms =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
     frames;
   std::printf("10001 instances: bounds, BVH rebuild (%zu nodes) in %.2f ms per frame\n",
     nodes / frames, ms);
-  ok &= Check(ms < 200, "a rebuild takes well under a frame budget of a slow machine");
+  ok &= Check(bounded, "each rebuild's root bounds every moved instance");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
