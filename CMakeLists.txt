@@ -40,6 +40,7 @@ find_package(VTK 9.1 REQUIRED
     glew)
 
 include(CTest)
+include(Testing/CMake/vtkCSGTesting.cmake) # labels, skipped tests
 include(GNUInstallDirs) # relative install destinations for vtk_module_build
 
 # The VTK-free kernel first: the modules below link it.

@@ -22,5 +22,9 @@ if (XVFB_RUN)
       "-DOUTPUT=cheese_gl.png" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunExample.cmake"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(Examples.Python.scene_gl
-    PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}")
+    PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}" LABELS gl)
+else ()
+  vtkcsg_add_skipped_test(Examples.Python.scene_gl "xvfb-run not found: OpenGL needs an X server")
+  set_tests_properties(Examples.Python.scene_gl PROPERTIES LABELS gl)
 endif ()
+vtkcsg_label_tests(python)

@@ -13,6 +13,7 @@ if (BUILD_TESTING)
   add_test(NAME Examples.VisualHull.Cxx
     COMMAND VisualHullExample "${torus8}" torus8-hull.stl
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(Examples.VisualHull.Cxx PROPERTIES LABELS vtk)
   # Where Wrapping/Python put the package, when it is built.
   if (TARGET vtkCSGFiltersVisualHullPython)
     get_directory_property(python_destination
@@ -22,6 +23,6 @@ if (BUILD_TESTING)
         torus8-hull-py.stl
       WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     set_tests_properties(Examples.VisualHull.Python
-      PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}")
+      PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${python_destination}" LABELS python)
   endif ()
 endif ()

@@ -1,6 +1,7 @@
 # The ParaView branch of the top-level CMakeLists (VTKCSG_BUILD_PARAVIEW_PLUGIN): the kernels,
 # then ParaView 5.11 with the workarounds its Debian CMake package needs, then the plugin.
 include(GNUInstallDirs)
+include(Testing/CMake/vtkCSGTesting.cmake) # labels of the plugin's tests
 
 # The VTK-free kernels, as in the main build: the modules link them.
 add_subdirectory(Filters/Boolean/Kernel)

@@ -23,6 +23,7 @@ if (NOT TARGET csgRenderingKernel)
 endif ()
 
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../../Testing/CMake/vtkCSGTesting.cmake")
 
 set(glsl_dir "${CMAKE_CURRENT_SOURCE_DIR}/../glsl")
 set(glsl_files "${glsl_dir}/vtkCSGTraversalFS.glsl" "${glsl_dir}/vtkCSGPrimitives.glsl")

@@ -21,7 +21,9 @@ function (vtkcsg_add_cli_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "DISPLAY" "FAIL;STATS;SETUP"
     "ARGS;VOLUME;KEYS;FILES;STDOUT;BUFFERS;BASELINE;REQUIRES")
   if (arg_DISPLAY AND NOT XVFB_RUN)
-    return () # OpenGL needs an X server of its own
+    vtkcsg_add_skipped_test(CLI.${name} "xvfb-run not found: OpenGL needs an X server of its own")
+    set_tests_properties(CLI.${name} PROPERTIES LABELS gl)
+    return ()
   endif ()
   if (arg_BASELINE)
     list(GET arg_BASELINE 1 baseline)
@@ -52,6 +54,9 @@ function (vtkcsg_add_cli_test name)
       "-DBASELINE=${BASELINE}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkcsg.cmake"
     WORKING_DIRECTORY "${vtkcsg_cli_work}")
+  if (arg_DISPLAY)
+    set_tests_properties(CLI.${name} PROPERTIES LABELS gl)
+  endif ()
   if (arg_SETUP)
     set_tests_properties(CLI.${name} PROPERTIES FIXTURES_SETUP ${arg_SETUP})
   endif ()
@@ -243,7 +248,7 @@ add_test(NAME CLI.ViewsOffscreen
   COMMAND xvfb-run -a -s "-noreset -screen 0 640x480x24" $<TARGET_FILE:vtkcsg>
     views sphere --count 8 --size 128x128 -o views-vtk
   WORKING_DIRECTORY "${vtkcsg_cli_work}")
-set_tests_properties(CLI.ViewsOffscreen PROPERTIES FIXTURES_SETUP views-vtk)
+set_tests_properties(CLI.ViewsOffscreen PROPERTIES FIXTURES_SETUP views-vtk LABELS gl)
 vtkcsg_add_cli_test(VisualHullOffscreenViews
   ARGS visualhull --images views-vtk --cameras views-vtk/cameras.json -o vtk-hull.stl
     --near 3.3775 --far 7.01481 --stats vtk-hull.json
@@ -268,6 +273,8 @@ if (EXISTS "${dino}/dinoSR_par.txt")
     ARGS visualhull --images "${dino}" --cameras "${dino}/dinoSR_par.txt" -o dino-hull.stl
       --box -0.07,-0.025,-0.065,0.02,0.075,0.022 --threshold 48 --stats dino-hull.json
     STATS dino-hull.json KEYS ${visual_hull_keys} VOLUME 3e-5 3e-4 FILES dino-hull.stl)
+else ()
+  vtkcsg_add_skipped_test(CLI.VisualHullDinoSparseRing "no dinoSparseRing under ${dino}")
 endif ()
 vtkcsg_add_cli_test(VisualHullNoDepths
   ARGS visualhull --images views-knot --cameras views-knot/cameras.json -o bad.stl FAIL "--near")
@@ -279,3 +286,6 @@ vtkcsg_add_cli_test(VisualHullMissingImages
 vtkcsg_add_cli_test(ViewsUnknownShape
   ARGS views cube --count 4 --size 32x32 -o bad-views FAIL "not a built-in shape")
 vtkcsg_add_cli_test(ViewsNoCount ARGS views sphere --size 32x32 -o bad-views FAIL "--count N")
+
+# vtk for all; the ones that draw with OpenGL carry gl too (set above).
+vtkcsg_label_tests(vtk)

@@ -42,6 +42,9 @@ file(READ "${mapper}" mapper_source)
 if (NOT mapper_source MATCHES "GetCurrentPass")
   set_tests_properties(paraview.TestRepresentationSelection PROPERTIES DISABLED TRUE)
 endif ()
+set_tests_properties(paraview.TestRepresentation paraview.TestRepresentationMPI2
+  paraview.TestRepresentationSelection PROPERTIES LABELS gl)
+vtkcsg_label_tests(paraview)
 
 set_tests_properties(paraview.TestPlugin paraview.TestPluginMPI2 paraview.TestRepresentation
     paraview.TestRepresentationMPI2 paraview.TestRepresentationSelection PROPERTIES

@@ -14,10 +14,14 @@ if (XVFB_RUN)
       "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCSGRenderPass.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(Python.TestCSGRenderPass
-    PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}")
+    PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}" LABELS gl)
+else ()
+  vtkcsg_add_skipped_test(Python.TestCSGRenderPass "xvfb-run not found: OpenGL needs an X server")
+  set_tests_properties(Python.TestCSGRenderPass PROPERTIES LABELS gl)
 endif ()
 # `cmake --install` into a fresh prefix must give an importable package.
 add_test(NAME Python.InstallAndImport
   COMMAND "${CMAKE_COMMAND}" "-DBUILD=${CMAKE_BINARY_DIR}" "-DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix"
     "-DPYTHON=${Python3_EXECUTABLE}" "-DPACKAGES=${vtkcsg_python_destination}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallAndImport.cmake")
+vtkcsg_label_tests(python)

@@ -13,5 +13,12 @@ target_link_libraries(TestCGALAgreement PRIVATE CGAL::CGAL)
 
 # The reference for the exact predicates: GMP's rationals.
 target_link_libraries(TestExactPredicates PRIVATE gmpxx gmp)
-# Manifold's regression pairs against CGAL's corefinement (exact constructions).
+# Manifold's regression pairs against CGAL's corefinement (exact constructions). Without the
+# shared data beside the project (or VTKCSG_DATA) it says it is skipped.
 target_link_libraries(TestDegenerateCorpus PRIVATE CGAL::CGAL)
+target_compile_definitions(TestDegenerateCorpus
+  PRIVATE CSG_TEST_SKIP_RETURN_CODE=${vtkcsg_skip_return_code})
+set_tests_properties(Kernel.TestDegenerateCorpus
+  PROPERTIES SKIP_RETURN_CODE ${vtkcsg_skip_return_code})
+
+vtkcsg_label_tests(kernel)

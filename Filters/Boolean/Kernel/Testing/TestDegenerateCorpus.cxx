@@ -4,7 +4,8 @@
 // exact predicates. Never a silent wrong answer: each result is either refused (not Ok, one
 // message, no polygons) or closed with the volume of CGAL's corefinement (exact predicates
 // and constructions) within 1e-6, where CGAL takes the pair (closed, not self-intersecting).
-// Skips cleanly when the data is absent. Prints how many come back whole.
+// Reports SKIPPED (CTest: SKIP_RETURN_CODE) when the data is absent. Prints how many come
+// back whole.
 #include "csgNaryBoolean.h"
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
@@ -101,8 +102,9 @@ int main()
   Polygons probe;
   if (!ReadOBJ(data + pairs[0][0] + ".obj", probe))
   {
-    std::printf("shared data not found under %s: skipping\n", data.c_str());
-    return 0;
+    // Reported by CTest as skipped (SKIP_RETURN_CODE), not as passed.
+    std::printf("shared data not found under %s: SKIPPED\n", data.c_str());
+    return CSG_TEST_SKIP_RETURN_CODE;
   }
   const char* operations[][2] = { { "0 | 1", "union" }, { "0 - 1", "difference" },
     { "0 & 1", "intersection" } };

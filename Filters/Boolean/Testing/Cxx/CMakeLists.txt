@@ -23,3 +23,4 @@ target_link_libraries(vtkCSGFiltersBooleanCxxTests
 foreach (test IN LISTS tests)
   add_test(NAME FiltersBoolean.${test} COMMAND vtkCSGFiltersBooleanCxxTests ${test})
 endforeach ()
+vtkcsg_label_tests(vtk)

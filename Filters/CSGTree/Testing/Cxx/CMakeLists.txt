@@ -35,3 +35,4 @@ foreach (test IN LISTS tests)
   add_test(NAME FiltersCSGTree.${test} COMMAND vtkCSGFiltersCSGTreeCxxTests ${test}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 endforeach ()
+vtkcsg_label_tests(vtk)

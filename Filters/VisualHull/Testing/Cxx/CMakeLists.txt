@@ -30,3 +30,4 @@ foreach (test IN LISTS tests)
   add_test(NAME FiltersVisualHull.${test} COMMAND vtkCSGFiltersVisualHullCxxTests ${test}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 endforeach ()
+vtkcsg_label_tests(vtk)

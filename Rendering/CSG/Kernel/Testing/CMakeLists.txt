@@ -11,3 +11,5 @@ target_include_directories(RenderingCSGTestTopLevelBVH PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}/../../../../Testing/Cxx")
 target_link_libraries(RenderingCSGTestTopLevelBVH PRIVATE csgRenderingKernel)
 add_test(NAME RenderingCSG.TestTopLevelBVH COMMAND RenderingCSGTestTopLevelBVH)
+
+vtkcsg_label_tests(kernel)
