@@ -25,12 +25,19 @@ target_link_libraries(csgRayTracingBenchmark
     X11::X11 TBB::tbb)
 
 # A tiny smoke run (a few buildings, 64x36, one frame): OpenCSG must cover the pixels the GLSL
-# traversal covers, which only holds when both draw the same scene from the same camera.
+# traversal covers, which only holds when both draw the same scene from the same camera; and
+# the program must exit 0 (RunChecked.cmake).
 find_program(XVFB_RUN xvfb-run)
 if (BUILD_TESTING AND XVFB_RUN)
+  set(command $<TARGET_FILE:csgRayTracingBenchmark> --size 64x36 --count 40 --frames 1 --budget 1
+    city-a)
+  string(REPLACE ";" "^^" command "${command}")
   add_test(NAME Benchmarks.RayTracingSmoke
-    COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 640x480x24" $<TARGET_FILE:csgRayTracingBenchmark>
-      --size 64x36 --count 40 --frames 1 --budget 1 city-a)
-  set_tests_properties(Benchmarks.RayTracingSmoke
-    PROPERTIES PASS_REGULAR_EXPRESSION "opencsg: [0-9]+ products.*coverage = glsl on (0\\.9[5-9]|1\\.000)")
+    COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 640x480x24" "${CMAKE_COMMAND}"
+      "-DCOMMAND=${command}"
+      "-DMATCH=opencsg: [0-9]+ products.*coverage = glsl on (0\\.9[5-9]|1\\.000)"
+      -P "${PROJECT_SOURCE_DIR}/Testing/CMake/RunChecked.cmake")
+elseif (BUILD_TESTING)
+  vtkcsg_add_skipped_test(Benchmarks.RayTracingSmoke "xvfb-run not found: GLX needs an X server")
 endif ()
+vtkcsg_label_tests(gl)

@@ -74,8 +74,11 @@ if (BUILD_TESTING)
     " \"root\": 4}\n")
   add_test(NAME RenderingCSG.EglBenchmarkCheckSceneFile
     COMMAND csgEglBenchmark "${scene}" --size 64x48 --check)
+  # The timing mode: it names the renderer, times 3 frames and exits 0 (RunChecked.cmake).
   add_test(NAME RenderingCSG.EglBenchmarkFrames
-    COMMAND csgEglBenchmark --paper city --count 400 --size 96x54 --frames 3)
-  set_tests_properties(RenderingCSG.EglBenchmarkFrames
-    PROPERTIES PASS_REGULAR_EXPRESSION "gl_renderer +[^\n]+.*ms_per_frame +[0-9.]+ \\(mean of 3 frames")
+    COMMAND "${CMAKE_COMMAND}"
+      "-DCOMMAND=$<TARGET_FILE:csgEglBenchmark>^^--paper^^city^^--count^^400^^--size^^96x54^^--frames^^3"
+      "-DMATCH=gl_renderer +[^ ]^^ms_per_frame +[0-9.]+ \\(mean of 3 frames"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/../../../Testing/CMake/RunChecked.cmake")
+  vtkcsg_label_tests(gl)
 endif ()
