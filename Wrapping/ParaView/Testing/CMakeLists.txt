@@ -31,20 +31,10 @@ add_test(NAME paraview.TestRepresentationMPI2
     "${plugin}" "${CMAKE_CURRENT_BINARY_DIR}/representation-mpi2.json" "${serial}")
 set_tests_properties(paraview.TestRepresentationMPI2 PROPERTIES
   FIXTURES_REQUIRED paraview_representation PROCESSORS 2)
+# Surface cell selection: the mapper draws the hardware selector's passes.
 add_test(NAME paraview.TestRepresentationSelection
   COMMAND ${xvfb} "${VTKCSG_PVBATCH}" "${script}" "${plugin}"
     "${CMAKE_CURRENT_BINARY_DIR}/representation-selection.json" --select)
-# Selections need the mapper to draw in the hardware selector's passes (reading the selector's
-# current pass); until Rendering/CSG does, this test is listed but not run.
-set(mapper "${PROJECT_SOURCE_DIR}/Rendering/CSG/vtkOpenGLCSGMapper.cxx")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${mapper}")
-file(READ "${mapper}" mapper_source)
-if (NOT mapper_source MATCHES "GetCurrentPass")
-  set_tests_properties(paraview.TestRepresentationSelection PROPERTIES DISABLED TRUE)
-endif ()
-set_tests_properties(paraview.TestRepresentation paraview.TestRepresentationMPI2
-  paraview.TestRepresentationSelection PROPERTIES LABELS gl)
-vtkcsg_label_tests(paraview)
 
 set_tests_properties(paraview.TestPlugin paraview.TestPluginMPI2 paraview.TestRepresentation
     paraview.TestRepresentationMPI2 paraview.TestRepresentationSelection PROPERTIES
@@ -52,3 +42,6 @@ set_tests_properties(paraview.TestPlugin paraview.TestPluginMPI2 paraview.TestRe
   # Errors of any rank (vtkErrorMacro, Python tracebacks) fail the test, as a wrong result does.
   FAIL_REGULAR_EXPRESSION "ERR\\||Traceback"
   TIMEOUT 300)
+set_tests_properties(paraview.TestRepresentation paraview.TestRepresentationMPI2
+  paraview.TestRepresentationSelection PROPERTIES LABELS gl)
+vtkcsg_label_tests(paraview)
