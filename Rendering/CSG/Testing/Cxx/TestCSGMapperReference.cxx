@@ -4,8 +4,9 @@
 // trees with halfspaces, seen from random directions at 160 x 120, every other one placed
 // by a rotated, scaled and moved actor. PrimitiveId must be
 // equal on at least 99.5% of the pixels of every scene, and Depth within 1e-4 relative
-// wherever both hit the same primitive. Pick must return the actor and the reference's
-// primitive at a hit pixel.
+// wherever both hit the same primitive, where FaceId must be equal too but on the pixels
+// that a face edge or silhouette of the reference passes by. Pick must return the actor and
+// the reference's primitive at a hit pixel.
 #include "vtkCSGIdBuffer.h"
 #include "vtkCSGRenderingTestUtilities.h"
 
@@ -19,6 +20,33 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+
+namespace
+{
+/** Whether a neighbour of pixel p (3x3, the image's border counting) sees another primitive
+ * or another face than p in the reference: a silhouette or a face edge passes by p. */
+bool OnReferenceEdge(const vtkCSGRenderingTest::ReferenceImage& ref, int p)
+{
+  const int x = p % vtkCSGRenderingTest::Width, y = p / vtkCSGRenderingTest::Width;
+  for (int dy = -1; dy <= 1; ++dy)
+  {
+    for (int dx = -1; dx <= 1; ++dx)
+    {
+      const int u = x + dx, v = y + dy;
+      if (u < 0 || v < 0 || u >= vtkCSGRenderingTest::Width || v >= vtkCSGRenderingTest::Height)
+      {
+        return true;
+      }
+      const int q = v * vtkCSGRenderingTest::Width + u;
+      if (ref.PrimitiveId[q] != ref.PrimitiveId[p] || ref.FaceId[q] != ref.FaceId[p])
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+}
 
 int TestCSGMapperReference(int, char*[])
 {
@@ -65,7 +93,7 @@ int TestCSGMapperReference(int, char*[])
     {
       return EXIT_FAILURE;
     }
-    long sceneEqual = 0, sceneHits = 0, pickPixel = -1, depthFailures = 0;
+    long sceneEqual = 0, sceneHits = 0, pickPixel = -1, depthFailures = 0, interiorFaceMismatches = 0;
     for (size_t p = 0; p < ref.PrimitiveId.size(); ++p)
     {
       const int g = gpuPrimitive->GetValue(p);
@@ -80,11 +108,20 @@ int TestCSGMapperReference(int, char*[])
       }
       ++sceneHits;
       pickPixel = static_cast<long>(p);
-      faceMismatches += gpuFace->GetValue(p) != ref.FaceId[p];
+      if (gpuFace->GetValue(p) != ref.FaceId[p])
+      {
+        ++faceMismatches;
+        interiorFaceMismatches += !OnReferenceEdge(ref, static_cast<int>(p));
+      }
       const double relative = std::fabs(gpuDepth->GetValue(p) - ref.Depth[p]) / ref.Depth[p];
       worstDepth = std::max(worstDepth, relative);
       depthFailures += relative > 1e-4;
     }
+    // Where both see the same primitive, float and double may only disagree about which of
+    // its faces is hit on a pixel the reference's face boundary passes by.
+    ok &= Check(interiorFaceMismatches == 0,
+      "trial " + std::to_string(trial) + ": FaceId differs on " +
+        std::to_string(interiorFaceMismatches) + " pixels away from the reference's edges");
     ok &= Check(depthFailures == 0,
       "trial " + std::to_string(trial) + ": depth off by more than 1e-4 relative on " +
         std::to_string(depthFailures) + " pixels");
