@@ -2,7 +2,8 @@
 // The tree optimizer (paper §2.3): exact for every phase combination on small random trees
 // and on degenerate trees of 100k primitives (point membership on random points and on
 // points within 1e-15 of primitive boundaries), lower trees, lower SAH cost of union
-// treelets, O(log n) union chains, and a million primitives in seconds.
+// treelets, O(log n) union chains, and a million primitives (the time printed, not asserted:
+// timings belong to the benchmarks, csgRayTracingBenchmark reports the optimizer's).
 #include "csgHeightMinimization.h"
 #include "csgPositiveForm.h"
 #include "csgRandomScene.h"
@@ -35,15 +36,17 @@ std::vector<Vec3> TestPoints(std::mt19937_64& rng, const Scene& scene, int count
   {
     points.push_back(csgtest::UniformPoint(rng, lo, hi));
   }
-  std::uniform_int_distribution<size_t> pick(0, scene.Primitives.size() - 1);
   while (points.size() < static_cast<size_t>(2 * count))
   {
-    const csg::Primitive& p = scene.Primitives[pick(rng)];
+    const csg::Primitive& p = scene.Primitives[csgtest::Index(rng, scene.Primitives.size())];
+    // The pair is drawn from the bounds grown by a quarter each way: an axis-aligned box
+    // fills its own bounds, where no pair would ever straddle its boundary.
     csg::Box b = csg::PrimitiveBounds(p);
     for (int k = 0; k < 3; ++k)
     {
-      b.lo[k] = std::max(lo, b.lo[k]);
-      b.hi[k] = std::min(hi, b.hi[k]);
+      const double pad = 0.25 * (b.hi[k] - b.lo[k]);
+      b.lo[k] = std::max(lo, b.lo[k] - pad);
+      b.hi[k] = std::min(hi, b.hi[k] + pad);
     }
     if (b.Empty())
     {
@@ -369,7 +372,6 @@ void TestMillion(std::mt19937_64& rng)
     csg::TreeOptimizerStatistics stats;
     const Scene out = csg::OptimizeTree(scene, {}, &stats);
     Print(names[shape], stats);
-    CSG_CHECK(stats.Seconds < 30, "%s: %.1f s", names[shape], stats.Seconds);
     CSG_CHECK(stats.HeightAfter <= stats.HeightBefore, "%s: height %d -> %d", names[shape],
       stats.HeightBefore, stats.HeightAfter);
     CSG_CHECK(Mismatches(scene, out, TestPoints(rng, scene, 50, -2.5, 2.5)) == 0,

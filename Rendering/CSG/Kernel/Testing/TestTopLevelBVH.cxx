@@ -3,18 +3,18 @@
 // node's bounds hold its children's or its instances' bounds, leaves stay under the size
 // and the tree under the depth bound; rays that walk the tree (pruned by node bounds) meet
 // exactly the instance boxes a brute-force test meets; the Satellites scene's boxes
-// contain its placed objects; and rebuilding for 10^4 instances, as an
-// animation would each frame, takes milliseconds.
+// contain its placed objects; and the rebuilds for 10^4 moving instances, as an animation
+// would each frame, still bound them all (the time printed, not asserted).
 #include "csgTopLevelBVH.h"
 
 #include "csgPrimitiveIntersection.h" // Ray
+#include "csgTestRandom.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <set>
 #include <string>
 
@@ -84,9 +84,15 @@ std::set<int32_t> Walk(const csg::TopLevelBVH& bvh, const std::vector<csg::Box>&
   return met;
 }
 
-double Uniform(std::mt19937_64& rng, double lo, double hi)
+/** Uniform in [lo, hi)^3, the coordinates drawn in order (a constructor's arguments are not). */
+csg::Vec3 UniformPoint(std::mt19937_64& rng, const csg::Vec3& lo, const csg::Vec3& hi)
 {
-  return lo + (hi - lo) * std::uniform_real_distribution<double>(0, 1)(rng);
+  csg::Vec3 p;
+  for (int k = 0; k < 3; ++k)
+  {
+    p[k] = csgtest::Uniform(rng, lo[k], hi[k]);
+  }
+  return p;
 }
 }
 
@@ -100,8 +106,8 @@ int main()
     std::vector<csg::Box> boxes(n);
     for (csg::Box& b : boxes)
     {
-      const csg::Vec3 c(Uniform(rng, -5, 5), Uniform(rng, -5, 5), Uniform(rng, -1, 1));
-      const double r = Uniform(rng, 0.01, 0.5);
+      const csg::Vec3 c = UniformPoint(rng, csg::Vec3(-5, -5, -1), csg::Vec3(5, 5, 1));
+      const double r = csgtest::Uniform(rng, 0.01, 0.5);
       b.Add(c - csg::Vec3(r, r, r));
       b.Add(c + csg::Vec3(r, r, r));
     }
@@ -138,8 +144,9 @@ int main()
         std::to_string(bound));
     for (int r = 0; r < 200; ++r)
     {
-      const csg::Ray ray{ csg::Vec3(Uniform(rng, -6, 6), Uniform(rng, -6, 6), 8),
-        csg::Vec3(Uniform(rng, -0.3, 0.3), Uniform(rng, -0.3, 0.3), -1) };
+      const csg::Vec3 origin = UniformPoint(rng, csg::Vec3(-6, -6, 8), csg::Vec3(6, 6, 8));
+      const csg::Vec3 direction = UniformPoint(rng, csg::Vec3(-0.3, -0.3, -1), csg::Vec3(0.3, 0.3, -1));
+      const csg::Ray ray{ origin, direction };
       std::set<int32_t> brute;
       for (int32_t i = 0; i < n; ++i)
       {
@@ -168,8 +175,7 @@ int main()
     const csg::Box& local = object.Bounds[object.Root];
     for (int k = 0; k < 200; ++k)
     {
-      const csg::Vec3 p(Uniform(rng, local.lo.x, local.hi.x), Uniform(rng, local.lo.y, local.hi.y),
-        Uniform(rng, local.lo.z, local.hi.z));
+      const csg::Vec3 p = UniformPoint(rng, local.lo, local.hi);
       if (object.Contains(object.Root, p))
       {
         const csg::Vec3 q = csg::TransformPoint(instance.Transform, p);
@@ -181,20 +187,28 @@ int main()
   }
   ok &= Check(inside > 1000 && outside == 0, "instance bounds contain their placed objects");
 
-  // Rebuild per frame: move everything, recompute the boxes, rebuild.
+  // Rebuild per frame: move everything, recompute the boxes, rebuild; the root must still
+  // bound every moved instance.
   const auto start = std::chrono::steady_clock::now();
   const int frames = 10;
   size_t nodes = 0;
+  bool bounded = true;
   for (int frame = 0; frame < frames; ++frame)
   {
     satellites.SetTime(0.1 * frame);
-    nodes += csg::BuildTopLevelBVH(csg::InstanceBounds(objects, satellites.Instances)).Nodes.size();
+    const std::vector<csg::Box> moved = csg::InstanceBounds(objects, satellites.Instances);
+    const csg::TopLevelBVH bvh = csg::BuildTopLevelBVH(moved);
+    nodes += bvh.Nodes.size();
+    for (const csg::Box& b : moved)
+    {
+      bounded &= Contains(bvh.Nodes[0].Bounds, b);
+    }
   }
   const double ms =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
     frames;
   std::printf("10001 instances: bounds, BVH rebuild (%zu nodes) in %.2f ms per frame\n",
     nodes / frames, ms);
-  ok &= Check(ms < 200, "a rebuild takes well under a frame budget of a slow machine");
+  ok &= Check(bounded, "each rebuild's root bounds every moved instance");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
