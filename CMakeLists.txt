@@ -22,6 +22,11 @@ if (VTKCSG_BUILD_PARAVIEW_PLUGIN)
   return()
 endif ()
 
+# The project's own code builds without warnings; the sanitizer build (CI) makes them errors.
+# VTK's and the other packages' headers come in as system headers, outside these flags.
+option(VTKCSG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+add_compile_options(-Wall -Wextra $<$<BOOL:${VTKCSG_WARNINGS_AS_ERRORS}>:-Werror>)
+
 find_package(VTK 9.1 REQUIRED
   COMPONENTS
     CommonCore

@@ -7,7 +7,8 @@ bash "${root}/Scripts/setup.sh"
 
 build="${root}/build"
 if [[ ! -f "${build}/build.ninja" ]]; then
-  cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON
+  cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON \
+    -DVTKCSG_WARNINGS_AS_ERRORS=ON
 fi
 cmake --build "${build}"
 

@@ -43,3 +43,7 @@ foreach (name IN ITEMS Expression Boolean SceneJSON OpenSCAD Cameras MeshFile)
   set_tests_properties(Fuzz.${name} PROPERTIES LABELS "fuzz;sanitizer")
 endforeach ()
 target_include_directories(csgFuzzBoolean PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Boolean/Kernel/Testing")
+# VTK's XML readers leak on some malformed files: suppressed by the reader's name, which needs
+# full stacks (Testing/Sanitizers/lsan.supp).
+set_tests_properties(Fuzz.MeshFile PROPERTIES ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/Testing/Sanitizers/lsan.supp:fast_unwind_on_malloc=0")

@@ -53,8 +53,11 @@ Jitter MakeJitter(bool enabled, uint64_t seed, int numberOfMeshes, const Box& bo
   const double scale = 1e-7 * bounds.Diagonal();
   for (Vec3& t : jitter.Translations)
   {
-    t = Vec3(scale * (2 * Uniform(engine) - 1), scale * (2 * Uniform(engine) - 1),
-      scale * (2 * Uniform(engine) - 1));
+    // One draw per statement (the order of a call's arguments is the compiler's): z, y, x.
+    const double z = scale * (2 * Uniform(engine) - 1);
+    const double y = scale * (2 * Uniform(engine) - 1);
+    const double x = scale * (2 * Uniform(engine) - 1);
+    t = Vec3(x, y, z);
   }
   return jitter;
 }

@@ -252,8 +252,10 @@ Scene MakeCheese(int holes, uint64_t seed)
     const double u = rng.Uniform();
     const double r = rMin + (rMax - rMin) * u * u;
     // Centres reach out of the block by up to a radius, so that holes open on its faces.
-    const Vec3 center(rng.Uniform(lo.x - r, hi.x + r), rng.Uniform(lo.y - r, hi.y + r),
-      rng.Uniform(lo.z - r, hi.z + r));
+    // One draw per statement (the order of a call's arguments is the compiler's): z, y, x.
+    const double z = rng.Uniform(lo.z - r, hi.z + r);
+    const double y = rng.Uniform(lo.y - r, hi.y + r);
+    const Vec3 center(rng.Uniform(lo.x - r, hi.x + r), y, z);
     spheres.push_back(Leaf(scene, MakeSphere(center, r), 0.95, 0.75, 0.25));
   }
   // Random order (the generation order already is): a spatially incoherent balanced tree.

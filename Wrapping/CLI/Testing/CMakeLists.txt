@@ -253,6 +253,7 @@ vtkcsg_add_cli_test(VisualHullOffscreenViews
   ARGS visualhull --images views-vtk --cameras views-vtk/cameras.json -o vtk-hull.stl
     --near 3.3775 --far 7.01481 --stats vtk-hull.json
   STATS vtk-hull.json KEYS ${visual_hull_keys} VOLUME 4.10 4.60 FILES vtk-hull.stl REQUIRES views-vtk)
+set_tests_properties(CLI.VisualHullOffscreenViews PROPERTIES LABELS gl) # its views are rendered
 vtkcsg_add_cli_test(VisualHullViews
   ARGS visualhull --images views-knot --cameras views-knot/cameras.json -o knot-hull.vtp
     --near 2.5 --far 8 --tolerance 0.5 --threads 2 --stats knot-hull.json

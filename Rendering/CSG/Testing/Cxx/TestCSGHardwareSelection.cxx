@@ -189,10 +189,12 @@ bool CheckSelection(Scene& scene, const char* label, int processId)
   std::printf("%s: %ld primitive pixels (%ld wrong), %ld sphere (%ld wrong), %ld empty (%ld "
               "wrong)\n",
     label, counts[2], wrong[2], counts[1], wrong[1], counts[0], wrong[0]);
-  return vtkCSGRenderingTest::Check(counts[0] > 1000 && counts[1] > 300 && counts[2] > 1000,
-           std::string(label) + ": all three kinds of pixel are checked") &
-    vtkCSGRenderingTest::Check(wrong[0] + wrong[1] + wrong[2] == 0,
-      std::string(label) + ": selection agrees with the reference everywhere");
+  const bool covered =
+    vtkCSGRenderingTest::Check(counts[0] > 1000 && counts[1] > 300 && counts[2] > 1000,
+      std::string(label) + ": all three kinds of pixel are checked");
+  const bool agrees = vtkCSGRenderingTest::Check(wrong[0] + wrong[1] + wrong[2] == 0,
+    std::string(label) + ": selection agrees with the reference everywhere");
+  return covered && agrees;
 }
 }
 
