@@ -19,6 +19,9 @@ while (($#)); do
 done
 ((${#names[@]})) || names=(Expression Boolean SceneJSON OpenSCAD Cameras MeshFile)
 
+# As in Scripts/test-sanitizers.sh: any UBSan report is fatal, third-party ones suppressed.
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=${root}/Testing/Sanitizers/ubsan.supp"
+export LSAN_OPTIONS="suppressions=${root}/Testing/Sanitizers/lsan.supp:fast_unwind_on_malloc=0"
 status=0
 for name in "${names[@]}"; do
   target="${build}/bin/csgFuzz${name}"
