@@ -432,6 +432,71 @@ std::string CheckPLYFile(const std::string& path)
     format == PLYFormat::BigEndian, elements);
 }
 
+namespace
+{
+// One 1-based (or negative, counted back) OBJ index of a list of `count` entries.
+bool OBJIndex(const std::string& text, long long count)
+{
+  char* end = nullptr;
+  const long long index = std::strtoll(text.c_str(), &end, 10);
+  return !text.empty() && *end == '\0' && index != 0 && index <= count && -index <= count;
+}
+
+// "v", "v/vt", "v//vn" or "v/vt/vn", each index within what the file declares before it.
+bool OBJVertexReference(const std::string& word, const long long counts[3])
+{
+  std::string parts[3];
+  int part = 0;
+  for (char c : word)
+  {
+    if (c == '/' && ++part > 2)
+    {
+      return false;
+    }
+    if (c != '/')
+    {
+      parts[part] += c;
+    }
+  }
+  const bool texture = part == 0 || (part == 2 && parts[1].empty()) ||
+    OBJIndex(parts[1], counts[1]);
+  return OBJIndex(parts[0], counts[0]) && texture && (part < 2 || OBJIndex(parts[2], counts[2]));
+}
+}
+
+std::string CheckOBJFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return std::strerror(errno);
+  }
+  long long counts[3] = { 0, 0, 0 }; // v, vt, vn so far
+  std::string line, keyword, word;
+  for (long long number = 1; std::getline(in, line); ++number)
+  {
+    std::istringstream words(line);
+    keyword.clear();
+    words >> keyword;
+    counts[0] += keyword == "v";
+    counts[1] += keyword == "vt";
+    counts[2] += keyword == "vn";
+    if (keyword != "f" && keyword != "l" && keyword != "p")
+    {
+      continue;
+    }
+    while (words >> word)
+    {
+      if (!OBJVertexReference(word, counts))
+      {
+        return "line " + std::to_string(number) + ": '" + word +
+          "' is not a vertex reference within the v, vt and vn lines before it";
+      }
+    }
+  }
+  return std::string();
+}
+
 std::string CheckSTLFile(const std::string& path)
 {
   // Binary STL: an 80-byte header, the triangle count, then 50 bytes a triangle.

@@ -16,6 +16,13 @@ namespace vtkcsg
 std::string CheckPLYFile(const std::string& path);
 
 /**
+ * What is wrong with the OBJ file at `path`, or an empty string: every vertex reference of a
+ * face, line or point ("v", "v/vt", "v//vn", "v/vt/vn") within the v, vt and vn lines before
+ * it (vtkOBJReader follows a texture or normal index it does not have).
+ */
+std::string CheckOBJFile(const std::string& path);
+
+/**
  * What is wrong with the STL file at `path`, or an empty string: a file vtkSTLReader takes
  * for binary must hold the triangles its header counts.
  */

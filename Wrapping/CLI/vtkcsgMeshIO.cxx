@@ -236,9 +236,10 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, MessageWindow* me
   }
   const std::string extension = Extension(path);
   vtkSmartPointer<vtkPolyData> mesh;
-  // VTK 9.1's PLY and binary STL readers trust the counts they read: check them first.
+  // VTK 9.1's PLY, binary STL and OBJ readers trust the counts and indices they read.
   const std::string problem = extension == "ply" ? CheckPLYFile(path)
     : extension == "stl"                         ? CheckSTLFile(path)
+    : extension == "obj"                         ? CheckOBJFile(path)
                                                  : std::string();
   if (!problem.empty())
   {
