@@ -290,6 +290,10 @@ std::string CheckPLYElements(const std::vector<PLYElement>& elements)
         return "element '" + element.Name + "' is declared twice";
       }
     }
+    if (element.Properties.empty())
+    {
+      return "element '" + element.Name + "' has no properties"; // vtkPLY frees garbage
+    }
     int xyz = 0, indices = 0;
     for (const PLYProperty& property : element.Properties)
     {

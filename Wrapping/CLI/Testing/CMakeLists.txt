@@ -290,7 +290,8 @@ vtkcsg_add_cli_test(ViewsNoCount ARGS views sphere --size 32x32 -o bad-views FAI
 
 # Files that crashed or hung VTK 9.1's readers or the OFF reader (found by Fuzz.MutateInputs:
 # forged counts, truncated bodies, a face element without its index list, NUL bytes, a last
-# line without its newline, an OBJ texture index without texture coordinates): each is
+# line without its newline, an element without properties, an OBJ texture index without
+# texture coordinates): each is
 # refused in one line naming it, and nothing is written.
 file(GLOB vtkcsg_reader_regressions "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/Regressions/*")
 foreach (file IN LISTS vtkcsg_reader_regressions)
