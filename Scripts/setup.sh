@@ -15,6 +15,7 @@ packages=(
   libegl-dev libopengl-dev libx11-dev  # csgEglBenchmark (headless EGL), vtkcsg's display check
   libopencsg-dev libglew-dev           # the OpenCSG peer of csgRayTracingBenchmark
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the sanitizer build and its fuzz targets
+  clang-format-14                      # Scripts/format.sh, the Style.Format test
 )
 
 missing=()

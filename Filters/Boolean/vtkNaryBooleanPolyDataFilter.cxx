@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNaryBooleanPolyDataFilter.h"
 
+#include "vtkCSGDataConversion.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkCSGDataConversion.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -151,8 +151,8 @@ bool ConvertInput(vtkPolyData* input, csg::Mesh& mesh, FacetCells& facetCells, s
   return true; // closedness and orientation: the kernel's topology pass checks them
 }
 
-void ConvertResult(const csg::NaryBooleanResult& result,
-  const std::vector<FacetCells>& facetCells, vtkPolyData* output)
+void ConvertResult(const csg::NaryBooleanResult& result, const std::vector<FacetCells>& facetCells,
+  vtkPolyData* output)
 {
   vtkCSGDataConversion::SetPolygons(
     result.Points, result.PolygonOffsets, result.PolygonVertices, output);

@@ -47,7 +47,8 @@ struct PixelCamera
 };
 
 /** Headlight shading: ambient + Lambert diffuse in the primitive colour, white highlight. */
-void Shade(const csg::Primitive& primitive, const Vec3& normal, const Vec3& direction, unsigned char rgb[3])
+void Shade(
+  const csg::Primitive& primitive, const Vec3& normal, const Vec3& direction, unsigned char rgb[3])
 {
   const double c = std::fabs(csg::Dot(normal, direction));
   const double diffuse = 0.2 + 0.7 * c;
@@ -250,8 +251,8 @@ int vtkCSGReferenceRenderer::RequestData(
   unsigned char background[3];
   for (int k = 0; k < 3; ++k)
   {
-    background[k] =
-      static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, this->Background[k]))));
+    background[k] = static_cast<unsigned char>(
+      std::lround(255.0 * std::min(1.0, std::max(0.0, this->Background[k]))));
   }
   TracePixels trace(scene, camera, background, primitiveIds->GetPointer(0), faceIds->GetPointer(0),
     depth->GetPointer(0), normals->GetPointer(0), rgb->GetPointer(0), steps->GetPointer(0));

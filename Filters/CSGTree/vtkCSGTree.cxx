@@ -96,7 +96,8 @@ unsigned long vtkCSGTree::GetActualMemorySize()
   const size_t bytes = s.Primitives.capacity() * sizeof(csg::Primitive) +
     s.Nodes.capacity() * sizeof(csg::Node) + s.Parents.capacity() * sizeof(int32_t) +
     s.Bounds.capacity() * sizeof(csg::Box) + this->Facets->capacity() * sizeof(csg::OpenSCADFacets);
-  return this->Superclass::GetActualMemorySize() + static_cast<unsigned long>((bytes + 1023) / 1024);
+  return this->Superclass::GetActualMemorySize() +
+    static_cast<unsigned long>((bytes + 1023) / 1024);
 }
 
 //------------------------------------------------------------------------------

@@ -40,7 +40,8 @@ void vtkCSGTreeSource::SetSeedAsIdType(vtkIdType seed)
 }
 
 //------------------------------------------------------------------------------
-int vtkCSGTreeSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkCSGTreeSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkCSGTree* output = vtkCSGTree::GetData(outputVector);
   output->Initialize();

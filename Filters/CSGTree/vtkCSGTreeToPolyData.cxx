@@ -134,7 +134,8 @@ int vtkCSGTreeToPolyData::RequestData(
 
   // Each boolean reports its own 0..1 and costs at least one 20 ms poll when it does, so
   // only observed runs report, scaled by the booleans expected; a drop starts the next.
-  const double expected = static_cast<double>(std::max<int64_t>(1, ExpectedBooleans(scene, this->GroupingFactor)));
+  const double expected =
+    static_cast<double>(std::max<int64_t>(1, ExpectedBooleans(scene, this->GroupingFactor)));
   int64_t started = 0;
   double last = 1;
   if (this->HasObserver(vtkCommand::ProgressEvent))

@@ -94,16 +94,15 @@ int vtkSilhouetteConeSource::RequestData(
 
   const csg::SilhouetteOptions options = vtkVisualHullConversion::SilhouetteOptionsOf(this);
   csg::Silhouette silhouette;
-  vtkImageData* image = this->GetNumberOfInputConnections(0) > 0
-    ? vtkImageData::GetData(inputVector[0])
-    : nullptr;
+  vtkImageData* image =
+    this->GetNumberOfInputConnections(0) > 0 ? vtkImageData::GetData(inputVector[0]) : nullptr;
   this->UpdateProgress(0.0);
   if (image)
   {
     cv::Mat mat;
     if (!vtkVisualHullConversion::ImageToMat(image, mat, &error) ||
-      !csg::ExtractSilhouette(csg::SilhouetteMask(mat, cv::Mat(), options), options, silhouette,
-        &error))
+      !csg::ExtractSilhouette(
+        csg::SilhouetteMask(mat, cv::Mat(), options), options, silhouette, &error))
     {
       vtkErrorMacro("Input image: " << error);
       return 1;
@@ -163,7 +162,8 @@ int vtkSilhouetteConeSource::RequestData(
   vtkFieldData* fieldData = output->GetFieldData();
   AddFieldArray<vtkIntArray>(fieldData, "Regions", { static_cast<int>(silhouette.Regions.size()) });
   AddFieldArray<vtkIntArray>(fieldData, "Holes", { holes });
-  AddFieldArray<vtkIntArray>(fieldData, "ConeFacets", { static_cast<int>(cone.GetNumberOfFacets()) });
+  AddFieldArray<vtkIntArray>(
+    fieldData, "ConeFacets", { static_cast<int>(cone.GetNumberOfFacets()) });
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -172,8 +172,7 @@ int vtkSilhouetteConeSource::RequestData(
 void vtkSilhouetteConeSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const auto print = [&](const char* name, const double* values, int count)
-  {
+  const auto print = [&](const char* name, const double* values, int count) {
     os << indent << name << ":";
     for (int i = 0; i < count; ++i)
     {

@@ -66,8 +66,7 @@ int vtkVisualHull::RequestData(
   booleanOptions.NumberOfThreads = this->NumberOfThreads;
   booleanOptions.OutputTriangles = this->OutputTriangles;
   // The kernel calls this from the calling thread only, so observers run where they expect.
-  booleanOptions.Progress = [this, booleanStart](double fraction)
-  {
+  booleanOptions.Progress = [this, booleanStart](double fraction) {
     this->UpdateProgress(booleanStart + (1 - booleanStart) * fraction);
     return !this->GetAbortExecute();
   };
@@ -119,9 +118,9 @@ int vtkVisualHull::RequestData(
       if (camera.Width > 0 &&
         (camera.Width != silhouettes[i].Width || camera.Height != silhouettes[i].Height))
       {
-        vtkErrorMacro("View " << i << ": " << camera.Image << " is " << silhouettes[i].Width
-                              << "x" << silhouettes[i].Height << ", the camera's "
-                              << camera.Width << "x" << camera.Height << ".");
+        vtkErrorMacro("View " << i << ": " << camera.Image << " is " << silhouettes[i].Width << "x"
+                              << silhouettes[i].Height << ", the camera's " << camera.Width << "x"
+                              << camera.Height << ".");
         return 1;
       }
       this->UpdateProgress(SilhouetteProgress * (i + 1) / cameras.size());

@@ -26,9 +26,8 @@ bool PolyDataToMesh(vtkPolyData* input, csg::Mesh& mesh, std::string* error)
   if (!input || input->GetNumberOfPolys() == 0 ||
     input->GetNumberOfCells() != input->GetNumberOfPolys())
   {
-    *error = "needs polygons only, has " +
-      std::to_string(input ? input->GetNumberOfPolys() : 0) + " polygons of " +
-      std::to_string(input ? input->GetNumberOfCells() : 0) + " cells";
+    *error = "needs polygons only, has " + std::to_string(input ? input->GetNumberOfPolys() : 0) +
+      " polygons of " + std::to_string(input ? input->GetNumberOfCells() : 0) + " cells";
     return false;
   }
   mesh.Points.resize(3 * static_cast<size_t>(input->GetNumberOfPoints()));

@@ -124,9 +124,9 @@ std::vector<float> ProxyTriangles(const double* bounds)
       }
       for (int k : { 0, 1, 2, 0, 2, 3 })
       {
-        triangles.insert(triangles.end(), { static_cast<float>(quad[k][0]),
-                                            static_cast<float>(quad[k][1]),
-                                            static_cast<float>(quad[k][2]) });
+        triangles.insert(triangles.end(),
+          { static_cast<float>(quad[k][0]), static_cast<float>(quad[k][1]),
+            static_cast<float>(quad[k][2]) });
       }
     }
   }
@@ -453,9 +453,8 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
   // new program, and each costs a compile (seconds on llvmpipe).
   const int stackHeight = 8 * std::max(1, (height + 7) / 8);
   vtkOpenGLShaderCache* cache = context->GetShaderCache();
-  if (!impl.Program || impl.ProgramHeight != stackHeight ||
-    impl.ProgramSatellites != satellites || impl.ProgramShadows != this->Shadows ||
-    impl.ProgramTorus != impl.HasTorus)
+  if (!impl.Program || impl.ProgramHeight != stackHeight || impl.ProgramSatellites != satellites ||
+    impl.ProgramShadows != this->Shadows || impl.ProgramTorus != impl.HasTorus)
   {
     const csg::GpuStackSizes sizes = csg::StackSizesForHeight(stackHeight);
     std::string fs = vtkCSGTraversalFS;
@@ -561,8 +560,7 @@ void vtkOpenGLCSGMapper::Draw(
 
   if (!mode.Ids && mode.SelectionPass == 0)
   {
-    float colors[3 * MaxLights] = {}, directions[3 * MaxLights] = {},
-                                  positions[3 * MaxLights] = {};
+    float colors[3 * MaxLights] = {}, directions[3 * MaxLights] = {}, positions[3 * MaxLights] = {};
     int positional[MaxLights] = {};
     int count = 0;
     vtkLightCollection* lights = ren->GetLights();

@@ -46,7 +46,8 @@
 namespace
 {
 namespace fs = std::filesystem;
-using SurfaceMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+using SurfaceMesh =
+  CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 constexpr const char* RealMesh = "meshes/libigl-tutorial-data/armadillo.obj";
@@ -213,7 +214,8 @@ bool MakeRopeCase(Case& c)
     }
     c.Paper.Inputs.push_back(std::move(cone));
   }
-  const double lo[3] = { boxMin[0], boxMin[1], boxMin[2] }, hi[3] = { boxMax[0], boxMax[1], boxMax[2] };
+  const double lo[3] = { boxMin[0], boxMin[1], boxMin[2] },
+               hi[3] = { boxMax[0], boxMax[1], boxMax[2] };
   c.Paper.Inputs.push_back(csg::MakeBox(lo, hi));
   c.PeerOperation = "intersection";
   return true;
@@ -250,7 +252,8 @@ SurfaceMesh ToSurfaceMesh(const csg::Mesh& m)
     for (int64_t k = m.FacetOffsets[f] + 1; k + 1 < m.FacetOffsets[f + 1]; ++k)
     {
       mesh.add_face(V(static_cast<uint32_t>(m.FacetVertices[m.FacetOffsets[f]])),
-        V(static_cast<uint32_t>(m.FacetVertices[k])), V(static_cast<uint32_t>(m.FacetVertices[k + 1])));
+        V(static_cast<uint32_t>(m.FacetVertices[k])),
+        V(static_cast<uint32_t>(m.FacetVertices[k + 1])));
     }
   }
   return mesh;
@@ -265,7 +268,8 @@ std::vector<std::string> WriteOff(const Case& c, const fs::path& directory)
     const csg::Mesh& m = c.Paper.Inputs[i];
     paths.push_back((directory / (std::to_string(i) + ".off")).string());
     FILE* out = std::fopen(paths.back().c_str(), "w");
-    const int64_t triangles = static_cast<int64_t>(m.FacetVertices.size()) - 2 * m.GetNumberOfFacets();
+    const int64_t triangles =
+      static_cast<int64_t>(m.FacetVertices.size()) - 2 * m.GetNumberOfFacets();
     std::fprintf(out, "OFF\n%lld %lld 0\n", (long long)m.GetNumberOfPoints(), (long long)triangles);
     for (size_t p = 0; p < m.Points.size(); p += 3)
     {
@@ -319,8 +323,8 @@ std::string Capture(const std::string& command)
 /** manifold3d on the same inputs; NaN when the peer is not set up. */
 double RunManifold(const Case& c)
 {
-  const std::string python = Environment(
-    "VTKCSG_PEER_PYTHON", VTKCSG_SOURCE_DIR "/build/peers-venv/bin/python");
+  const std::string python =
+    Environment("VTKCSG_PEER_PYTHON", VTKCSG_SOURCE_DIR "/build/peers-venv/bin/python");
   if (c.PeerOperation.empty() || !fs::exists(python))
   {
     std::printf("  manifold3d      : skipped (no %s; run Testing/Benchmarks/setup_peers.sh)\n",
@@ -329,8 +333,8 @@ double RunManifold(const Case& c)
   }
   char pattern[] = "/tmp/csgBenchmark-XXXXXX";
   const fs::path directory = mkdtemp(pattern);
-  std::string command = "'" + python + "' '" VTKCSG_SOURCE_DIR
-    "/Testing/Benchmarks/manifold_peer.py' " + c.PeerOperation + " 5";
+  std::string command = "'" + python +
+    "' '" VTKCSG_SOURCE_DIR "/Testing/Benchmarks/manifold_peer.py' " + c.PeerOperation + " 5";
   for (const std::string& path : WriteOff(c, directory))
   {
     command += " '" + path + "'";
@@ -343,7 +347,8 @@ double RunManifold(const Case& c)
     std::printf("  manifold3d      : failed: %s\n", json.c_str());
     return NAN;
   }
-  std::printf("  manifold3d      : %8.4f s (build %.4f + boolean %.4f), %lld triangles, volume %.6f, %s\n",
+  std::printf(
+    "  manifold3d      : %8.4f s (build %.4f + boolean %.4f), %lld triangles, volume %.6f, %s\n",
     seconds, JsonNumber(json, "build_s"), JsonNumber(json, "boolean_s"),
     (long long)JsonNumber(json, "triangles"), JsonNumber(json, "volume"),
     JsonString(json, "status").c_str());
@@ -428,8 +433,8 @@ public:
       : 0;
     if (split > 0 && split < inputs.size())
     {
-      std::vector<SurfaceMesh> tail(std::make_move_iterator(inputs.begin() + split),
-        std::make_move_iterator(inputs.end()));
+      std::vector<SurfaceMesh> tail(
+        std::make_move_iterator(inputs.begin() + split), std::make_move_iterator(inputs.end()));
       inputs.resize(split);
       SurfaceMesh head = this->Reduce(Op::Union, std::move(inputs));
       return this->Apply(Op::Difference, std::move(head), this->Reduce(Op::Union, std::move(tail)));
@@ -525,7 +530,9 @@ double RunCgal(const Case& c, double budget, bool& lowerBound)
   if (!received)
   {
     std::printf("  CGAL corefine   : crashed%s\n",
-      child > 0 && WIFSIGNALED(status) ? (" (" + std::string(strsignal(WTERMSIG(status))) + ")").c_str() : "");
+      child > 0 && WIFSIGNALED(status)
+        ? (" (" + std::string(strsignal(WTERMSIG(status))) + ")").c_str()
+        : "");
     return NAN;
   }
   lowerBound = seconds[1] != 0;
@@ -551,8 +558,8 @@ int RunCase(const std::string& name, const Options& options)
     c.Paper.Description.c_str());
 
   csg::ParseError error;
-  const auto f =
-    csg::BooleanFunction::Parse(c.Paper.Expression, static_cast<int>(c.Paper.Inputs.size()), &error);
+  const auto f = csg::BooleanFunction::Parse(
+    c.Paper.Expression, static_cast<int>(c.Paper.Inputs.size()), &error);
   if (!f)
   {
     std::printf("  expression error at column %d: %s\n", error.Column, error.Message.c_str());
@@ -600,17 +607,19 @@ int RunCase(const std::string& name, const Options& options)
       std::printf("  output          : %lld polygons, %lld points, volume %.6f\n",
         (long long)result.GetNumberOfPolygons(), (long long)(result.Points.size() / 3),
         csg::MeshVolume(out));
-      std::printf("  KD              : %lld nodes, %lld leaves, %lld pruned, %lld copied, depth %d; "
-                  "vertices by order %lld/%lld/%lld, %lld looplets\n",
+      std::printf(
+        "  KD              : %lld nodes, %lld leaves, %lld pruned, %lld copied, depth %d; "
+        "vertices by order %lld/%lld/%lld, %lld looplets\n",
         (long long)s.KdNodes, (long long)s.KdLeaves, (long long)s.KdPrunedCells,
         (long long)s.KdCopiedCells, s.KdMaxDepth, (long long)s.VerticesByOrder[0],
         (long long)s.VerticesByOrder[1], (long long)s.VerticesByOrder[2], (long long)s.Looplets);
       if (options.Exact)
       {
         const long long decided = s.PredicatesFiltered + s.PredicatesExact;
-        std::printf("  exact fallback  : %lld of %lld predicates (%.3f %%), %lld collapsed facets\n",
-          (long long)s.PredicatesExact, decided, decided > 0 ? 100.0 * s.PredicatesExact / decided : 0.0,
-          (long long)s.CollapsedFacets);
+        std::printf(
+          "  exact fallback  : %lld of %lld predicates (%.3f %%), %lld collapsed facets\n",
+          (long long)s.PredicatesExact, decided,
+          decided > 0 ? 100.0 * s.PredicatesExact / decided : 0.0, (long long)s.CollapsedFacets);
       }
     }
   }
@@ -685,7 +694,8 @@ int main(int argc, char* argv[])
     else if (arg.rfind("--", 0) == 0)
     {
       std::fprintf(stderr,
-        "usage: %s [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [--exact] [CASE...]\n",
+        "usage: %s [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [--exact] "
+        "[CASE...]\n",
         argv[0]);
       return 2;
     }
@@ -742,8 +752,8 @@ int main(int argc, char* argv[])
     const Figures& r = figures[name];
     const char* bound = r.CgalLowerBound ? ">" : " "; // CGAL stopped by its budget
     std::printf("%-14s %10.4f %10.4f %7.2fx %12.4f %10.2f %s%11.4f %s%9.2f\n", name.c_str(),
-      r.OneThread, r.TwoThreads, r.OneThread / r.TwoThreads, r.Manifold,
-      r.Manifold / r.TwoThreads, bound, r.Cgal, bound, r.Cgal / r.TwoThreads);
+      r.OneThread, r.TwoThreads, r.OneThread / r.TwoThreads, r.Manifold, r.Manifold / r.TwoThreads,
+      bound, r.Cgal, bound, r.Cgal / r.TwoThreads);
   }
   // The targets on a 2-core machine (ratios: peer time / vtkCSG time, 2 threads).
   const auto ratio = [&](const char* name) {

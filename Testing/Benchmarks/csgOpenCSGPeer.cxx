@@ -68,7 +68,8 @@ std::vector<Polygon> Facets(const Mesh& mesh)
  * A closed convex polyhedron cut to the side Dot(normal, x) <= offset, capped on the plane
  * (Sutherland-Hodgman per facet; the cap is the cut points in angular order about normal).
  */
-std::vector<Polygon> ClipConvex(const std::vector<Polygon>& facets, const Vec3& normal, double offset)
+std::vector<Polygon> ClipConvex(
+  const std::vector<Polygon>& facets, const Vec3& normal, double offset)
 {
   std::vector<Polygon> clipped;
   Polygon cut;
@@ -102,7 +103,8 @@ std::vector<Polygon> ClipConvex(const std::vector<Polygon>& facets, const Vec3& 
     {
       centre = centre + (1.0 / cut.size()) * p;
     }
-    const Vec3 u = Normalized(Cross(normal, std::fabs(normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+    const Vec3 u =
+      Normalized(Cross(normal, std::fabs(normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
     const Vec3 v = Cross(normal, u);
     std::sort(cut.begin(), cut.end(), [&](const Vec3& p, const Vec3& q) {
       return std::atan2(Dot(p - centre, v), Dot(p - centre, u)) <
@@ -220,8 +222,8 @@ void OpenCSGPeer::Build(const Scene& scene, const SumOfProducts& products, int r
       // All primitives are convex but the torus, which a ray crosses up to 4 times.
       const unsigned int convexity = primitive.Type == PrimitiveType::Torus ? 2 : 1;
       this->Impl->Literals.emplace_back(new MeshPrimitive(
-        literal >= 0 ? OpenCSG::Intersection : OpenCSG::Subtraction, convexity, this->Impl->Buffer, first[id],
-        count[id], Vec3(primitive.Color[0], primitive.Color[1], primitive.Color[2])));
+        literal >= 0 ? OpenCSG::Intersection : OpenCSG::Subtraction, convexity, this->Impl->Buffer,
+        first[id], count[id], Vec3(primitive.Color[0], primitive.Color[1], primitive.Color[2])));
       literals.push_back(this->Impl->Literals.back().get());
     }
     this->Impl->Products.push_back(std::move(literals));
@@ -246,8 +248,8 @@ void OpenCSGPeer::Draw(const ViewCamera& camera, int width, int height)
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity(); // world coordinates are eye coordinates for the lights below
   const Vec3 toCamera = -1.0 * camera.Direction();
-  const GLfloat headlight[4] = { static_cast<GLfloat>(toCamera.x),
-    static_cast<GLfloat>(toCamera.y), static_cast<GLfloat>(toCamera.z), 0 };
+  const GLfloat headlight[4] = { static_cast<GLfloat>(toCamera.x), static_cast<GLfloat>(toCamera.y),
+    static_cast<GLfloat>(toCamera.z), 0 };
   glLightfv(GL_LIGHT0, GL_POSITION, headlight);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE); // subtracted primitives show their inside
   glEnable(GL_LIGHT0);

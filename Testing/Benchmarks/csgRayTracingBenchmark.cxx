@@ -65,7 +65,7 @@ Camera PinholeOf(const csg::ViewCamera& view)
 
 struct Frame
 {
-  double Seconds = 0;      // for the traced rays
+  double Seconds = 0; // for the traced rays
   double StepsPerRay = 0;
   double HitFraction = 0;
   int64_t Rays = 0;
@@ -85,8 +85,10 @@ Frame Trace(const csg::Scene& scene, const Camera& camera, int stride)
       const double v = (2.0 * (row * stride + 0.5) / Height - 1.0) * camera.TanHalf;
       for (int column = 0; column < columns; ++column)
       {
-        const double u = (2.0 * (column * stride + 0.5) / Width - 1.0) * camera.TanHalf * Width / Height;
-        csg::Ray ray{ camera.Position, csg::Normalized(camera.Forward + u * camera.Right + v * camera.Up) };
+        const double u =
+          (2.0 * (column * stride + 0.5) / Width - 1.0) * camera.TanHalf * Width / Height;
+        csg::Ray ray{ camera.Position,
+          csg::Normalized(camera.Forward + u * camera.Right + v * camera.Up) };
         const csg::TraversalResult t = csg::Traverse(scene, ray, 0.0, s);
         localSteps += t.Steps;
         localHits += t.Nearest.Primitive >= 0;
@@ -253,8 +255,8 @@ PeerResult TimeOpenCSG(const csg::Scene& scene, const std::vector<int>& ids, int
   peer.Build(scene, products, options.Resolution, options.Algorithm, options.DepthComplexity);
   const double setup = Seconds(start);
   const csg::Box& bounds = scene.Bounds[scene.Root];
-  result.Milliseconds =
-    TimeFrames(bounds, frames, budget, [&](const csg::ViewCamera& c) { peer.Draw(c, Width, Height); });
+  result.Milliseconds = TimeFrames(
+    bounds, frames, budget, [&](const csg::ViewCamera& c) { peer.Draw(c, Width, Height); });
   peer.Draw(csg::FrameBounds(bounds, 0), Width, Height);
   if (!options.Image.empty())
   {
@@ -266,27 +268,29 @@ PeerResult TimeOpenCSG(const csg::Scene& scene, const std::vector<int>& ids, int
   {
     same += covered[p] == (ids[p] >= 0);
   }
-  std::snprintf(note, sizeof(note), "%zu products, %lld literals, %lld triangles, setup %.1f s, coverage = glsl on %.3f",
-    products.Products.size(), static_cast<long long>(products.Literals), peer.GetNumberOfTriangles(), setup,
-    ids.empty() ? 0.0 : double(same) / covered.size());
+  std::snprintf(note, sizeof(note),
+    "%zu products, %lld literals, %lld triangles, setup %.1f s, coverage = glsl on %.3f",
+    products.Products.size(), static_cast<long long>(products.Literals),
+    peer.GetNumberOfTriangles(), setup, ids.empty() ? 0.0 : double(same) / covered.size());
   result.Note = note;
   return result;
 }
 
 void PrintUsage(const char* program)
 {
-  std::printf("usage: %s [--budget SECONDS] [--frames N] [--no-cpu] [--no-gl] [--max-products N]\n"
-              "          [--max-literals N] [--resolution SEGMENTS] [--algorithm 0|1|2]\n"
-              "          [--depth-complexity 0|1|2] [--size WxH] [--count N] [--images PREFIX]\n"
-              "          [--flatten-satellites] [CASE...]\n"
-              "CASE: city-a city-b city-c cheese-a cheese-b cheese-c satellites-a satellites-b.\n"
-              "--size (default 1280x720) and --count (the scene size instead of the paper's) are for\n"
-              "smoke runs. --budget: seconds per figure (CPU stride, GL frames; default 3).\n"
-              "--algorithm, --depth-complexity: OpenCSG's settings (default 0 0: automatic, none).\n"
-              "--images writes PREFIX<case>-glsl.ppm and PREFIX<case>-opencsg.ppm (first frame).\n"
-              "Satellites: glsl in satellites mode, orbits advanced each frame (the update: top-level\n"
-              "BVH rebuilt, instances uploaded); --flatten-satellites: one static tree, as cpu.\n"
-              "The GL columns need an X display (xvfb-run -a -s \"-screen 0 1280x1024x24\").\n",
+  std::printf(
+    "usage: %s [--budget SECONDS] [--frames N] [--no-cpu] [--no-gl] [--max-products N]\n"
+    "          [--max-literals N] [--resolution SEGMENTS] [--algorithm 0|1|2]\n"
+    "          [--depth-complexity 0|1|2] [--size WxH] [--count N] [--images PREFIX]\n"
+    "          [--flatten-satellites] [CASE...]\n"
+    "CASE: city-a city-b city-c cheese-a cheese-b cheese-c satellites-a satellites-b.\n"
+    "--size (default 1280x720) and --count (the scene size instead of the paper's) are for\n"
+    "smoke runs. --budget: seconds per figure (CPU stride, GL frames; default 3).\n"
+    "--algorithm, --depth-complexity: OpenCSG's settings (default 0 0: automatic, none).\n"
+    "--images writes PREFIX<case>-glsl.ppm and PREFIX<case>-opencsg.ppm (first frame).\n"
+    "Satellites: glsl in satellites mode, orbits advanced each frame (the update: top-level\n"
+    "BVH rebuilt, instances uploaded); --flatten-satellites: one static tree, as cpu.\n"
+    "The GL columns need an X display (xvfb-run -a -s \"-screen 0 1280x1024x24\").\n",
     program);
 }
 }
@@ -389,17 +393,19 @@ int main(int argc, char* argv[])
       window.reset();
     }
   }
-  std::printf("%dx%d; cpu: reference traversal, %s; satellites: cpu and opencsg flattened, glsl %s\n", Width,
+  std::printf(
+    "%dx%d; cpu: reference traversal, %s; satellites: cpu and opencsg flattened, glsl %s\n", Width,
     Height, "frame times extrapolated from the traced stride",
-    flattenSatellites ? "flattened (no top-level BVH, static)" : "in satellites mode (top-level BVH, animated)");
+    flattenSatellites ? "flattened (no top-level BVH, static)"
+                      : "in satellites mode (top-level BVH, animated)");
   if (window)
   {
     std::printf("gl_renderer %s; %d frames per figure, opencsg circles in %d segments\n",
       csg::GLRendererString().c_str(), frames, peerOptions.Resolution);
   }
-  std::printf("%-13s %8s %8s %8s %8s %9s %9s %9s %9s %8s %11s %9s %8s\n", "scene", "prims", "height",
-    "opt s", "steps +", "cpu ms -", "cpu ms +", "glsl ms -", "glsl ms +", "opencsg", "opencsg/gl+",
-    "paper FPS", "gl+/GTX");
+  std::printf("%-13s %8s %8s %8s %8s %9s %9s %9s %9s %8s %11s %9s %8s\n", "scene", "prims",
+    "height", "opt s", "steps +", "cpu ms -", "cpu ms +", "glsl ms -", "glsl ms +", "opencsg",
+    "opencsg/gl+", "paper FPS", "gl+/GTX");
   for (const Case& c : cases)
   {
     if (!only.empty() && std::find(only.begin(), only.end(), c.Name) == only.end())
@@ -447,9 +453,11 @@ int main(int argc, char* argv[])
     {
       std::vector<int> ids;
       const std::string prefix = images.empty() ? "" : images + c.Name;
-      glMinus = TimeTraversal(scene, frames, budget, nullptr, "", animated ? &satellites : nullptr, &updateMinus);
-      glPlus = TimeTraversal(optimized, frames, budget, &ids, prefix.empty() ? "" : prefix + "-glsl.ppm",
-        animated ? &optimizedSatellites : nullptr, &updatePlus);
+      glMinus = TimeTraversal(
+        scene, frames, budget, nullptr, "", animated ? &satellites : nullptr, &updateMinus);
+      glPlus =
+        TimeTraversal(optimized, frames, budget, &ids, prefix.empty() ? "" : prefix + "-glsl.ppm",
+          animated ? &optimizedSatellites : nullptr, &updatePlus);
       peerOptions.Image = prefix.empty() ? "" : prefix + "-opencsg.ppm";
       peer = TimeOpenCSG(scene, ids, frames, budget, peerOptions);
     }
@@ -462,19 +470,21 @@ int main(int argc, char* argv[])
     {
       std::snprintf(paper, sizeof(paper), "n/a/%.0f", c.PaperPlus);
     }
-    std::snprintf(opencsg, sizeof(opencsg), peer.Milliseconds > 0 ? "%.0f" : "-", peer.Milliseconds);
+    std::snprintf(
+      opencsg, sizeof(opencsg), peer.Milliseconds > 0 ? "%.0f" : "-", peer.Milliseconds);
     std::snprintf(ratio, sizeof(ratio), peer.Milliseconds > 0 && glPlus > 0 ? "%.1fx" : "-",
       peer.Milliseconds / glPlus);
     std::snprintf(versus, sizeof(versus), glPlus > 0 ? "%.3f" : "-", 1e3 / glPlus / c.PaperPlus);
-    std::printf("%-13s %8zu %3d->%-3d %8.2f %8.1f %9.0f %9.0f %9.1f %9.1f %8s %11s %9s %8s\n", c.Name,
-      scene.Primitives.size(), stats.HeightBefore, stats.HeightAfter, optimizeSeconds, stepsPlus, msMinus,
-      msPlus, glMinus, glPlus, opencsg, ratio, paper, versus);
-    std::printf("%-13s cpu strides %d / %d; opencsg: %s; peak %.0f MiB\n", "", strideMinus, stridePlus,
-      peer.Note.empty() ? "not run" : peer.Note.c_str(), PeakMiB());
+    std::printf("%-13s %8zu %3d->%-3d %8.2f %8.1f %9.0f %9.0f %9.1f %9.1f %8s %11s %9s %8s\n",
+      c.Name, scene.Primitives.size(), stats.HeightBefore, stats.HeightAfter, optimizeSeconds,
+      stepsPlus, msMinus, msPlus, glMinus, glPlus, opencsg, ratio, paper, versus);
+    std::printf("%-13s cpu strides %d / %d; opencsg: %s; peak %.0f MiB\n", "", strideMinus,
+      stridePlus, peer.Note.empty() ? "not run" : peer.Note.c_str(), PeakMiB());
     if (animated && window)
     {
-      std::printf("%-13s glsl in satellites mode (top-level BVH, animated): update (BVH rebuild, upload) "
-                  "%.2f / %.2f ms of the frame\n",
+      std::printf(
+        "%-13s glsl in satellites mode (top-level BVH, animated): update (BVH rebuild, upload) "
+        "%.2f / %.2f ms of the frame\n",
         "", updateMinus, updatePlus);
     }
     std::fflush(stdout);

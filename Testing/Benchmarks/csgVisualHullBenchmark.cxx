@@ -114,8 +114,8 @@ public:
     const Vec3 extent = this->Bounds.hi - this->Bounds.lo;
     // About two triangles per cell of a surface that fills the box's shell.
     const double area = 2 * (extent.x * extent.y + extent.y * extent.z + extent.z * extent.x);
-    this->Cell = std::max(std::sqrt(2 * area / std::max<size_t>(this->Soup.size(), 1)),
-      1e-6 * csg::Norm(extent));
+    this->Cell = std::max(
+      std::sqrt(2 * area / std::max<size_t>(this->Soup.size(), 1)), 1e-6 * csg::Norm(extent));
     for (int a = 0; a < 3; ++a)
     {
       this->Dims[a] = std::clamp(static_cast<int>(extent[a] / this->Cell) + 1, 1, 512);
@@ -177,7 +177,8 @@ private:
   int64_t NumberOfCells() const { return int64_t(this->Dims[0]) * this->Dims[1] * this->Dims[2]; }
   int CellIndex(double x, int a) const
   {
-    return std::clamp(static_cast<int>((x - this->Bounds.lo[a]) / this->Cell), 0, this->Dims[a] - 1);
+    return std::clamp(
+      static_cast<int>((x - this->Bounds.lo[a]) / this->Cell), 0, this->Dims[a] - 1);
   }
   template <class Visit>
   void ForEachCell(Visit&& visit) const
@@ -271,8 +272,9 @@ Accuracy Measure(const csg::Mesh& surface, const csg::Mesh& truth, const Triangl
     accuracy.Hausdorff = std::max(accuracy.Hausdorff, d);
     backward += d;
   }
-  accuracy.Mean = 0.5 * (forward / std::max<size_t>(samples.size(), 1) +
-                          backward / std::max<size_t>(truthSamples.size(), 1));
+  accuracy.Mean = 0.5 *
+    (forward / std::max<size_t>(samples.size(), 1) +
+      backward / std::max<size_t>(truthSamples.size(), 1));
   accuracy.VolumeRatio = csg::MeshVolume(surface) / csg::MeshVolume(truth);
   return accuracy;
 }
@@ -314,8 +316,10 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--size PX] [--threads N] [--views 8,16,...] "
-                           "[--voxels 64,128,...]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--size PX] [--threads N] [--views 8,16,...] "
+        "[--voxels 64,128,...]\n",
+        argv[0]);
       return 2;
     }
   }
@@ -363,7 +367,8 @@ int main(int argc, char* argv[])
   for (int n : viewCounts)
   {
     const std::vector<csg::Camera> someCameras(cameras.begin(), cameras.begin() + n);
-    const std::vector<csg::Silhouette> someSilhouettes(silhouettes.begin(), silhouettes.begin() + n);
+    const std::vector<csg::Silhouette> someSilhouettes(
+      silhouettes.begin(), silhouettes.begin() + n);
     const std::vector<cv::Mat> someMasks(masks.begin(), masks.begin() + n);
 
     csg::VisualHullOptions options;
@@ -374,7 +379,8 @@ int main(int argc, char* argv[])
       options.BoxMax[a] = bounds.hi[a] + pad[a];
     }
     options.Boolean.NumberOfThreads = threads;
-    const csg::VisualHullResult hull = csg::ComputeVisualHull(someCameras, someSilhouettes, options);
+    const csg::VisualHullResult hull =
+      csg::ComputeVisualHull(someCameras, someSilhouettes, options);
     if (!hull.Ok)
     {
       std::fprintf(stderr, "N=%d: %s\n", n, hull.ErrorMessage.c_str());
@@ -388,9 +394,9 @@ int main(int argc, char* argv[])
                 "%lld triangles, Hausdorff %.4f (%.2f px), mean %.5f, volume ratio %.4f\n",
       n, hullSeconds, s.ConeSeconds, s.BooleanSeconds, s.Boolean.TopologySeconds,
       s.Boolean.KdVerticesSeconds, s.Boolean.FacetsSeconds, s.Boolean.Threads,
-      (long long)s.Boolean.Errors, (long long)s.ConeFacets, (long long)hull.Hull.GetNumberOfFacets(),
-      hullAccuracy.Hausdorff, hullAccuracy.Hausdorff / pixel, hullAccuracy.Mean,
-      hullAccuracy.VolumeRatio);
+      (long long)s.Boolean.Errors, (long long)s.ConeFacets,
+      (long long)hull.Hull.GetNumberOfFacets(), hullAccuracy.Hausdorff,
+      hullAccuracy.Hausdorff / pixel, hullAccuracy.Mean, hullAccuracy.VolumeRatio);
 
     bool matched = false;
     for (int resolution : resolutions)
@@ -401,7 +407,8 @@ int main(int argc, char* argv[])
       const Vec3 extent = Vec3(carving.BoxMax) - Vec3(carving.BoxMin);
       carving.VoxelSize = std::max({ extent.x, extent.y, extent.z }) / resolution;
       carving.NumberOfThreads = threads;
-      const csg::VoxelCarvingResult voxels = csg::ComputeVoxelCarving(someCameras, someMasks, carving);
+      const csg::VoxelCarvingResult voxels =
+        csg::ComputeVoxelCarving(someCameras, someMasks, carving);
       if (!voxels.Ok)
       {
         std::fprintf(stderr, "N=%d, %d voxels: %s\n", n, resolution, voxels.ErrorMessage.c_str());

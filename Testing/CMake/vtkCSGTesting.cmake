@@ -4,7 +4,7 @@
 #     Appends the labels to every test the calling directory has added so far; a directory
 #     calls it once, after its add_test calls. The labels: kernel (VTK-free, no window: the
 #     fast part, `ctest -L kernel`), vtk (the VTK modules, the CLI), gl (an OpenGL context:
-#     an X server of its own or EGL), python, paraview, fuzz, sanitizer.
+#     an X server of its own or EGL), python, paraview, fuzz, sanitizer, style.
 #
 #   vtkcsg_add_skipped_test(<name> <reason>)
 #     For a test that cannot run here (a program or a data set is missing): one that CTest

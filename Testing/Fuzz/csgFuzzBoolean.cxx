@@ -13,9 +13,9 @@
 
 namespace
 {
-constexpr int Grid = 5;      // corners in 0..Grid
+constexpr int Grid = 5; // corners in 0..Grid
 constexpr int MaxBoxes = 6;
-constexpr int MaxDepth = 4;  // of the expression tree
+constexpr int MaxDepth = 4; // of the expression tree
 
 class Bytes
 {
@@ -80,8 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     return 0; // true outside every input: unbounded, refused by the kernel
   }
   double seconds = 0;
-  csgfuzz::Require(csgtest::ExactAndClosed("fuzz", corners, expression, 0, false, exact, 1e-9,
-                     1e-12, seconds),
+  csgfuzz::Require(
+    csgtest::ExactAndClosed("fuzz", corners, expression, 0, false, exact, 1e-9, 1e-12, seconds),
     "closed with the cells' volume: " + expression + (exact ? " (exact)" : " (jitter)"));
   return 0;
 }

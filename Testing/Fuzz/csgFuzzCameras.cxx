@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   const std::string written = csg::WriteCamerasJSON(cameras);
   std::vector<csg::Camera> again;
   csgfuzz::RequireRoundTrip(
-    written, [&](const std::string& t, std::string* e) { return csg::ReadCamerasJSON(t, again, e); },
+    written,
+    [&](const std::string& t, std::string* e) { return csg::ReadCamerasJSON(t, again, e); },
     [&] { return csg::WriteCamerasJSON(again); }, "cameras");
   return 0;
 }

@@ -23,7 +23,8 @@ template <class Read, class Write>
 void RequireRoundTrip(const std::string& written, Read read, Write write, const char* what)
 {
   std::string error;
-  Require(read(written, &error), std::string(what) + ": its own output does not read back: " + error);
+  Require(
+    read(written, &error), std::string(what) + ": its own output does not read back: " + error);
   Require(write() == written, std::string(what) + ": written, read and written again differs");
 }
 }

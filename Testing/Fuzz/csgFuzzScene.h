@@ -14,7 +14,9 @@ inline void RequireSceneRoundTrip(const csg::Scene& scene, const char* what)
   csg::Scene again;
   RequireRoundTrip(
     csg::WriteSceneJSON(scene),
-    [&](const std::string& text, std::string* error) { return csg::ReadSceneJSON(text, again, error); },
+    [&](const std::string& text, std::string* error) {
+      return csg::ReadSceneJSON(text, again, error);
+    },
     [&] { return csg::WriteSceneJSON(again); }, what);
 }
 }

@@ -15,8 +15,7 @@ struct Command
 };
 
 const Command Commands[] = {
-  { "boolean", "n-ary boolean of closed meshes or of a QuickCSG paper case",
-    vtkcsg::RunBoolean },
+  { "boolean", "n-ary boolean of closed meshes or of a QuickCSG paper case", vtkcsg::RunBoolean },
   { "scene", "write a procedural scene of the CSG tree layout paper", vtkcsg::RunScene },
   { "optimize", "restructure a CSG tree for fast ray traversal", vtkcsg::RunOptimize },
   { "render", "ray trace a CSG scene into an image and buffers", vtkcsg::RunRender },

@@ -7,11 +7,11 @@
 #include "csgPaperCases.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkNaryBooleanPolyDataFilter.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -76,33 +76,38 @@ void PrintUsage(std::ostream& os)
         "  -h, --help             this text\n";
 }
 
-
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
 {
   bool haveExpression = false;
-  const bool parsed = CommandLine("boolean")
-    .AddOption({ "-e", "--expression" }, [&](const std::string&, const std::string& v) {
-      args.Expression = v;
-      haveExpression = true;
-    })
-    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
-    .AddOption({ "--case" }, [&](const std::string&, const std::string& v) { args.Case = v; })
-    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
-    .AddOption({ "--threads" }, [&](const std::string& o, const std::string& v) {
-      args.Threads = static_cast<int>(ParseInteger(o, v, 0));
-    })
-    .AddOption({ "--seed" }, [&](const std::string& o, const std::string& v) {
-      args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
-    })
-    .AddOption({ "--leaf-size" }, [&](const std::string& o, const std::string& v) {
-      args.LeafSize = static_cast<int>(ParseInteger(o, v, 1));
-    })
-    .AddFlag({ "--no-jitter" }, [&] { args.Jitter = false; })
-    .AddFlag({ "--exact" }, [&] { args.Exact = true; })
-    .AddFlag({ "--polygons" }, [&] { args.Polygons = true; })
-    .OnWord([&](const std::string& word) { args.Inputs.push_back(word); })
-    .Parse(argc, argv);
+  const bool parsed =
+    CommandLine("boolean")
+      .AddOption({ "-e", "--expression" },
+        [&](const std::string&, const std::string& v) {
+          args.Expression = v;
+          haveExpression = true;
+        })
+      .AddOption(
+        { "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+      .AddOption({ "--case" }, [&](const std::string&, const std::string& v) { args.Case = v; })
+      .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+      .AddOption({ "--threads" },
+        [&](const std::string& o, const std::string& v) {
+          args.Threads = static_cast<int>(ParseInteger(o, v, 0));
+        })
+      .AddOption({ "--seed" },
+        [&](const std::string& o, const std::string& v) {
+          args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
+        })
+      .AddOption({ "--leaf-size" },
+        [&](const std::string& o, const std::string& v) {
+          args.LeafSize = static_cast<int>(ParseInteger(o, v, 1));
+        })
+      .AddFlag({ "--no-jitter" }, [&] { args.Jitter = false; })
+      .AddFlag({ "--exact" }, [&] { args.Exact = true; })
+      .AddFlag({ "--polygons" }, [&] { args.Polygons = true; })
+      .OnWord([&](const std::string& word) { args.Inputs.push_back(word); })
+      .Parse(argc, argv);
   if (!parsed)
   {
     return false;
@@ -201,7 +206,8 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
       output->GetPoint(ids[k], b);
       output->GetPoint(ids[k + 1], c);
       volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                  a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+                  a[2] * (b[0] * c[1] - b[1] * c[0])) /
+        6;
     }
   }
   nlohmann::json figures;
@@ -244,8 +250,7 @@ void PrintFigures(const nlohmann::json& f, std::ostream& os)
      << "volume             " << std::setprecision(12) << f["volume"].get<double>() << "\n"
      << "vertices_by_order  " << v[0] << " " << v[1] << " " << v[2] << "\n"
      << "kd                 " << kd["nodes"] << " nodes, " << kd["leaves"] << " leaves, "
-     << kd["pruned"] << " pruned, " << kd["copied"] << " copied, depth " << kd["max_depth"]
-     << "\n"
+     << kd["pruned"] << " pruned, " << kd["copied"] << " copied, depth " << kd["max_depth"] << "\n"
      << "threads            " << f["threads"] << "\n";
   const nlohmann::json& p = f["predicates"];
   const long long decided = p["filtered"].get<long long>() + p["exact"].get<long long>();
@@ -291,8 +296,7 @@ int RunBoolean(int argc, char* argv[])
     {
       args.Expression = paperCase.Expression;
     }
-    std::cout << "case               " << paperCase.Name << ": " << paperCase.Description
-              << "\n";
+    std::cout << "case               " << paperCase.Name << ": " << paperCase.Description << "\n";
     stats["case"] = paperCase.Name;
   }
   for (const std::string& path : args.Inputs)

@@ -51,20 +51,25 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], MeshArguments& args)
 {
-  const bool parsed = CommandLine("mesh")
-    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
-    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
-    .AddOption({ "--resolution" }, [&](const std::string& o, const std::string& v) {
-      args.Resolution = static_cast<int>(ParseInteger(o, v, 3));
-    })
-    .AddOption({ "--grouping" }, [&](const std::string& o, const std::string& v) {
-      args.Grouping = static_cast<int>(ParseInteger(o, v, 0));
-    })
-    .AddOption({ "--threads" }, [&](const std::string& o, const std::string& v) {
-      args.Threads = static_cast<int>(ParseInteger(o, v, 0));
-    })
-    .OnWord(CommandLine::One(args.Input, "SCENE"))
-    .Parse(argc, argv);
+  const bool parsed =
+    CommandLine("mesh")
+      .AddOption(
+        { "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+      .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+      .AddOption({ "--resolution" },
+        [&](const std::string& o, const std::string& v) {
+          args.Resolution = static_cast<int>(ParseInteger(o, v, 3));
+        })
+      .AddOption({ "--grouping" },
+        [&](const std::string& o, const std::string& v) {
+          args.Grouping = static_cast<int>(ParseInteger(o, v, 0));
+        })
+      .AddOption({ "--threads" },
+        [&](const std::string& o, const std::string& v) {
+          args.Threads = static_cast<int>(ParseInteger(o, v, 0));
+        })
+      .OnWord(CommandLine::One(args.Input, "SCENE"))
+      .Parse(argc, argv);
   if (!parsed)
   {
     return false;
@@ -79,7 +84,8 @@ bool ParseArguments(int argc, char* argv[], MeshArguments& args)
   }
   if (!IsMeshFileName(args.Output))
   {
-    throw UsageError("'" + args.Output + "': unknown mesh extension (use .stl .ply .obj .vtp or .off)");
+    throw UsageError(
+      "'" + args.Output + "': unknown mesh extension (use .stl .ply .obj .vtp or .off)");
   }
   return true;
 }
@@ -144,8 +150,7 @@ int RunMesh(int argc, char* argv[])
   stats["output_points"] = static_cast<long long>(output->GetNumberOfPoints());
   stats["volume"] = volume;
   std::cout << std::setprecision(6) << "primitives         " << stats["primitives"] << "\n"
-            << "booleans           " << stats["booleans"] << " (grouping " << args.Grouping
-            << ")\n"
+            << "booleans           " << stats["booleans"] << " (grouping " << args.Grouping << ")\n"
             << "time_s             " << stats["time_s"].get<double>() << "\n"
             << "output_triangles   " << stats["output_triangles"] << "\n"
             << "errors             " << stats["errors"] << "\n"

@@ -125,8 +125,8 @@ public:
       bits |= static_cast<uint64_t>(bytes[this->BigEndian ? type.Size - 1 - k : k]) << (8 * k);
     }
     const int unused = 64 - 8 * type.Size;
-    value = type.Signed ? static_cast<int64_t>(bits << unused) >> unused
-                        : static_cast<int64_t>(bits);
+    value =
+      type.Signed ? static_cast<int64_t>(bits << unused) >> unused : static_cast<int64_t>(bits);
     return true;
   }
 
@@ -297,8 +297,8 @@ std::string CheckPLYElements(const std::vector<PLYElement>& elements)
     int xyz = 0, indices = 0;
     for (const PLYProperty& property : element.Properties)
     {
-      xyz += !property.Count &&
-        (property.Name == "x" || property.Name == "y" || property.Name == "z");
+      xyz +=
+        !property.Count && (property.Name == "x" || property.Name == "y" || property.Name == "z");
       indices += property.IsFaceIndex;
     }
     coordinates = coordinates || (element.Name == "vertex" && xyz == 3);
@@ -432,8 +432,8 @@ std::string CheckPLYFile(const std::string& path)
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   in.seekg(body);
-  return CheckBinaryBody(in, static_cast<uint64_t>(size - body),
-    format == PLYFormat::BigEndian, elements);
+  return CheckBinaryBody(
+    in, static_cast<uint64_t>(size - body), format == PLYFormat::BigEndian, elements);
 }
 
 namespace
@@ -462,8 +462,8 @@ bool OBJVertexReference(const std::string& word, const long long counts[3])
       parts[part] += c;
     }
   }
-  const bool texture = part == 0 || (part == 2 && parts[1].empty()) ||
-    OBJIndex(parts[1], counts[1]);
+  const bool texture =
+    part == 0 || (part == 2 && parts[1].empty()) || OBJIndex(parts[1], counts[1]);
   return OBJIndex(parts[0], counts[0]) && texture && (part < 2 || OBJIndex(parts[2], counts[2]));
 }
 }
@@ -522,12 +522,12 @@ std::string CheckSTLFile(const std::string& path)
   {
     return "a binary STL file shorter than its 84-byte header";
   }
-  const uint64_t triangles = count[0] | count[1] << 8 | count[2] << 16 |
-    static_cast<uint64_t>(count[3]) << 24;
+  const uint64_t triangles =
+    count[0] | count[1] << 8 | count[2] << 16 | static_cast<uint64_t>(count[3]) << 24;
   if (triangles > (size - HeaderSize) / TriangleSize)
   {
-    return "a binary STL file that claims " + std::to_string(triangles) +
-      " triangles but holds " + std::to_string((size - HeaderSize) / TriangleSize);
+    return "a binary STL file that claims " + std::to_string(triangles) + " triangles but holds " +
+      std::to_string((size - HeaderSize) / TriangleSize);
   }
   return std::string();
 }

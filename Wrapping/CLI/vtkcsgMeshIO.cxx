@@ -116,9 +116,9 @@ vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
   in.seekg(body);
   if (numberOfPoints > size / 6 || numberOfFaces > size / 4)
   {
-    Fail(path, "claims " + std::to_string(numberOfPoints) + " points and " +
-        std::to_string(numberOfFaces) + " faces but has " + std::to_string(size) +
-        " bytes left");
+    Fail(path,
+      "claims " + std::to_string(numberOfPoints) + " points and " + std::to_string(numberOfFaces) +
+        " faces but has " + std::to_string(size) + " bytes left");
   }
 
   vtkNew<vtkPoints> points;
@@ -207,8 +207,7 @@ vtkSmartPointer<vtkPolyData> ReadWith(const std::string& path, MessageWindow* me
 }
 
 template <class Writer>
-void WriteWith(vtkPolyData* mesh, const std::string& path, MessageWindow* messages,
-  Writer* writer)
+void WriteWith(vtkPolyData* mesh, const std::string& path, MessageWindow* messages, Writer* writer)
 {
   writer->SetFileName(path.c_str());
   writer->SetInputData(mesh);

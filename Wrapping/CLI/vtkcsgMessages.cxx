@@ -66,8 +66,7 @@ void MessageWindow::DisplayErrorText(const char* text)
   std::smatch match;
   if (std::regex_search(message, match, failure))
   {
-    this->FirstError =
-      this->Warnings.empty() ? match[1].str() + " failed" : this->Warnings.back();
+    this->FirstError = this->Warnings.empty() ? match[1].str() + " failed" : this->Warnings.back();
   }
   else
   {
@@ -161,9 +160,10 @@ bool CommandLine::Parse(int argc, char* argv[]) const
     {
       return false;
     }
-    const auto entry = std::find_if(this->Entries.begin(), this->Entries.end(), [&](const Entry& e) {
-      return std::find(e.Names.begin(), e.Names.end(), arg) != e.Names.end();
-    });
+    const auto entry =
+      std::find_if(this->Entries.begin(), this->Entries.end(), [&](const Entry& e) {
+        return std::find(e.Names.begin(), e.Names.end(), arg) != e.Names.end();
+      });
     if (entry != this->Entries.end())
     {
       if (entry->SetFlag)

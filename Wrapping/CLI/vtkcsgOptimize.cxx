@@ -42,14 +42,16 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], OptimizeArguments& args)
 {
-  const bool parsed = CommandLine("optimize")
-    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
-    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
-    .AddFlag({ "--no-positive-form" }, [&] { args.PositiveForm = false; })
-    .AddFlag({ "--no-spatial" }, [&] { args.SpatialOptimization = false; })
-    .AddFlag({ "--no-height" }, [&] { args.HeightMinimization = false; })
-    .OnWord(CommandLine::One(args.Input, "SCENE"))
-    .Parse(argc, argv);
+  const bool parsed =
+    CommandLine("optimize")
+      .AddOption(
+        { "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+      .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+      .AddFlag({ "--no-positive-form" }, [&] { args.PositiveForm = false; })
+      .AddFlag({ "--no-spatial" }, [&] { args.SpatialOptimization = false; })
+      .AddFlag({ "--no-height" }, [&] { args.HeightMinimization = false; })
+      .OnWord(CommandLine::One(args.Input, "SCENE"))
+      .Parse(argc, argv);
   if (!parsed)
   {
     return false;
@@ -107,7 +109,8 @@ int RunOptimize(int argc, char* argv[])
   stats["distributions"] = count("Distributions");
   stats["time_s"] = Figure(output, "Seconds");
   std::cout << std::setprecision(6) << "primitives         " << stats["primitives"] << "\n"
-            << "nodes              " << stats["nodes_before"] << " -> " << stats["nodes_after"] << "\n"
+            << "nodes              " << stats["nodes_before"] << " -> " << stats["nodes_after"]
+            << "\n"
             << "height             " << stats["height_before"] << " -> " << stats["height_after"]
             << "\n"
             << "sah                " << stats["sah_before"].get<double>() << " -> "

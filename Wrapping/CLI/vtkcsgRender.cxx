@@ -35,7 +35,7 @@ struct RenderArguments
   std::string Input, Output, Buffers, Stats;
   std::string Backend = "gl";
   int Width = 1280, Height = 720;
-  int Frames = 1; // timed frames of the gl backend, on a camera orbit
+  int Frames = 1;             // timed frames of the gl backend, on a camera orbit
   std::vector<double> Camera; // px, py, pz, fx, fy, fz, ux, uy, uz, angle; empty: framed
   bool Optimize = true;
 };
@@ -77,21 +77,27 @@ bool HasExtension(const std::string& path, const std::string& extension)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], RenderArguments& args)
 {
-  const bool parsed = CommandLine("render")
-    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
-    .AddOption({ "--backend" }, [&](const std::string&, const std::string& v) { args.Backend = v; })
-    .AddOption({ "--size" }, [&](const std::string&, const std::string& v) {
-      ParseImageSize(v, args.Width, args.Height);
-    })
-    .AddOption({ "--frames" }, [&](const std::string& o, const std::string& v) {
-      args.Frames = static_cast<int>(ParseInteger(o, v, 1));
-    })
-    .AddOption({ "--camera" }, [&](const std::string&, const std::string& v) { args.Camera = ParseCamera(v); })
-    .AddFlag({ "--no-optimize" }, [&] { args.Optimize = false; })
-    .AddOption({ "--buffers" }, [&](const std::string&, const std::string& v) { args.Buffers = v; })
-    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
-    .OnWord(CommandLine::One(args.Input, "SCENE"))
-    .Parse(argc, argv);
+  const bool parsed =
+    CommandLine("render")
+      .AddOption(
+        { "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+      .AddOption(
+        { "--backend" }, [&](const std::string&, const std::string& v) { args.Backend = v; })
+      .AddOption({ "--size" },
+        [&](
+          const std::string&, const std::string& v) { ParseImageSize(v, args.Width, args.Height); })
+      .AddOption({ "--frames" },
+        [&](const std::string& o, const std::string& v) {
+          args.Frames = static_cast<int>(ParseInteger(o, v, 1));
+        })
+      .AddOption({ "--camera" },
+        [&](const std::string&, const std::string& v) { args.Camera = ParseCamera(v); })
+      .AddFlag({ "--no-optimize" }, [&] { args.Optimize = false; })
+      .AddOption(
+        { "--buffers" }, [&](const std::string&, const std::string& v) { args.Buffers = v; })
+      .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+      .OnWord(CommandLine::One(args.Input, "SCENE"))
+      .Parse(argc, argv);
   if (!parsed)
   {
     return false;
@@ -164,7 +170,8 @@ double TimeFrame(vtkRenderWindow* window)
   const auto start = std::chrono::steady_clock::now();
   window->Render();
   window->WaitForCompletion();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 
 vtkSmartPointer<vtkImageData> RenderGL(
@@ -174,7 +181,8 @@ vtkSmartPointer<vtkImageData> RenderGL(
   GLScene gl(tree, args.Width, args.Height, true);
   gl.PlaceCamera(args.Camera, tree);
   vtkCamera* camera = gl.Renderer->GetActiveCamera();
-  stats["camera"] = { { "position", std::vector<double>(camera->GetPosition(), camera->GetPosition() + 3) },
+  stats["camera"] = { { "position",
+                        std::vector<double>(camera->GetPosition(), camera->GetPosition() + 3) },
     { "focal_point", std::vector<double>(camera->GetFocalPoint(), camera->GetFocalPoint() + 3) },
     { "view_up", std::vector<double>(camera->GetViewUp(), camera->GetViewUp() + 3) },
     { "view_angle", camera->GetViewAngle() } };
@@ -263,7 +271,8 @@ int RunRender(int argc, char* argv[])
   stats["time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::cout << std::setprecision(6) << "primitives            " << stats["primitives"] << "\n"
-            << "nodes                 " << stats["nodes"] << " (height " << stats["tree_height"] << ")\n"
+            << "nodes                 " << stats["nodes"] << " (height " << stats["tree_height"]
+            << ")\n"
             << "image                 " << args.Width << "x" << args.Height << ", " << hits
             << " pixels hit\n";
   if (args.Backend == "gl")

@@ -46,25 +46,30 @@ void PrintUsage(std::ostream& os)
 bool ParseArguments(int argc, char* argv[], SceneArguments& args)
 {
   const bool parsed = CommandLine("scene")
-    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
-    .AddOption({ "--size" }, [&](const std::string& o, const std::string& v) {
-      args.Size = static_cast<int>(ParseInteger(o, v, 1));
-    })
-    .AddOption({ "--variant" }, [&](const std::string&, const std::string& variant) {
-      if (variant != "a" && variant != "b" && variant != "c")
-      {
-        throw UsageError("--variant needs a, b or c, not '" + variant + "'");
-      }
-      args.Variant = variant[0] - 'a';
-    })
-    .AddOption({ "--seed" }, [&](const std::string& o, const std::string& v) {
-      args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
-    })
-    .AddOption({ "--time" }, [&](const std::string& o, const std::string& v) {
-      args.Time = ParseNumbers(o, v, 1, ',')[0];
-    })
-    .OnWord(CommandLine::One(args.Name, "scene"))
-    .Parse(argc, argv);
+                        .AddOption({ "-o", "--output" },
+                          [&](const std::string&, const std::string& v) { args.Output = v; })
+                        .AddOption({ "--size" },
+                          [&](const std::string& o, const std::string& v) {
+                            args.Size = static_cast<int>(ParseInteger(o, v, 1));
+                          })
+                        .AddOption({ "--variant" },
+                          [&](const std::string&, const std::string& variant) {
+                            if (variant != "a" && variant != "b" && variant != "c")
+                            {
+                              throw UsageError("--variant needs a, b or c, not '" + variant + "'");
+                            }
+                            args.Variant = variant[0] - 'a';
+                          })
+                        .AddOption({ "--seed" },
+                          [&](const std::string& o, const std::string& v) {
+                            args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
+                          })
+                        .AddOption({ "--time" },
+                          [&](const std::string& o, const std::string& v) {
+                            args.Time = ParseNumbers(o, v, 1, ',')[0];
+                          })
+                        .OnWord(CommandLine::One(args.Name, "scene"))
+                        .Parse(argc, argv);
   if (!parsed)
   {
     return false;
@@ -83,8 +88,9 @@ bool ParseArguments(int argc, char* argv[], SceneArguments& args)
   }
   else
   {
-    throw UsageError(args.Name.empty() ? "give a scene: city, cheese or satellites"
-                                       : "unknown scene '" + args.Name + "' (city, cheese, satellites)");
+    throw UsageError(args.Name.empty()
+        ? "give a scene: city, cheese or satellites"
+        : "unknown scene '" + args.Name + "' (city, cheese, satellites)");
   }
   if ((args.Size > 0) == (args.Variant >= 0))
   {
@@ -109,16 +115,18 @@ int RunScene(int argc, char* argv[])
   MessageWindow* messages = MessageWindow::Install();
   vtkNew<vtkCSGTreeSource> source;
   source->SetScene(args.Scene);
-  source->SetSize(args.Size > 0 ? args.Size : vtkCSGTreeSource::GetPaperSize(args.Scene, args.Variant));
+  source->SetSize(
+    args.Size > 0 ? args.Size : vtkCSGTreeSource::GetPaperSize(args.Scene, args.Variant));
   source->SetSeed(args.Seed);
   source->SetTime(args.Time);
   source->Update();
   messages->ThrowIfError("");
   vtkCSGTree* tree = source->GetOutput();
-  std::cout << "scene       " << args.Name << ", size " << source->GetSize() << ", seed " << args.Seed
-            << "\n"
+  std::cout << "scene       " << args.Name << ", size " << source->GetSize() << ", seed "
+            << args.Seed << "\n"
             << "primitives  " << tree->GetNumberOfPrimitives() << "\n"
-            << "nodes       " << tree->GetNumberOfNodes() << " (height " << tree->GetHeight() << ")\n";
+            << "nodes       " << tree->GetNumberOfNodes() << " (height " << tree->GetHeight()
+            << ")\n";
   WriteScene(tree, args.Output, messages);
   std::cout << "wrote       " << args.Output << std::endl;
   return 0;

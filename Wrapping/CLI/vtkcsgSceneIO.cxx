@@ -53,7 +53,6 @@ void WriteStats(const nlohmann::json& stats, const std::string& path)
   }
 }
 
-
 std::vector<double> ParseNumbers(
   const std::string& option, const std::string& text, size_t count, char separator)
 {

@@ -26,7 +26,6 @@ void WriteScene(vtkCSGTree* tree, const std::string& path, MessageWindow* messag
 /** Writes the statistics, indented; throws vtkcsg::Error when the file cannot be written. */
 void WriteStats(const nlohmann::json& stats, const std::string& path);
 
-
 /** `text` as exactly `count` finite numbers separated by `separator`; else a UsageError. */
 std::vector<double> ParseNumbers(
   const std::string& option, const std::string& text, size_t count, char separator);

@@ -48,15 +48,18 @@ void PrintUsage(std::ostream& os)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], ViewArguments& args)
 {
-  const bool parsed = CommandLine("view")
-    .AddOption({ "--size" }, [&](const std::string&, const std::string& v) {
-      ParseImageSize(v, args.Width, args.Height);
-    })
-    .AddOption({ "--camera" }, [&](const std::string&, const std::string& v) { args.Camera = ParseCamera(v); })
-    .AddFlag({ "--no-optimize" }, [&] { args.Optimize = false; })
-    .AddOption({ "--screenshot" }, [&](const std::string&, const std::string& v) { args.Screenshot = v; })
-    .OnWord(CommandLine::One(args.Input, "SCENE"))
-    .Parse(argc, argv);
+  const bool parsed =
+    CommandLine("view")
+      .AddOption({ "--size" },
+        [&](
+          const std::string&, const std::string& v) { ParseImageSize(v, args.Width, args.Height); })
+      .AddOption({ "--camera" },
+        [&](const std::string&, const std::string& v) { args.Camera = ParseCamera(v); })
+      .AddFlag({ "--no-optimize" }, [&] { args.Optimize = false; })
+      .AddOption(
+        { "--screenshot" }, [&](const std::string&, const std::string& v) { args.Screenshot = v; })
+      .OnWord(CommandLine::One(args.Input, "SCENE"))
+      .Parse(argc, argv);
   if (!parsed)
   {
     return false;

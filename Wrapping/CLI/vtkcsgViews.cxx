@@ -55,49 +55,55 @@ void PrintUsage(std::ostream& os)
         "  -h, --help             this text\n";
 }
 
-
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], ViewsArguments& args)
 {
-  const bool parsed = CommandLine("views")
-    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
-    .AddOption({ "--count" }, [&](const std::string& o, const std::string& v) {
-      args.Count = static_cast<int>(ParseInteger(o, v, 1));
-    })
-    .AddOption({ "--size" }, [&](const std::string&, const std::string& size) {
-      ParseImageSize(size, args.Width, args.Height, 8); // silhouettes need a few pixels
-    })
-    .AddOption({ "--distance" }, [&](const std::string&, const std::string& text) {
-      size_t used = 0;
-      try
-      {
-        args.Distance = std::stod(text, &used);
-      }
-      catch (const std::exception&)
-      {
-        used = 0;
-      }
-      if (used == 0 || used != text.size() || !(args.Distance > 1.05))
-      {
-        throw UsageError("--distance needs a number above 1.05, not '" + text + "'");
-      }
-    })
-    .AddOption({ "--rasterizer" }, [&](const std::string&, const std::string& name) {
-      if (name != "vtk" && name != "software")
-      {
-        throw UsageError("--rasterizer is vtk or software, not '" + name + "'");
-      }
-      args.Software = name == "software";
-    })
-    .OnWord(CommandLine::One(args.Input, "MESH"))
-    .Parse(argc, argv);
+  const bool parsed =
+    CommandLine("views")
+      .AddOption(
+        { "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+      .AddOption({ "--count" },
+        [&](const std::string& o, const std::string& v) {
+          args.Count = static_cast<int>(ParseInteger(o, v, 1));
+        })
+      .AddOption({ "--size" },
+        [&](const std::string&, const std::string& size) {
+          ParseImageSize(size, args.Width, args.Height, 8); // silhouettes need a few pixels
+        })
+      .AddOption({ "--distance" },
+        [&](const std::string&, const std::string& text) {
+          size_t used = 0;
+          try
+          {
+            args.Distance = std::stod(text, &used);
+          }
+          catch (const std::exception&)
+          {
+            used = 0;
+          }
+          if (used == 0 || used != text.size() || !(args.Distance > 1.05))
+          {
+            throw UsageError("--distance needs a number above 1.05, not '" + text + "'");
+          }
+        })
+      .AddOption({ "--rasterizer" },
+        [&](const std::string&, const std::string& name) {
+          if (name != "vtk" && name != "software")
+          {
+            throw UsageError("--rasterizer is vtk or software, not '" + name + "'");
+          }
+          args.Software = name == "software";
+        })
+      .OnWord(CommandLine::One(args.Input, "MESH"))
+      .Parse(argc, argv);
   if (!parsed)
   {
     return false;
   }
   if (args.Input.empty() || args.Count == 0 || args.Width == 0 || args.Output.empty())
   {
-    throw UsageError("MESH, --count N, --size WxH and -o DIR are required (see vtkcsg views --help)");
+    throw UsageError(
+      "MESH, --count N, --size WxH and -o DIR are required (see vtkcsg views --help)");
   }
   return true;
 }
@@ -119,8 +125,9 @@ csg::Mesh BuiltInOrRead(const std::string& name, MessageWindow* messages)
   }
   if (!IsMeshFileName(name))
   {
-    throw UsageError("'" + name + "': not a built-in shape (sphere, torus, knot) nor a mesh file "
-                     "(.ply .stl .obj .vtp .off)");
+    throw UsageError("'" + name +
+      "': not a built-in shape (sphere, torus, knot) nor a mesh file "
+      "(.ply .stl .obj .vtp .off)");
   }
   vtkSmartPointer<vtkPolyData> polyData = ReadMesh(name, messages);
   csg::Mesh mesh;

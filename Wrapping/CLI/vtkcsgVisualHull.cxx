@@ -84,35 +84,40 @@ double ParseNumber(const std::string& option, const std::string& text)
 // Returns false when help was asked for.
 bool ParseArguments(int argc, char* argv[], VisualHullArguments& args)
 {
-  const bool parsed = CommandLine("visualhull")
-    .AddOption({ "--images" }, [&](const std::string&, const std::string& v) { args.Images = v; })
-    .AddOption({ "--cameras" }, [&](const std::string&, const std::string& v) { args.Cameras = v; })
-    .AddOption({ "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
-    .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
-    .AddOption({ "--tolerance" }, [&](const std::string& o, const std::string& v) {
-      args.Tolerance = ParseNumber(o, v);
-    })
-    .AddOption({ "--threshold" }, [&](const std::string& o, const std::string& v) {
-      args.Threshold = ParseNumber(o, v);
-    })
-    .AddFlag({ "--invert" }, [&] { args.Invert = true; })
-    .AddOption({ "--near" }, [&](const std::string& o, const std::string& v) { args.Near = ParseNumber(o, v); })
-    .AddOption({ "--far" }, [&](const std::string& o, const std::string& v) { args.Far = ParseNumber(o, v); })
-    .AddOption({ "--box" }, [&](const std::string& o, const std::string& v) {
-      std::stringstream list(v);
-      for (std::string item; std::getline(list, item, ',');)
-      {
-        args.Box.push_back(ParseNumber(o, item));
-      }
-      if (args.Box.size() != 6)
-      {
-        throw UsageError("--box needs 6 numbers x0,y0,z0,x1,y1,z1");
-      }
-    })
-    .AddOption({ "--threads" }, [&](const std::string& o, const std::string& v) {
-      args.Threads = static_cast<int>(ParseNumber(o, v));
-    })
-    .Parse(argc, argv);
+  const bool parsed =
+    CommandLine("visualhull")
+      .AddOption({ "--images" }, [&](const std::string&, const std::string& v) { args.Images = v; })
+      .AddOption(
+        { "--cameras" }, [&](const std::string&, const std::string& v) { args.Cameras = v; })
+      .AddOption(
+        { "-o", "--output" }, [&](const std::string&, const std::string& v) { args.Output = v; })
+      .AddOption({ "--stats" }, [&](const std::string&, const std::string& v) { args.Stats = v; })
+      .AddOption({ "--tolerance" },
+        [&](const std::string& o, const std::string& v) { args.Tolerance = ParseNumber(o, v); })
+      .AddOption({ "--threshold" },
+        [&](const std::string& o, const std::string& v) { args.Threshold = ParseNumber(o, v); })
+      .AddFlag({ "--invert" }, [&] { args.Invert = true; })
+      .AddOption({ "--near" },
+        [&](const std::string& o, const std::string& v) { args.Near = ParseNumber(o, v); })
+      .AddOption({ "--far" },
+        [&](const std::string& o, const std::string& v) { args.Far = ParseNumber(o, v); })
+      .AddOption({ "--box" },
+        [&](const std::string& o, const std::string& v) {
+          std::stringstream list(v);
+          for (std::string item; std::getline(list, item, ',');)
+          {
+            args.Box.push_back(ParseNumber(o, item));
+          }
+          if (args.Box.size() != 6)
+          {
+            throw UsageError("--box needs 6 numbers x0,y0,z0,x1,y1,z1");
+          }
+        })
+      .AddOption({ "--threads" },
+        [&](const std::string& o, const std::string& v) {
+          args.Threads = static_cast<int>(ParseNumber(o, v));
+        })
+      .Parse(argc, argv);
   if (!parsed)
   {
     return false;

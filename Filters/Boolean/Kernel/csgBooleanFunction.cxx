@@ -63,9 +63,9 @@ enum class Kind : uint8_t
 struct Node
 {
   Kind Type = Kind::Input;
-  int Position = 0; // 0-based offset of the node's text, for errors found after parsing
-  int Input = 0;    // Kind::Input
-  int K = 0;        // Kind::MinK
+  int Position = 0;          // 0-based offset of the node's text, for errors found after parsing
+  int Input = 0;             // Kind::Input
+  int K = 0;                 // Kind::MinK
   std::vector<int> Operands; // sub-expressions; always created before this node
   std::vector<int> Inputs;   // n-ary kinds: the sorted inputs given as indices or ranges
 };
@@ -195,8 +195,8 @@ private:
       --this->Nesting;
       return;
     }
-    std::string message = std::string("missing ')'") + alternative + " for '(' at column " +
-      std::to_string(open + 1);
+    std::string message =
+      std::string("missing ')'") + alternative + " for '(' at column " + std::to_string(open + 1);
     if (!this->AtEnd())
     {
       message += ", found " + Quote(this->Peek());
@@ -522,7 +522,7 @@ enum Table : uint8_t
 struct Instruction
 {
   Source From = Source::Input;
-  uint8_t Push = 1;        // 1: push the result; the top then reads 0 and tables ignore it
+  uint8_t Push = 1; // 1: push the result; the top then reads 0 and tables ignore it
   uint8_t Table = Identity;
   int Input = 0;  // Source::Input
   int Mask = 0;   // set sources: offset of the set's mask words
@@ -609,8 +609,8 @@ public:
       {
         const int w = this->Weight[operands[j]];
         weight = nodes[i].Type == Kind::MinK ? std::max(weight, w + static_cast<int>(j))
-          : j == 0                         ? w
-          : std::max(weight, w == weight ? w + 1 : w);
+          : j == 0                           ? w
+                                             : std::max(weight, w == weight ? w + 1 : w);
       }
       this->Weight[i] = weight;
     }

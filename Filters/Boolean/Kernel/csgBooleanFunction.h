@@ -28,7 +28,10 @@ public:
     w = value ? (w | bit) : (w & ~bit);
   }
   int GetNumberOfWords() const { return this->NumberOfWords; }
-  const uint64_t* Words() const { return this->NumberOfWords == 1 ? &this->Inline : this->Heap.data(); }
+  const uint64_t* Words() const
+  {
+    return this->NumberOfWords == 1 ? &this->Inline : this->Heap.data();
+  }
   uint64_t* Words() { return this->NumberOfWords == 1 ? &this->Inline : this->Heap.data(); }
 
 private:

@@ -21,7 +21,8 @@ struct PlaneKey
   int32_t Facet;
   std::array<int64_t, 4> Cell; // of the sorting grid
   uint64_t Hash;               // of Cell, compared first
-  std::array<Int128, 4> Exact; // exact mode: the plane's coefficients over their gcd, same sign rule
+  std::array<Int128, 4>
+    Exact; // exact mode: the plane's coefficients over their gcd, same sign rule
 };
 
 /** Exact mode: the plane's coefficients divided by their greatest common divisor and signed so
@@ -29,7 +30,9 @@ struct PlaneKey
 std::array<Int128, 4> CanonicalPlane(const IntPlane& plane, int8_t& sign)
 {
   using Unsigned = unsigned __int128;
-  auto magnitude = [](Int128 v) { return v < 0 ? -static_cast<Unsigned>(v) : static_cast<Unsigned>(v); };
+  auto magnitude = [](Int128 v) {
+    return v < 0 ? -static_cast<Unsigned>(v) : static_cast<Unsigned>(v);
+  };
   Unsigned divisor = 0;
   for (Int128 c : { plane.n[0], plane.n[1], plane.n[2], plane.d })
   {
@@ -130,7 +133,8 @@ std::vector<Walk> ExcessWalks(const OutputPolygons& p)
       ++j;
     }
     size_t reverse = 0;
-    for (auto it = std::lower_bound(walks.begin(), walks.end(), Walk{ walks[i].To, walks[i].From, 0 });
+    for (auto it =
+           std::lower_bound(walks.begin(), walks.end(), Walk{ walks[i].To, walks[i].From, 0 });
          it != walks.end() && same(*it, walks[i].To, walks[i].From); ++it)
     {
       ++reverse;
@@ -205,8 +209,10 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
     key.Hash = 0;
     for (int64_t c : key.Cell)
     {
-      key.Hash = (key.Hash ^ (static_cast<uint64_t>(c) + 0x9e3779b97f4a7c15ull + (key.Hash << 6) +
-                    (key.Hash >> 2))) * 0xbf58476d1ce4e5b9ull;
+      key.Hash =
+        (key.Hash ^
+          (static_cast<uint64_t>(c) + 0x9e3779b97f4a7c15ull + (key.Hash << 6) + (key.Hash >> 2))) *
+        0xbf58476d1ce4e5b9ull;
     }
   }
   // Exact mode: sorted by the exact plane instead, and only one plane is grouped.
@@ -298,7 +304,8 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
           global.push_back(polygons.Ids[c]);
           local.push_back(Point(polygons, polygons.Ids[c]));
         }
-        loopPoints.push_back(static_cast<int32_t>(std::find(global.begin(), global.end(), polygons.Ids[c]) - global.begin()));
+        loopPoints.push_back(static_cast<int32_t>(
+          std::find(global.begin(), global.end(), polygons.Ids[c]) - global.begin()));
       }
       loopOffsets.push_back(static_cast<int32_t>(loopPoints.size()));
     }
@@ -334,7 +341,8 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
         }
         offsets.push_back(static_cast<int32_t>(loops.size()));
       }
-      failed = failed || !tessellator.Tessellate(offsets, loops, all.data(), normal, triangles[side]);
+      failed =
+        failed || !tessellator.Tessellate(offsets, loops, all.data(), normal, triangles[side]);
     }
     if (failed)
     {
@@ -367,7 +375,8 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
         for (int64_t m : members[g])
         {
           const bool alongNormal = (facetSign[polygons.Facet[m]] > 0) != (polygons.Flipped[m] != 0);
-          if (alongNormal == (side == 0) && Covers(polygons, m, side == 0 ? normal : -normal, centroid))
+          if (alongNormal == (side == 0) &&
+            Covers(polygons, m, side == 0 ? normal : -normal, centroid))
           {
             source = m;
             break;
@@ -531,7 +540,8 @@ void DropExcessSlivers(OutputPolygons& p, double tinyArea)
   for (int64_t k : flat)
   {
     bool excess = true;
-    forEachEdge(k, [&](int64_t a, int64_t b) { excess = excess && walked[slot(a, b)] > walked[slot(b, a)]; });
+    forEachEdge(
+      k, [&](int64_t a, int64_t b) { excess = excess && walked[slot(a, b)] > walked[slot(b, a)]; });
     if (excess)
     {
       removed[k] = 1;
@@ -693,8 +703,8 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
     }
     const int64_t* corner = &p.Ids[p.Offsets[k]];
     const Vec3 first(&out.Points[3 * corner[0]]);
-    const Vec3 normal = Normalized(Cross(
-      Vec3(&out.Points[3 * corner[1]]) - first, Vec3(&out.Points[3 * corner[2]]) - first));
+    const Vec3 normal = Normalized(
+      Cross(Vec3(&out.Points[3 * corner[1]]) - first, Vec3(&out.Points[3 * corner[2]]) - first));
     loopOffsets = { 0, static_cast<int32_t>(loop.size()) };
     triangles.clear();
     if (!tessellator.Tessellate(loopOffsets, loop, corners.data(), normal, triangles))
@@ -708,7 +718,8 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
     }
     for (size_t t = 0; t < triangles.size(); t += 3)
     {
-      const int64_t triangle[3] = { ids[triangles[t]], ids[triangles[t + 1]], ids[triangles[t + 2]] };
+      const int64_t triangle[3] = { ids[triangles[t]], ids[triangles[t + 1]],
+        ids[triangles[t + 2]] };
       add(triangle, 3);
     }
   }

@@ -25,9 +25,18 @@ struct Approx
   double v = 0, m = 0;
   int k = 0;
 };
-Approx operator+(const Approx& a, const Approx& b) { return { a.v + b.v, a.m + b.m, std::max(a.k, b.k) + 1 }; }
-Approx operator-(const Approx& a, const Approx& b) { return { a.v - b.v, a.m + b.m, std::max(a.k, b.k) + 1 }; }
-Approx operator*(const Approx& a, const Approx& b) { return { a.v * b.v, a.m * b.m, a.k + b.k + 1 }; }
+Approx operator+(const Approx& a, const Approx& b)
+{
+  return { a.v + b.v, a.m + b.m, std::max(a.k, b.k) + 1 };
+}
+Approx operator-(const Approx& a, const Approx& b)
+{
+  return { a.v - b.v, a.m + b.m, std::max(a.k, b.k) + 1 };
+}
+Approx operator*(const Approx& a, const Approx& b)
+{
+  return { a.v * b.v, a.m * b.m, a.k + b.k + 1 };
+}
 
 /** A plane coefficient rounded once (IntPlane::Rounded). */
 Approx Rounded(double v)
@@ -218,7 +227,8 @@ void Homogeneous(const ImplicitPoint& x, T (&h)[4], Coefficient coefficient, Coo
 /** Exact homogeneous coordinates. */
 void ExactHomogeneous(const ImplicitPoint& x, Int512 (&h)[4])
 {
-  Homogeneous(x, h, [](const IntPlane& p, int j) { return Wide(j < 3 ? p.n[j] : p.d); },
+  Homogeneous(
+    x, h, [](const IntPlane& p, int j) { return Wide(j < 3 ? p.n[j] : p.d); },
     [](int64_t v) { return Int512(v); });
 }
 }
@@ -233,8 +243,8 @@ PredicateCounts& ThreadPredicateCounts()
 int Side(const IntPlane& plane, const GridPoint& p, const GridPoint& q, const IntPlane& cut)
 {
   const int denominator = Sign(DotDifference(cut, q, p));
-  const int filtered = FilteredSign(
-    Evaluate(cut, q) * Evaluate(plane, p) - Evaluate(cut, p) * Evaluate(plane, q));
+  const int filtered =
+    FilteredSign(Evaluate(cut, q) * Evaluate(plane, p) - Evaluate(cut, p) * Evaluate(plane, q));
   if (filtered != 2)
   {
     ++counts.Filtered;
@@ -245,8 +255,8 @@ int Side(const IntPlane& plane, const GridPoint& p, const GridPoint& q, const In
   return Sign(Wide(eq) * Wide(pp) - Wide(ep) * Wide(pq)) * denominator;
 }
 
-int PerturbedSide(
-  const IntPlane& plane, const GridPoint& p, const GridPoint& q, int segmentMesh, const IntPlane& cut)
+int PerturbedSide(const IntPlane& plane, const GridPoint& p, const GridPoint& q, int segmentMesh,
+  const IntPlane& cut)
 {
   const int side = Side(plane, p, q, cut);
   if (side != 0)
@@ -363,7 +373,8 @@ bool MeetInPoint(const IntPlane& a, const IntPlane& b, const IntPlane& c)
 void Prepare(ImplicitPoint& x)
 {
   Approx h[4];
-  Homogeneous(x, h, [](const IntPlane& p, int j) { return Rounded(p.Rounded[j]); }, Exact);
+  Homogeneous(
+    x, h, [](const IntPlane& p, int j) { return Rounded(p.Rounded[j]); }, Exact);
   x.Rounding = 0;
   for (int i = 0; i < 4; ++i)
   {
@@ -383,7 +394,8 @@ int PerturbedSide(const IntPlane& plane, const ImplicitPoint& x)
     {
       side = side + Rounded(plane.Rounded[i]) * Approx{ x.H[i], x.Magnitude[i], x.Rounding };
     }
-    const int s = FilteredSign(side), w = FilteredSign(Approx{ x.H[3], x.Magnitude[3], x.Rounding });
+    const int s = FilteredSign(side),
+              w = FilteredSign(Approx{ x.H[3], x.Magnitude[3], x.Rounding });
     if (s != 2 && w != 2)
     {
       ++counts.Filtered;
@@ -441,7 +453,8 @@ Vec3 RoundedPosition(const ImplicitPoint& x)
 {
   if (x.Order <= 1)
   {
-    return Vec3(static_cast<double>(x.P.x[0]), static_cast<double>(x.P.x[1]), static_cast<double>(x.P.x[2]));
+    return Vec3(
+      static_cast<double>(x.P.x[0]), static_cast<double>(x.P.x[1]), static_cast<double>(x.P.x[2]));
   }
   const double scale = std::ldexp(1.0, PositionFractionBits);
   Vec3 rounded;
@@ -452,8 +465,9 @@ Vec3 RoundedPosition(const ImplicitPoint& x)
   {
     // The scaled coordinate and its error bound: certain when no half-way point lies within.
     const double value = x.H[i] / w * scale;
-    const double error = scale * (x.Magnitude[i] * (2.0 * x.Rounding * 0x1p-53) +
-                                   std::fabs(x.H[i] / w) * ew) / (std::fabs(w) - ew) +
+    const double error = scale *
+        (x.Magnitude[i] * (2.0 * x.Rounding * 0x1p-53) + std::fabs(x.H[i] / w) * ew) /
+        (std::fabs(w) - ew) +
       std::fabs(value) * 0x1p-50; // the division's and the scaling's own rounding, widely
     const double nearest = std::nearbyint(value);
     decided = std::fabs(std::fabs(value - nearest) - 0.5) > error;
@@ -508,7 +522,8 @@ Vec3 Position(const SnapGrid& grid, const IntPlane& a, const IntPlane& b, const 
   x.Planes[2] = &c;
   Int512 h[4];
   ExactHomogeneous(x, h);
-  const double numerator[3] = { h[0].convert_to<double>(), h[1].convert_to<double>(), h[2].convert_to<double>() };
+  const double numerator[3] = { h[0].convert_to<double>(), h[1].convert_to<double>(),
+    h[2].convert_to<double>() };
   return grid.ToWorld(numerator, h[3].convert_to<double>());
 }
 }

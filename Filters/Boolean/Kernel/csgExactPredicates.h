@@ -45,8 +45,8 @@ void CountPredicates(int64_t& filtered, int64_t& exact, Work&& work)
 int Side(const IntPlane& plane, const GridPoint& p, const GridPoint& q, const IntPlane& cut);
 
 /** The same with the segment belonging to input `segmentMesh`, under the perturbation. */
-int PerturbedSide(
-  const IntPlane& plane, const GridPoint& p, const GridPoint& q, int segmentMesh, const IntPlane& cut);
+int PerturbedSide(const IntPlane& plane, const GridPoint& p, const GridPoint& q, int segmentMesh,
+  const IntPlane& cut);
 
 /** The side of the order-3 vertex where a, b and c meet (their normals are independent). */
 int Side(const IntPlane& plane, const IntPlane& a, const IntPlane& b, const IntPlane& c);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgFacetAssembly.h"
 
-#include "csgLooplets.h"
 #include "csgExactPredicates.h"
+#include "csgLooplets.h"
 #include "csgTessellation.h"
 #include "csgVertexClassification.h"
 
@@ -94,7 +94,8 @@ bool Before(const Topology& t, const std::vector<OutputVertex>& vertices, int32_
   return PerturbedSide(h, ExactVertex(t, vx)) * TripleSign(h, pf, pl) < 0;
 }
 
-bool StrictlyConvex(const std::vector<Vec3>& points, const std::vector<int32_t>& loop, const Vec3& n)
+bool StrictlyConvex(
+  const std::vector<Vec3>& points, const std::vector<int32_t>& loop, const Vec3& n)
 {
   const size_t count = loop.size();
   for (size_t k = 0; k < count; ++k)
@@ -141,7 +142,8 @@ bool SameBoundary(const std::vector<int32_t>& loopOffsets, const std::vector<int
   {
     for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
     {
-      loops.emplace_back(loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]);
+      loops.emplace_back(
+        loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]);
     }
   }
   for (size_t t = 0; t < triangles.size(); t += 3)
@@ -177,8 +179,9 @@ public:
     {
       const Looplet& l = looplets[i];
       this->Keys[i] = { l.InLine, l.InSign,
-        this->T.Exact ? 0.0 : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.InLine)), i,
-        l.Vertex };
+        this->T.Exact ? 0.0
+                      : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.InLine)),
+        i, l.Vertex };
     }
     std::sort(this->Keys.begin(), this->Keys.end(),
       [&](const InKey& a, const InKey& b) { return this->KeyBefore(facet, a, b); });
@@ -241,17 +244,21 @@ private:
   int32_t First(int32_t facet, const Looplet* looplets, int32_t i) const
   {
     const Looplet& l = looplets[i];
-    const double position =
-      this->T.Exact ? 0.0 : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.OutLine));
-    auto before = [&](const InKey& k, const InKey& probe) { return this->KeyBefore(facet, k, probe); };
+    const double position = this->T.Exact
+      ? 0.0
+      : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.OutLine));
+    auto before = [&](const InKey& k, const InKey& probe) {
+      return this->KeyBefore(facet, k, probe);
+    };
     const InKey probe{ l.OutLine, l.OutSign, position, -1, l.Vertex };
     if (l.OutSign > 0)
     {
       // The nearest entry strictly further along the line.
-      auto it = std::upper_bound(this->Keys.begin(), this->Keys.end(), probe, [&](const InKey& p, const InKey& k) {
-        return before(p, k);
-      });
-      return (it != this->Keys.end() && it->Line == l.OutLine && it->Sign == l.OutSign) ? it->Looplet : -1;
+      auto it = std::upper_bound(this->Keys.begin(), this->Keys.end(), probe,
+        [&](const InKey& p, const InKey& k) { return before(p, k); });
+      return (it != this->Keys.end() && it->Line == l.OutLine && it->Sign == l.OutSign)
+        ? it->Looplet
+        : -1;
     }
     auto it = std::lower_bound(this->Keys.begin(), this->Keys.end(), probe, before);
     if (it == this->Keys.begin())
@@ -375,7 +382,8 @@ private:
   {
     Int128 u[3], v[3];
     this->Differences(a, b, c, u, v);
-    collinear = u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
+    collinear =
+      u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
     return Sign(u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
   }
 
@@ -454,7 +462,8 @@ private:
           const int32_t x = loop[k], y = loop[(k + 1) % loop.size()];
           for (const auto& other : loops)
           {
-            const auto v = std::find_if(other.begin(), other.end(), [&](int32_t c) { return inside(c, x, y); });
+            const auto v =
+              std::find_if(other.begin(), other.end(), [&](int32_t c) { return inside(c, x, y); });
             if (v != other.end())
             {
               const int32_t corner = *v, triangle[3] = { x, y, corner };
@@ -473,7 +482,8 @@ private:
     {
       for (size_t i = 0; i < loops[l].size();)
       {
-        const auto j = std::find(loops[l].begin() + static_cast<std::ptrdiff_t>(i) + 1, loops[l].end(), loops[l][i]);
+        const auto j = std::find(
+          loops[l].begin() + static_cast<std::ptrdiff_t>(i) + 1, loops[l].end(), loops[l][i]);
         if (j == loops[l].end())
         {
           ++i;
@@ -528,8 +538,8 @@ private:
     }
     auto tessellate = [&] {
       this->Tessellated.clear();
-      return tessellator.Tessellate(this->LoopOffsets, this->LoopPoints, this->Positions.data(),
-        normal, this->Tessellated);
+      return tessellator.Tessellate(
+        this->LoopOffsets, this->LoopPoints, this->Positions.data(), normal, this->Tessellated);
     };
     bool tessellated = tessellate();
     if (tessellated && !this->Same.empty() &&
@@ -589,12 +599,13 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
 {
   const size_t groupCount = groups.Offsets.size() - 1;
   std::vector<Vec3> positions(vertices.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, vertices.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t v = r.begin(); v < r.end(); ++v)
-    {
-      positions[v] = vertices[v].Position;
-    }
-  });
+  tbb::parallel_for(
+    tbb::blocked_range<size_t>(0, vertices.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t v = r.begin(); v < r.end(); ++v)
+      {
+        positions[v] = vertices[v].Position;
+      }
+    });
   // Exact mode: vertices at one output position are one output point (positions are rounded
   // exactly, so the same point always gets the same one).
   std::vector<int32_t> same;
@@ -602,8 +613,11 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
   {
     std::vector<int32_t> order(vertices.size());
     std::iota(order.begin(), order.end(), 0);
-    auto key = [&](int32_t v) { return std::make_tuple(positions[v].x, positions[v].y, positions[v].z, v); };
-    tbb::parallel_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return key(a) < key(b); });
+    auto key = [&](int32_t v) {
+      return std::make_tuple(positions[v].x, positions[v].y, positions[v].z, v);
+    };
+    tbb::parallel_sort(
+      order.begin(), order.end(), [&](int32_t a, int32_t b) { return key(a) < key(b); });
     same.resize(vertices.size());
     for (size_t k = 0; k < order.size(); ++k)
     {
@@ -621,24 +635,26 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
   // them (the whole topology) to construct from.
   tbb::enumerable_thread_specific<FacetBuilder> builders(
     [&] { return FacetBuilder(topology, vertices, positions, same, outputTriangles); });
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, blockCount, 1), [&](const tbb::blocked_range<size_t>& r) {
-    FacetBuilder& builder = builders.local();
-    Tessellator& tessellator = tessellators.local();
-    for (size_t block = r.begin(); block < r.end(); ++block)
-    {
-      FacetOutput& out = outputs[block];
-      for (size_t g = block * blockSize; g < std::min(groupCount, (block + 1) * blockSize); ++g)
+  tbb::parallel_for(
+    tbb::blocked_range<size_t>(0, blockCount, 1), [&](const tbb::blocked_range<size_t>& r) {
+      FacetBuilder& builder = builders.local();
+      Tessellator& tessellator = tessellators.local();
+      for (size_t block = r.begin(); block < r.end(); ++block)
       {
-        Looplet* begin = groups.Looplets.data() + groups.Offsets[g];
-        Looplet* end = groups.Looplets.data() + groups.Offsets[g + 1];
-        std::sort(begin, end);
-        end = std::unique(begin, end, [](const Looplet& a, const Looplet& b) { return a.SameAs(b); });
-        out.Looplets += end - begin;
-        CountPredicates(out.PredicatesFiltered, out.PredicatesExact,
-          [&] { builder.Build(begin, static_cast<int32_t>(end - begin), tessellator, out); });
+        FacetOutput& out = outputs[block];
+        for (size_t g = block * blockSize; g < std::min(groupCount, (block + 1) * blockSize); ++g)
+        {
+          Looplet* begin = groups.Looplets.data() + groups.Offsets[g];
+          Looplet* end = groups.Looplets.data() + groups.Offsets[g + 1];
+          std::sort(begin, end);
+          end =
+            std::unique(begin, end, [](const Looplet& a, const Looplet& b) { return a.SameAs(b); });
+          out.Looplets += end - begin;
+          CountPredicates(out.PredicatesFiltered, out.PredicatesExact,
+            [&] { builder.Build(begin, static_cast<int32_t>(end - begin), tessellator, out); });
+        }
       }
-    }
-  });
+    });
 
   // Concatenated in block order, each block's share placed by a prefix sum and copied (and
   // freed) in parallel.
@@ -660,20 +676,21 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
   result.Offsets.resize(polygonStart[blockCount] + 1);
   result.Facet.resize(polygonStart[blockCount]);
   result.Flipped.resize(polygonStart[blockCount]);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, blockCount, 4), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t b = r.begin(); b < r.end(); ++b)
-    {
-      FacetOutput& o = outputs[b];
-      std::copy(o.Vertices.begin(), o.Vertices.end(), result.Vertices.begin() + vertexStart[b]);
-      std::copy(o.Facet.begin(), o.Facet.end(), result.Facet.begin() + polygonStart[b]);
-      std::copy(o.Flipped.begin(), o.Flipped.end(), result.Flipped.begin() + polygonStart[b]);
-      for (size_t p = 1; p < o.Offsets.size(); ++p)
+  tbb::parallel_for(
+    tbb::blocked_range<size_t>(0, blockCount, 4), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t b = r.begin(); b < r.end(); ++b)
       {
-        result.Offsets[polygonStart[b] + static_cast<int64_t>(p)] = vertexStart[b] + o.Offsets[p];
+        FacetOutput& o = outputs[b];
+        std::copy(o.Vertices.begin(), o.Vertices.end(), result.Vertices.begin() + vertexStart[b]);
+        std::copy(o.Facet.begin(), o.Facet.end(), result.Facet.begin() + polygonStart[b]);
+        std::copy(o.Flipped.begin(), o.Flipped.end(), result.Flipped.begin() + polygonStart[b]);
+        for (size_t p = 1; p < o.Offsets.size(); ++p)
+        {
+          result.Offsets[polygonStart[b] + static_cast<int64_t>(p)] = vertexStart[b] + o.Offsets[p];
+        }
+        o = FacetOutput{}; // freed here, in parallel, not one by one at the end
       }
-      o = FacetOutput{}; // freed here, in parallel, not one by one at the end
-    }
-  });
+    });
   return result;
 }
 }

@@ -16,9 +16,9 @@ struct AssembledFacets
   std::vector<int32_t> Vertices;
   std::vector<int32_t> Facet;
   std::vector<uint8_t> Flipped;
-  int64_t Looplets = 0; // distinct looplets assembled
-  int64_t Loops = 0;  // loops built (an output facet may have several: holes, pieces)
-  int64_t Errors = 0; // looplets left without a successor, loops that could not be tessellated
+  int64_t Looplets = 0;  // distinct looplets assembled
+  int64_t Loops = 0;     // loops built (an output facet may have several: holes, pieces)
+  int64_t Errors = 0;    // looplets left without a successor, loops that could not be tessellated
   int64_t Collapsed = 0; // exact mode: loops with fewer than 3 output points (no area at ε = 0)
   int64_t PredicatesFiltered = 0, PredicatesExact = 0; // exact mode: ordering along lines
 };

@@ -33,19 +33,43 @@ struct Vec3
 // Indexing through member pointers: one load where a chain of compares would test the axis
 // (the split and clipping loops index by axis).
 inline constexpr double Vec3::*Vec3Coordinates[3] = { &Vec3::x, &Vec3::y, &Vec3::z };
-inline double Vec3::operator[](int i) const { return this->*Vec3Coordinates[i]; }
-inline double& Vec3::operator[](int i) { return this->*Vec3Coordinates[i]; }
+inline double Vec3::operator[](int i) const
+{
+  return this->*Vec3Coordinates[i];
+}
+inline double& Vec3::operator[](int i)
+{
+  return this->*Vec3Coordinates[i];
+}
 
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }
-inline Vec3 operator-(const Vec3& a) { return { -a.x, -a.y, -a.z }; }
-inline Vec3 operator*(double s, const Vec3& a) { return { s * a.x, s * a.y, s * a.z }; }
-inline double Dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 operator+(const Vec3& a, const Vec3& b)
+{
+  return { a.x + b.x, a.y + b.y, a.z + b.z };
+}
+inline Vec3 operator-(const Vec3& a, const Vec3& b)
+{
+  return { a.x - b.x, a.y - b.y, a.z - b.z };
+}
+inline Vec3 operator-(const Vec3& a)
+{
+  return { -a.x, -a.y, -a.z };
+}
+inline Vec3 operator*(double s, const Vec3& a)
+{
+  return { s * a.x, s * a.y, s * a.z };
+}
+inline double Dot(const Vec3& a, const Vec3& b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline Vec3 Cross(const Vec3& a, const Vec3& b)
 {
   return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
 }
-inline double Norm(const Vec3& a) { return std::sqrt(Dot(a, a)); }
+inline double Norm(const Vec3& a)
+{
+  return std::sqrt(Dot(a, a));
+}
 inline Vec3 Normalized(const Vec3& a)
 {
   const double n = Norm(a);
@@ -94,8 +118,8 @@ struct Box
   bool Empty() const { return !(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z); }
   bool Overlaps(const Box& b) const
   {
-    return lo.x <= b.hi.x && b.lo.x <= hi.x && lo.y <= b.hi.y && b.lo.y <= hi.y &&
-      lo.z <= b.hi.z && b.lo.z <= hi.z;
+    return lo.x <= b.hi.x && b.lo.x <= hi.x && lo.y <= b.hi.y && b.lo.y <= hi.y && lo.z <= b.hi.z &&
+      b.lo.z <= hi.z;
   }
   Box Intersection(const Box& b) const
   {

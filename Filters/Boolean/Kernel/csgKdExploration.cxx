@@ -34,8 +34,8 @@ constexpr double ClipSlack = 1.0;
  * input towards +x, +y, +z, so a facet whose corners are all at or above s is above it, and
  * the polygon test below errs towards both.
  */
-Side Classify(const Topology& t, int32_t f, const Box& region, int axis, double s,
-  std::vector<Vec3>& polygon)
+Side Classify(
+  const Topology& t, int32_t f, const Box& region, int axis, double s, std::vector<Vec3>& polygon)
 {
   const Box& b = t.FacetBounds[f];
   if (b.hi[axis] < s)
@@ -213,8 +213,8 @@ private:
     if (static_cast<int64_t>(count) >= this->Options.ParallelSplitSize)
     {
       // Top levels: too few tasks exist yet, so the split pass itself runs in parallel.
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 4096),
-        [&](const tbb::blocked_range<size_t>& r) {
+      tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, count, 4096), [&](const tbb::blocked_range<size_t>& r) {
           thread_local std::vector<Vec3> polygon;
           for (size_t k = r.begin(); k < r.end(); ++k)
           {
@@ -228,7 +228,8 @@ private:
       thread_local std::vector<Vec3> polygon; // scratch: one split after another
       for (size_t k = 0; k < count; ++k)
       {
-        sides[k] = static_cast<uint8_t>(Classify(this->T, cell.Facets[k], cell.Region, axis, s, polygon));
+        sides[k] =
+          static_cast<uint8_t>(Classify(this->T, cell.Facets[k], cell.Region, axis, s, polygon));
       }
     }
     Box facetBounds[2];
@@ -289,13 +290,15 @@ private:
           {
             ++k;
           }
-          const bool active = k < child.Facets.size() && child.Facets[k] < this->T.MeshFacetBegin[m + 1];
+          const bool active =
+            k < child.Facets.size() && child.Facets[k] < this->T.MeshFacetBegin[m + 1];
           if (!active)
           {
             child.Indicator.Known.Set(m, true);
             if (this->T.Exact)
             {
-              child.Indicator.Value.Set(m, this->T.Winding.Inside(this->T, m, exactProbe, gridProbe));
+              child.Indicator.Value.Set(
+                m, this->T.Winding.Inside(this->T, m, exactProbe, gridProbe));
               continue;
             }
             if (targets[m].Facet < 0)

@@ -13,8 +13,8 @@ namespace csg
 {
 struct KdExplorationOptions
 {
-  int LeafSize = 20;            // F_max
-  int ParallelThreshold = 80;   // cells with fewer facets are explored sequentially
+  int LeafSize = 20;               // F_max
+  int ParallelThreshold = 80;      // cells with fewer facets are explored sequentially
   int ParallelSplitSize = 1 << 15; // cells with more facets split with a parallel loop
   int MaxDepth = 60;
   int MaxStalledSplits = 3;

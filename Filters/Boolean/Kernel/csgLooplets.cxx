@@ -42,7 +42,8 @@ Vec3 SectorMiddle(const Vec3& n, const Vec3& from, const Vec3& to)
 /** Ray along the edge of `slot` of facet `f` from `from` toward point `toward`. */
 Ray EdgeRay(const Topology& t, int32_t slot, int32_t from, int32_t toward)
 {
-  return { t.Points[toward] - t.Points[from], t.FacetNeighbors[slot], int8_t(toward > from ? 1 : -1) };
+  return { t.Points[toward] - t.Points[from], t.FacetNeighbors[slot],
+    int8_t(toward > from ? 1 : -1) };
 }
 
 /** Ray along the intersection of facet f with facet g, pointing to the side where `side` > 0. */
@@ -61,8 +62,7 @@ Ray CrossingRay(const Topology& t, int32_t f, int32_t g, const Vec3& side)
  */
 template <class Classify>
 void EmitFacetLooplets(const Topology& t, int32_t f, const Ray* rays, int count, bool cyclic,
-  LocalFunction& fn, Classify&& classify, int32_t vertexIndex,
-  LoopletList& out)
+  LocalFunction& fn, Classify&& classify, int32_t vertexIndex, LoopletList& out)
 {
   const int mesh = t.FacetMesh[f];
   const int sectors = cyclic ? count : count - 1;
@@ -180,7 +180,8 @@ void GenerateLooplets(const Topology& t, const OutputVertex& v, int32_t vertexIn
       const int32_t prevSlot = slot > t.Begin(f) ? slot - 1 : t.End(f) - 1;
       const Ray rays[2] = { EdgeRay(t, slot, p, t.SlotEnd(f, slot)),
         EdgeRay(t, prevSlot, p, t.FacetPoints[prevSlot]) };
-      EmitFacetLooplets(t, f, rays, 2, false, fn, [](int, auto) {}, vertexIndex, out);
+      EmitFacetLooplets(
+        t, f, rays, 2, false, fn, [](int, auto) {}, vertexIndex, out);
     }
     return;
   }
@@ -212,18 +213,21 @@ void GenerateLooplets(const Topology& t, const OutputVertex& v, int32_t vertexIn
       sigma = Sign(along);
     }
     auto crossing = [&](int32_t f, int32_t g, const Vec3& side, int sense) {
-      return t.Exact ? CrossingRay(t, f, g, static_cast<double>(sense) * Cross(t.Planes[f].n, t.Planes[g].n))
-                     : CrossingRay(t, f, g, side);
+      return t.Exact
+        ? CrossingRay(t, f, g, static_cast<double>(sense) * Cross(t.Planes[f].n, t.Planes[g].n))
+        : CrossingRay(t, f, g, side);
     };
 
     // The facets of the edge: a half-disk cut by the crossing facet f2 (its sector 0 lies
     // toward b in f1, toward a in f3).
     auto sideOfF2 = [&](int towardB) {
       return [&, towardB](int sector, auto middle) {
-        fn.Set(facetMesh, t.Exact ? (sector == 0) == towardB ? sigma < 0 : sigma > 0 : Dot(middle(), n2) < 0);
+        fn.Set(facetMesh,
+          t.Exact ? (sector == 0) == towardB ? sigma < 0 : sigma > 0 : Dot(middle(), n2) < 0);
       };
     };
-    const Ray rays1[3] = { EdgeRay(t, slot, a, b), crossing(f1, f2, into1, sigma), EdgeRay(t, slot, b, a) };
+    const Ray rays1[3] = { EdgeRay(t, slot, a, b), crossing(f1, f2, into1, sigma),
+      EdgeRay(t, slot, b, a) };
     EmitFacetLooplets(t, f1, rays1, 3, false, fn, sideOfF2(1), vertexIndex, out);
     const Ray rays3[3] = { EdgeRay(t, slot3, b, a), crossing(f3, f2, into3, -sigma),
       EdgeRay(t, slot3, a, b) };

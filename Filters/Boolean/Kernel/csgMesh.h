@@ -15,9 +15,11 @@ namespace csg
  */
 struct Mesh
 {
-  std::vector<double> Points;          // x0 y0 z0 x1 y1 z1 ...
-  std::vector<int64_t> FacetOffsets{ 0 }; // facet f uses FacetVertices[FacetOffsets[f] .. FacetOffsets[f+1])
-  std::vector<int64_t> FacetVertices;  // point ids
+  std::vector<double> Points; // x0 y0 z0 x1 y1 z1 ...
+  std::vector<int64_t> FacetOffsets{
+    0
+  }; // facet f uses FacetVertices[FacetOffsets[f] .. FacetOffsets[f+1])
+  std::vector<int64_t> FacetVertices; // point ids
 
   int64_t GetNumberOfPoints() const { return static_cast<int64_t>(Points.size() / 3); }
   int64_t GetNumberOfFacets() const { return static_cast<int64_t>(FacetOffsets.size()) - 1; }

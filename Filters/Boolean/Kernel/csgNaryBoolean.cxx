@@ -50,12 +50,12 @@ void MergeBuffers(const Topology& t, std::vector<ExplorationBuffers>& buffers,
   {
     for (size_t v = 0; v < buffers[b].Vertices.size(); ++v)
     {
-      entries.push_back({ &buffers[b].Vertices[v], static_cast<int32_t>(b), static_cast<int32_t>(v) });
+      entries.push_back(
+        { &buffers[b].Vertices[v], static_cast<int32_t>(b), static_cast<int32_t>(v) });
     }
   }
-  tbb::parallel_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return *a.Vertex < *b.Vertex;
-  });
+  tbb::parallel_sort(entries.begin(), entries.end(),
+    [](const Entry& a, const Entry& b) { return *a.Vertex < *b.Vertex; });
   std::vector<std::vector<int32_t>> renumber(buffers.size());
   for (size_t b = 0; b < buffers.size(); ++b)
   {
@@ -270,7 +270,8 @@ void DropUnusedPoints(NaryBooleanResult& result)
     if (renumber[id] < 0)
     {
       renumber[id] = static_cast<int64_t>(points.size() / 3);
-      points.insert(points.end(), result.Points.begin() + 3 * id, result.Points.begin() + 3 * id + 3);
+      points.insert(
+        points.end(), result.Points.begin() + 3 * id, result.Points.begin() + 3 * id + 3);
     }
     id = renumber[id];
   }
@@ -292,7 +293,8 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
 
   Topology topology;
   Jitter jitter;
-  result.ErrorMessage = BuildTopology(inputs, options.Jitter, options.Seed, options.Exact, topology, jitter);
+  result.ErrorMessage =
+    BuildTopology(inputs, options.Jitter, options.Seed, options.Exact, topology, jitter);
   if (!result.ErrorMessage.empty())
   {
     return;
@@ -356,17 +358,19 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
     id = renumber[id];
   }
   output.Points.resize(3 * used.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, used.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t k = r.begin(); k < r.end(); ++k)
-    {
-      const OutputVertex& v = vertices[used[k]];
-      const double steps[3] = { v.Position.x, v.Position.y, v.Position.z };
-      const Vec3 x = topology.Exact ? topology.Grid.ToWorld(steps, 1.0) : InputFramePosition(topology, jitter, v);
-      output.Points[3 * k] = x.x;
-      output.Points[3 * k + 1] = x.y;
-      output.Points[3 * k + 2] = x.z;
-    }
-  });
+  tbb::parallel_for(
+    tbb::blocked_range<size_t>(0, used.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t k = r.begin(); k < r.end(); ++k)
+      {
+        const OutputVertex& v = vertices[used[k]];
+        const double steps[3] = { v.Position.x, v.Position.y, v.Position.z };
+        const Vec3 x = topology.Exact ? topology.Grid.ToWorld(steps, 1.0)
+                                      : InputFramePosition(topology, jitter, v);
+        output.Points[3 * k] = x.x;
+        output.Points[3 * k + 1] = x.y;
+        output.Points[3 * k + 2] = x.z;
+      }
+    });
   output.Offsets = std::move(facets.Offsets);
   output.Ids.assign(facets.Vertices.begin(), facets.Vertices.end());
   output.Facet = std::move(facets.Facet);
@@ -414,8 +418,8 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
     const NaryBooleanStatistics kept = stats;
     result = NaryBooleanResult();
     result.Statistics = kept;
-    result.ErrorMessage = "the result failed its own check (" + failed +
-      "): no output rather than a wrong one";
+    result.ErrorMessage =
+      "the result failed its own check (" + failed + "): no output rather than a wrong one";
     return;
   }
   result.Ok = true;
@@ -426,13 +430,15 @@ NaryBooleanResult ComputeNaryBoolean(
   const std::vector<Mesh>& inputs, const BooleanFunction& f, const NaryBooleanOptions& options)
 {
   NaryBooleanResult result;
-  const int threads = options.NumberOfThreads > 0 ? options.NumberOfThreads
-                                                  : tbb::this_task_arena::max_concurrency();
+  const int threads =
+    options.NumberOfThreads > 0 ? options.NumberOfThreads : tbb::this_task_arena::max_concurrency();
   result.Statistics.Threads = threads;
   tbb::task_arena arena(threads);
   std::atomic<int64_t> processed{ 0 };
   std::atomic<bool> abort{ false };
-  auto work = [&] { arena.execute([&] { Compute(inputs, f, options, processed, abort, result); }); };
+  auto work = [&] {
+    arena.execute([&] { Compute(inputs, f, options, processed, abort, result); });
+  };
   if (!options.Progress)
   {
     work();

@@ -16,15 +16,15 @@ namespace csg
 {
 struct NaryBooleanOptions
 {
-  int NumberOfThreads = 0;      // 0: all hardware threads
-  bool Jitter = true;           // random per-mesh translation + global rotation, reverted on output
+  int NumberOfThreads = 0; // 0: all hardware threads
+  bool Jitter = true;      // random per-mesh translation + global rotation, reverted on output
   /** Exact predicates on the snapped grid with symbolic perturbation instead of the jitter
    * (which is then off): the exact kernel, while it replaces the floating-point one. */
   bool Exact = false;
-  uint64_t Seed = 0;            // seed of the jitter
-  int LeafSize = 20;            // F_max: brute-force CSGVERTICES at or below this many facets
-  int ParallelThreshold = 80;   // cells with fewer facets are explored sequentially
-  bool OutputTriangles = true;  // false keeps convex output facets as polygons
+  uint64_t Seed = 0;           // seed of the jitter
+  int LeafSize = 20;           // F_max: brute-force CSGVERTICES at or below this many facets
+  int ParallelThreshold = 80;  // cells with fewer facets are explored sequentially
+  bool OutputTriangles = true; // false keeps convex output facets as polygons
   /** Called with a fraction in [0, 1]; returning false aborts (the result is then empty). */
   std::function<bool(double)> Progress;
 };
@@ -36,17 +36,17 @@ struct NaryBooleanStatistics
   double FacetsSeconds = 0;     // looplets, facet assembly and tessellation (§5)
   double TotalSeconds = 0;
   int64_t InputFacets = 0;
-  int64_t KdNodes = 0;          // cells visited
-  int64_t KdLeaves = 0;         // cells where CSGVERTICES ran
-  int64_t KdPrunedCells = 0;    // f(I(c)) decided
-  int64_t KdCopiedCells = 0;    // one input undecided: its facets copied
+  int64_t KdNodes = 0;       // cells visited
+  int64_t KdLeaves = 0;      // cells where CSGVERTICES ran
+  int64_t KdPrunedCells = 0; // f(I(c)) decided
+  int64_t KdCopiedCells = 0; // one input undecided: its facets copied
   int KdMaxDepth = 0;
   std::array<int64_t, 3> VerticesByOrder{ { 0, 0, 0 } };
   int64_t Looplets = 0;
-  int64_t OutputFacets = 0;     // loops with holes, before tessellation
-  int64_t Errors = 0;           // inconsistencies met (unclosed loops, failed tessellations, ...)
-  int64_t CollapsedVertices = 0; // merged where degenerate inputs made features vanish
-  int64_t CollapsedFacets = 0;   // exact mode: pieces of no area once rounded, left out
+  int64_t OutputFacets = 0;       // loops with holes, before tessellation
+  int64_t Errors = 0;             // inconsistencies met (unclosed loops, failed tessellations, ...)
+  int64_t CollapsedVertices = 0;  // merged where degenerate inputs made features vanish
+  int64_t CollapsedFacets = 0;    // exact mode: pieces of no area once rounded, left out
   int64_t PredicatesFiltered = 0; // exact mode: side tests the floating-point filter decided
   int64_t PredicatesExact = 0;    // ... and those it could not, decided in integers
   int Threads = 1;
@@ -60,9 +60,9 @@ struct NaryBooleanResult
   std::vector<double> Points;
   std::vector<int64_t> PolygonOffsets{ 0 };
   std::vector<int64_t> PolygonVertices;
-  std::vector<int32_t> InputIndex;   // per polygon: which input mesh the facet belongs to
-  std::vector<int64_t> InputCellId;  // per polygon: the facet's cell id in that input
-  std::vector<uint8_t> Flipped;      // per polygon: 1 where orientation is reversed (F^-)
+  std::vector<int32_t> InputIndex;  // per polygon: which input mesh the facet belongs to
+  std::vector<int64_t> InputCellId; // per polygon: the facet's cell id in that input
+  std::vector<uint8_t> Flipped;     // per polygon: 1 where orientation is reversed (F^-)
   NaryBooleanStatistics Statistics;
 
   int64_t GetNumberOfPolygons() const { return static_cast<int64_t>(PolygonOffsets.size()) - 1; }

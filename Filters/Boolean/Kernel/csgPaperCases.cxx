@@ -50,9 +50,9 @@ public:
     const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
     const double w = a * std::sin(u2), x = a * std::cos(u2), y = b * std::sin(u3),
                  z = b * std::cos(u3);
-    return { 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y) };
+    return { 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 2 * (x * y + w * z),
+      1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 2 * (x * z - w * y), 2 * (y * z + w * x),
+      1 - 2 * (x * x + y * y) };
   }
 
 private:
@@ -86,8 +86,7 @@ PaperCase MakeT1(const std::string& name, uint64_t seed, int majorSegments, int 
     const Vec3 axis = random.Direction();
     const double major = random.Uniform(0.4, 0.8);
     const double minor = major * random.Uniform(0.15, 0.35);
-    c.Inputs.push_back(
-      MakeTorus(center, axis.data(), major, minor, majorSegments, minorSegments));
+    c.Inputs.push_back(MakeTorus(center, axis.data(), major, minor, majorSegments, minorSegments));
   }
   c.Description = "50 random tori, union of the first 25 minus union of the last 25 (" +
     std::to_string(50 * majorSegments * minorSegments) + " facets)";
@@ -185,8 +184,7 @@ Mesh MakeUVSphere(const double center[3], double radius, int slices, int stacks)
     {
       const double phi = 2 * Pi * j / slices;
       mesh.AddPoint(center[0] + radius * std::sin(theta) * std::cos(phi),
-        center[1] + radius * std::sin(theta) * std::sin(phi),
-        center[2] + radius * std::cos(theta));
+        center[1] + radius * std::sin(theta) * std::sin(phi), center[2] + radius * std::cos(theta));
     }
   }
   const int64_t south = mesh.AddPoint(center[0], center[1], center[2] - radius);
@@ -209,8 +207,8 @@ Mesh MakeUVSphere(const double center[3], double radius, int slices, int stacks)
   return mesh;
 }
 
-Mesh MakeTorus(const double center[3], const double axis[3], double majorRadius,
-  double minorRadius, int majorSegments, int minorSegments)
+Mesh MakeTorus(const double center[3], const double axis[3], double majorRadius, double minorRadius,
+  int majorSegments, int minorSegments)
 {
   // Right-handed frame (e1, e2, a); e1 is built from the coordinate axis least aligned with a.
   const Vec3 a = Normalized({ axis[0], axis[1], axis[2] });

@@ -14,8 +14,8 @@ namespace csg
 Mesh MakeBox(const double min[3], const double max[3]);
 Mesh MakeUVSphere(const double center[3], double radius, int slices, int stacks);
 /** Torus around `axis` (any direction) through `center`; quads, `major` x `minor` segments. */
-Mesh MakeTorus(const double center[3], const double axis[3], double majorRadius,
-  double minorRadius, int majorSegments, int minorSegments);
+Mesh MakeTorus(const double center[3], const double axis[3], double majorRadius, double minorRadius,
+  int majorSegments, int minorSegments);
 
 /** A benchmark case of the QuickCSG paper (§8): inputs and the expression over them. */
 struct PaperCase

@@ -150,7 +150,7 @@ PolygonShape ClassifyPolygon(const GridPoint* corners, int count)
   if (count == 3)
   {
     return PlaneThrough(o, corners[1], corners[2], -1).Degenerate() ? PolygonShape::ZeroArea
-                                                                     : PolygonShape::Convex;
+                                                                    : PolygonShape::Convex;
   }
   // Two corners spanning a plane with corner 0, if any.
   IntPlane plane;

@@ -73,7 +73,10 @@ struct IntPlane
     }
     this->Rounded[3] = static_cast<double>(this->d);
   }
-  Int128 Eval(const GridPoint& p) const { return n[0] * p.x[0] + n[1] * p.x[1] + n[2] * p.x[2] + d; }
+  Int128 Eval(const GridPoint& p) const
+  {
+    return n[0] * p.x[0] + n[1] * p.x[1] + n[2] * p.x[2] + d;
+  }
   bool Degenerate() const { return n[0] == 0 && n[1] == 0 && n[2] == 0; }
 };
 

@@ -51,7 +51,9 @@ std::string CheckClosedOriented(
   std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<EdgeUse> uses(ids.size());
   std::vector<int64_t> fill(start.begin(), start.end() - 1);
-  forEachEdge([&](int64_t a, int64_t b) { uses[fill[std::min(a, b)]++] = { std::max(a, b), a < b }; });
+  forEachEdge([&](int64_t a, int64_t b) {
+    uses[fill[std::min(a, b)]++] = { std::max(a, b), a < b };
+  });
 
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, numberOfPoints, 4096),
     [&](const tbb::blocked_range<int64_t>& r) {

@@ -24,15 +24,16 @@ struct Tessellator::Internal
   int32_t FirstCreated = 0;
   bool Snap = false; // a crossing takes its nearest loop point instead of failing
   std::vector<int32_t>* BoundaryOffsets = nullptr; // set in boundary-only mode
-  const Vec3* Points = nullptr; // of the loops being run ...
-  int32_t PointCount = 0;       // ... as many as they name
+  const Vec3* Points = nullptr;                    // of the loops being run ...
+  int32_t PointCount = 0;                          // ... as many as they name
   const std::vector<int32_t>* LoopOffsets = nullptr;
   const std::vector<int32_t>* LoopPoints = nullptr;
   Vec3 Normal;
 
   const Vec3& At(intptr_t id) const
   {
-    return id < this->FirstCreated || !this->Created ? this->Points[id] : (*this->Created)[id - this->FirstCreated];
+    return id < this->FirstCreated || !this->Created ? this->Points[id]
+                                                     : (*this->Created)[id - this->FirstCreated];
   }
 
   bool Run(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
@@ -217,7 +218,8 @@ void FlipToDelaunay(const std::vector<int32_t>& loopOffsets, const std::vector<i
   auto next = [](size_t c) { return c % 3 == 2 ? c - 2 : c + 1; };
   auto previous = [](size_t c) { return c % 3 == 0 ? c + 2 : c - 1; };
   auto key = [](int32_t a, int32_t b) {
-    const auto lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
+    const auto lo = static_cast<uint32_t>(std::min(a, b)),
+               hi = static_cast<uint32_t>(std::max(a, b));
     return (static_cast<uint64_t>(lo) << 32) | hi;
   };
   // Scratch kept per thread from one facet to the next.
@@ -236,7 +238,8 @@ void FlipToDelaunay(const std::vector<int32_t>& loopOffsets, const std::vector<i
   {
     for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
     {
-      loopEdges.push_back(key(loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]));
+      loopEdges.push_back(
+        key(loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]));
     }
   }
   std::sort(loopEdges.begin(), loopEdges.end());
@@ -457,7 +460,8 @@ bool Tessellator::Tessellate(const std::vector<int32_t>& loopOffsets,
   this->Impl->Created = nullptr;
   if (!(count >= 3 && count <= 64 &&
         ClipEars(&loopPoints[loopOffsets[0]], count, points, normal, triangles)) &&
-    !this->Impl->Run(loopOffsets, loopPoints, points, normal, GLU_TESS_WINDING_POSITIVE, triangles) &&
+    !this->Impl->Run(
+      loopOffsets, loopPoints, points, normal, GLU_TESS_WINDING_POSITIVE, triangles) &&
     !this->Impl->RunSnapped(loopOffsets, loopPoints, points, normal, triangles))
   {
     return false;
@@ -500,7 +504,8 @@ bool Tessellator::Internal::Run(const std::vector<int32_t>& loopOffsets,
   this->Points = points;
   this->LoopOffsets = &loopOffsets;
   this->LoopPoints = &loopPoints;
-  this->PointCount = loopPoints.empty() ? 0 : 1 + *std::max_element(loopPoints.begin(), loopPoints.end());
+  this->PointCount =
+    loopPoints.empty() ? 0 : 1 + *std::max_element(loopPoints.begin(), loopPoints.end());
   this->Normal = normal;
   // GLU keeps pointers to the coordinates until gluTessEndPolygon: size them once.
   this->Coordinates.resize(3 * loopPoints.size());
@@ -543,7 +548,8 @@ bool Tessellator::Internal::RunSnapped(const std::vector<int32_t>& loopOffsets,
 {
   const size_t before = triangles.size();
   this->Snap = true;
-  const bool ok = this->Run(loopOffsets, loopPoints, points, normal, GLU_TESS_WINDING_POSITIVE, triangles);
+  const bool ok =
+    this->Run(loopOffsets, loopPoints, points, normal, GLU_TESS_WINDING_POSITIVE, triangles);
   this->Snap = false;
   if (!ok)
   {
@@ -711,7 +717,8 @@ bool BoundedByLoops(const std::vector<int32_t>& triangles, const std::vector<int
   {
     for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
     {
-      loops.emplace_back(loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]);
+      loops.emplace_back(
+        loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]);
     }
   }
   std::sort(loops.begin(), loops.end());
@@ -723,7 +730,8 @@ std::vector<int64_t> RetessellateRegions(Mesh& mesh, const std::vector<int64_t>&
   const int64_t facets = mesh.GetNumberOfFacets();
   std::vector<int64_t> order(facets);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int64_t a, int64_t b) { return labels[a] < labels[b]; });
+  std::stable_sort(
+    order.begin(), order.end(), [&](int64_t a, int64_t b) { return labels[a] < labels[b]; });
 
   Mesh out;
   out.Points = mesh.Points;
@@ -765,14 +773,16 @@ std::vector<int64_t> RetessellateRegions(Mesh& mesh, const std::vector<int64_t>&
       const Vec3 a(&mesh.Points[3 * mesh.FacetVertices[begin]]);
       for (int64_t k = begin + 1; k + 1 < end; ++k)
       {
-        normal = normal + Cross(Vec3(&mesh.Points[3 * mesh.FacetVertices[k]]) - a,
-                            Vec3(&mesh.Points[3 * mesh.FacetVertices[k + 1]]) - a);
+        normal = normal +
+          Cross(Vec3(&mesh.Points[3 * mesh.FacetVertices[k]]) - a,
+            Vec3(&mesh.Points[3 * mesh.FacetVertices[k + 1]]) - a);
       }
     }
     const double area = Norm(normal);
     normal = Normalized(normal);
     triangles.clear();
-    bool covers = area > 0 && tessellator.Tessellate(loopOffsets, loopPoints, points.data(), normal, triangles);
+    bool covers =
+      area > 0 && tessellator.Tessellate(loopOffsets, loopPoints, points.data(), normal, triangles);
     double sum = 0;
     for (size_t t = 0; covers && t < triangles.size(); t += 3)
     {
@@ -803,7 +813,8 @@ std::vector<int64_t> RetessellateRegions(Mesh& mesh, const std::vector<int64_t>&
     if (renumber[id] < 0)
     {
       renumber[id] = mesh.GetNumberOfPoints();
-      mesh.Points.insert(mesh.Points.end(), out.Points.begin() + 3 * id, out.Points.begin() + 3 * id + 3);
+      mesh.Points.insert(
+        mesh.Points.end(), out.Points.begin() + 3 * id, out.Points.begin() + 3 * id + 3);
     }
     id = renumber[id];
   }

@@ -46,7 +46,7 @@ enum class FacetStatus : uint8_t
 {
   TooFewPoints,
   MissingPoint,
-  Kept,          // planar and convex on the grid, or without area (AbsorbSlivers takes it)
+  Kept, // planar and convex on the grid, or without area (AbsorbSlivers takes it)
   ToTriangulate
 };
 
@@ -73,7 +73,8 @@ std::vector<FacetStatus> ClassifyFacets(const Mesh& mesh, const GridPoint* grid)
         {
           corners.clear();
           std::for_each(begin, end, [&](int64_t id) { corners.push_back(grid[id]); });
-          const PolygonShape shape = ClassifyPolygon(corners.data(), static_cast<int>(corners.size()));
+          const PolygonShape shape =
+            ClassifyPolygon(corners.data(), static_cast<int>(corners.size()));
           status[f] = shape == PolygonShape::Convex || shape == PolygonShape::ZeroArea
             ? FacetStatus::Kept
             : FacetStatus::ToTriangulate;
@@ -91,13 +92,15 @@ bool CoversPolygon(const Vec3* points, const std::vector<int32_t>& loop,
   Vec3 twiceArea;
   for (size_t k = 1; k + 1 < loop.size(); ++k)
   {
-    twiceArea = twiceArea + Cross(points[loop[k]] - points[loop[0]], points[loop[k + 1]] - points[loop[0]]);
+    twiceArea =
+      twiceArea + Cross(points[loop[k]] - points[loop[0]], points[loop[k + 1]] - points[loop[0]]);
   }
   double sum = 0;
   for (size_t t = 0; t < triangles.size(); t += 3)
   {
     const Vec3& a = points[triangles[t]];
-    const double doubled = Dot(Cross(points[triangles[t + 1]] - a, points[triangles[t + 2]] - a), normal);
+    const double doubled =
+      Dot(Cross(points[triangles[t + 1]] - a, points[triangles[t + 2]] - a), normal);
     if (doubled < 0)
     {
       return false;
@@ -186,14 +189,15 @@ void AbsorbSlivers(Topology& t)
     size_t k = 0;
     for (size_t e = 1; e < n; ++e)
     {
-      if (dot(loop[e], loop[(e + 1) % n], loop[(e + 1) % n]) > dot(loop[k], loop[(k + 1) % n], loop[(k + 1) % n]))
+      if (dot(loop[e], loop[(e + 1) % n], loop[(e + 1) % n]) >
+        dot(loop[k], loop[(k + 1) % n], loop[(k + 1) % n]))
       {
         k = e;
       }
     }
     const int32_t u = loop[k], w = loop[(k + 1) % n];
-    const bool spans = std::all_of(loop.begin(), loop.end(),
-      [&](int32_t p) { return dot(u, p, w) >= 0 && dot(w, p, u) >= 0; });
+    const bool spans = std::all_of(
+      loop.begin(), loop.end(), [&](int32_t p) { return dot(u, p, w) >= 0 && dot(w, p, u) >= 0; });
     const auto across = owner.find({ w, u });
     if (!spans || across == owner.end() || across->second == f || removed[across->second])
     {
@@ -280,8 +284,8 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
     if (status[f] == FacetStatus::MissingPoint)
     {
       const auto corners = mesh.FacetVertices.begin() + begin;
-      const int64_t id = *std::find_if(
-        corners, corners + count, [&](int64_t i) { return !ValidPoint(mesh, i); });
+      const int64_t id =
+        *std::find_if(corners, corners + count, [&](int64_t i) { return !ValidPoint(mesh, i); });
       error << "input " << m << " cell " << f << " refers to missing point " << id;
       return error.str();
     }
@@ -293,14 +297,18 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
       out.Offsets.push_back(static_cast<int32_t>(out.Points.size()));
       out.InputCells.push_back(f);
     };
-    loopPoints.assign(mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
+    loopPoints.assign(
+      mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
     if (status[f] == FacetStatus::Kept)
     {
       addFacet(loopPoints.data(), static_cast<int32_t>(count));
       continue;
     }
-    if (count == 4 && ClassifyPolygon(std::array<GridPoint, 4>{ grid[loopPoints[0]], grid[loopPoints[1]],
-                        grid[loopPoints[2]], grid[loopPoints[3]] }.data(), 4) == PolygonShape::NotPlanar)
+    if (count == 4 &&
+      ClassifyPolygon(std::array<GridPoint, 4>{ grid[loopPoints[0]], grid[loopPoints[1]],
+                        grid[loopPoints[2]], grid[loopPoints[3]] }
+                        .data(),
+        4) == PolygonShape::NotPlanar)
     {
       // A bent quad (OBJ's usual): split at corner 0, as readers do. Neither half lacks area,
       // since three collinear corners would make the quad planar.
@@ -339,7 +347,8 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
  * are paired across the wedges inside the solid, so each sheet through the edge stays a
  * manifold sheet of its own.
  */
-void PairAroundEdge(Topology& t, DirectedEdge* uses, size_t count, const std::vector<int32_t>& slotFacet)
+void PairAroundEdge(
+  Topology& t, DirectedEdge* uses, size_t count, const std::vector<int32_t>& slotFacet)
 {
   const Vec3 &a = t.Points[uses[0].lo], &b = t.Points[uses[0].hi];
   const Vec3 axis = Normalized(b - a);
@@ -378,7 +387,8 @@ void PairAroundEdge(Topology& t, DirectedEdge* uses, size_t count, const std::ve
  * exactly twice, once in each direction. The edges are ordered by (lo, hi, slot): a counting
  * sort on lo, then a sort of each point's few.
  */
-std::string LinkEdges(Topology& t, int m, int32_t firstPoint, int32_t endPoint, const std::vector<int32_t>& slotFacet)
+std::string LinkEdges(
+  Topology& t, int m, int32_t firstPoint, int32_t endPoint, const std::vector<int32_t>& slotFacet)
 {
   const int32_t firstFacet = t.MeshFacetBegin[m], endFacet = t.MeshFacetBegin[m + 1];
   const int32_t firstSlot = t.Begin(firstFacet), endSlot = t.Begin(endFacet);
@@ -423,8 +433,10 @@ std::string LinkEdges(Topology& t, int m, int32_t firstPoint, int32_t endPoint, 
       return "input " + std::to_string(m) + " has a repeated point in a cell";
     }
     if (same - e > 2 &&
-      2 * static_cast<size_t>(std::count_if(edges.begin() + e, edges.begin() + same,
-            [](const DirectedEdge& x) { return x.forward; })) == same - e)
+      2 *
+          static_cast<size_t>(std::count_if(edges.begin() + e, edges.begin() + same,
+            [](const DirectedEdge& x) { return x.forward; })) ==
+        same - e)
     {
       PairAroundEdge(t, &edges[e], same - e, slotFacet);
       e = same;
@@ -507,7 +519,8 @@ void ExactPlanes(Topology& t)
         IntPlane& plane = t.IntPlanes[f];
         for (int32_t s = t.Begin(f) + 1; s + 1 < t.End(f) && plane.Degenerate(); ++s)
         {
-          plane = PlaneThrough(o, t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.FacetPoints[s + 1]], t.FacetMesh[f]);
+          plane = PlaneThrough(
+            o, t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.FacetPoints[s + 1]], t.FacetMesh[f]);
         }
       }
     });
@@ -516,7 +529,8 @@ void ExactPlanes(Topology& t)
 /** The first error in input order, or an empty string. */
 std::string FirstError(const std::vector<std::string>& errors)
 {
-  const auto it = std::find_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
+  const auto it =
+    std::find_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
   return it == errors.end() ? std::string() : *it;
 }
 }
@@ -556,7 +570,8 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
       const Vec3 q(&mesh.Points[3 * p]);
       if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
       {
-        errors[m] = "input " + std::to_string(m) + " point " + std::to_string(p) + " has a non-finite coordinate";
+        errors[m] = "input " + std::to_string(m) + " point " + std::to_string(p) +
+          " has a non-finite coordinate";
         return;
       }
       topology.OriginalPoints[pointBegin[m] + p] = q;
@@ -633,11 +648,14 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   tbb::parallel_for(0, n, [&](int m) {
     MeshFacets& own = facetsOf[m];
     std::copy(own.Points.begin(), own.Points.end(), topology.FacetPoints.begin() + cornerBegin[m]);
-    std::copy(own.InputCells.begin(), own.InputCells.end(), topology.FacetInputCell.begin() + facetBegin[m]);
-    std::fill(topology.FacetMesh.begin() + facetBegin[m], topology.FacetMesh.begin() + facetBegin[m + 1], m);
+    std::copy(own.InputCells.begin(), own.InputCells.end(),
+      topology.FacetInputCell.begin() + facetBegin[m]);
+    std::fill(topology.FacetMesh.begin() + facetBegin[m],
+      topology.FacetMesh.begin() + facetBegin[m + 1], m);
     for (size_t f = 1; f < own.Offsets.size(); ++f)
     {
-      topology.FacetOffsets[facetBegin[m] + f] = static_cast<int32_t>(cornerBegin[m]) + own.Offsets[f];
+      topology.FacetOffsets[facetBegin[m] + f] =
+        static_cast<int32_t>(cornerBegin[m]) + own.Offsets[f];
     }
     own = MeshFacets();
   });
@@ -672,7 +690,8 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
     const int32_t f = static_cast<int32_t>(first - degenerate.begin());
     std::ostringstream error;
     error << "input " << topology.FacetMesh[f] << " cell " << topology.FacetInputCell[f]
-          << " has no area on the inputs' common grid (step " << std::ldexp(1.0, -topology.Grid.GetExponent())
+          << " has no area on the inputs' common grid (step "
+          << std::ldexp(1.0, -topology.Grid.GetExponent())
           << "), and no neighbour can take its corners in";
     return error.str();
   }

@@ -73,7 +73,10 @@ struct Topology
     return -1;
   }
   /** The point at the end of the edge of slot `s`. */
-  int32_t SlotEnd(int32_t f, int32_t s) const { return FacetPoints[s + 1 < End(f) ? s + 1 : Begin(f)]; }
+  int32_t SlotEnd(int32_t f, int32_t s) const
+  {
+    return FacetPoints[s + 1 < End(f) ? s + 1 : Begin(f)];
+  }
 };
 
 /**

@@ -79,7 +79,8 @@ bool OwnsExact(const KdCell& cell, const ImplicitPoint& x, const Vec3& approxima
  * one signed volume computed with the edge's points in ascending order, so the two facets
  * sharing that edge get exactly opposite answers and a crossing is never found twice or lost.
  */
-bool SegmentCrossesFacet(const Topology& t, int32_t lo, int32_t hi, double sLo, double sHi, int32_t f)
+bool SegmentCrossesFacet(
+  const Topology& t, int32_t lo, int32_t hi, double sLo, double sHi, int32_t f)
 {
   const Vec3 &A = t.Points[lo], &B = t.Points[hi];
   const bool upward = sHi > sLo;
@@ -120,7 +121,8 @@ struct Classifier
   std::vector<int>& Undecided;
   std::vector<RayTarget>& Targets; // per undecided input, found on first use
 
-  Classifier(const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
+  Classifier(
+    const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
     : T(t)
     , F(f)
     , Cell(cell)
@@ -276,7 +278,9 @@ bool Straddles(const Topology& t, int32_t f, int32_t by)
   {
     for (int32_t s = t.Begin(f); s < t.End(f) && !(below && above); ++s)
     {
-      (PerturbedSide(t.IntPlanes[by], t.GridPoints[t.FacetPoints[s]], t.FacetMesh[f]) < 0 ? below : above) = true;
+      (PerturbedSide(t.IntPlanes[by], t.GridPoints[t.FacetPoints[s]], t.FacetMesh[f]) < 0 ? below
+                                                                                          : above) =
+        true;
     }
     return below && above;
   }
@@ -532,7 +536,8 @@ bool IsInside(const Topology& t, const RayTarget& target, const Vec3& x)
   return inside;
 }
 
-void CopyVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
+void CopyVertices(
+  const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
 {
   Classifier classifier(t, f, cell, out);
   const int m = classifier.Undecided.front();
@@ -545,7 +550,8 @@ void CopyVertices(const Topology& t, const BooleanFunction& f, const KdCell& cel
   }
 }
 
-void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
+void CsgVertices(
+  const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
 {
   Classifier classifier(t, f, cell, out);
   const FacetList& facets = cell.Facets;
@@ -621,17 +627,20 @@ void CsgVertices(const Topology& t, const BooleanFunction& f, const KdCell& cell
         {
           const auto below = facets.begin() + crossing.RunBegin(j);
           const auto at = std::lower_bound(below, facets.begin() + j, f3);
-          if (at != facets.begin() + j && *at == f3 && crosses(static_cast<size_t>(at - facets.begin())))
+          if (at != facets.begin() + j && *at == f3 &&
+            crosses(static_cast<size_t>(at - facets.begin())))
           {
             continue;
           }
         }
-        if (t.Exact ? !InsideFacetExact(t, f2, exact) : !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
+        if (t.Exact ? !InsideFacetExact(t, f2, exact)
+                    : !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
         {
           continue;
         }
         const int32_t owner = std::min(f1, f3);
-        classifier.Order2(x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2, t.Exact ? &exact : nullptr);
+        classifier.Order2(
+          x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2, t.Exact ? &exact : nullptr);
       }
     });
   }

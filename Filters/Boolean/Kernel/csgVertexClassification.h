@@ -23,8 +23,8 @@ struct RayTarget
   const int32_t* Begin = nullptr;
   const int32_t* End = nullptr;
 };
-RayTarget FindRayTarget(const Topology& topology, const FacetList& facets,
-  const Box& region, int mesh);
+RayTarget FindRayTarget(
+  const Topology& topology, const FacetList& facets, const Box& region, int mesh);
 
 /**
  * ISINSIDE / local ray shooting (QuickCSG §6.3-6.4): is `x` (in the target's region) inside
@@ -38,16 +38,16 @@ bool IsInside(const Topology& topology, const RayTarget& target, const Vec3& x);
  * the cell, their indicator vectors by local ray shooting, the isFinal1/2/3 predicates, and the
  * looplets of those kept.
  */
-void CsgVertices(const Topology& topology, const BooleanFunction& f, const KdCell& cell,
-  ExplorationBuffers& out);
+void CsgVertices(
+  const Topology& topology, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out);
 
 /** Exact mode: a vertex by its definition (see OutputVertex) as an exact point, prepared for
  * side tests. */
 ImplicitPoint ExactVertex(const Topology& topology, const OutputVertex& vertex);
 
 /** The cell has one input undecided: every vertex of it that the cell owns is final (order 1). */
-void CopyVertices(const Topology& topology, const BooleanFunction& f, const KdCell& cell,
-  ExplorationBuffers& out);
+void CopyVertices(
+  const Topology& topology, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out);
 }
 
 #endif

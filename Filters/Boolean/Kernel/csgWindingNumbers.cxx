@@ -88,7 +88,8 @@ void WindingNumbers::Build(const Topology& t)
   });
 }
 
-int WindingNumbers::At(const Topology& t, int mesh, const ImplicitPoint& x, const Vec3& approximate) const
+int WindingNumbers::At(
+  const Topology& t, int mesh, const ImplicitPoint& x, const Vec3& approximate) const
 {
   const Bins& bins = this->PerMesh[mesh];
   int bin[2];
@@ -109,8 +110,8 @@ int WindingNumbers::At(const Topology& t, int mesh, const ImplicitPoint& x, cons
     const Box& box = t.FacetBounds[f];
     // The rounded position is within a step of the vertex: outside the box widened by one
     // step, the facet is not above or below it.
-    if (approximate.x < box.lo.x - 1 || approximate.x > box.hi.x + 1 || approximate.y < box.lo.y - 1 ||
-      approximate.y > box.hi.y + 1 || approximate.z > box.hi.z + 1)
+    if (approximate.x < box.lo.x - 1 || approximate.x > box.hi.x + 1 ||
+      approximate.y < box.lo.y - 1 || approximate.y > box.hi.y + 1 || approximate.z > box.hi.z + 1)
     {
       continue;
     }
@@ -119,7 +120,8 @@ int WindingNumbers::At(const Topology& t, int mesh, const ImplicitPoint& x, cons
     bool inside = true;
     for (int32_t s = t.Begin(f); s < t.End(f) && inside; ++s)
     {
-      const IntPlane edge = VerticalPlane(t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.SlotEnd(f, s)], mesh);
+      const IntPlane edge =
+        VerticalPlane(t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.SlotEnd(f, s)], mesh);
       inside = PerturbedSide(edge, x) == -up;
     }
     if (inside && PerturbedSide(plane, x) == -up)

@@ -33,7 +33,8 @@ public:
   int At(const Topology& topology, int mesh, const ImplicitPoint& x, const Vec3& approximate) const;
 
   /** Inside by the positive rule. */
-  bool Inside(const Topology& topology, int mesh, const ImplicitPoint& x, const Vec3& approximate) const
+  bool Inside(
+    const Topology& topology, int mesh, const ImplicitPoint& x, const Vec3& approximate) const
   {
     return this->At(topology, mesh, x, approximate) > 0;
   }

@@ -87,8 +87,8 @@ int32_t BoxBuilding(Scene& scene, Random& rng, double cx, double cy, int floors)
   const double height = 3.0 * floors + 1; // + parapet
   const double shade = rng.Uniform(0.55, 0.85);
   std::vector<int32_t> solid{ Leaf(scene,
-    MakeBox(Vec3(cx - w / 2, cy - d / 2, Footing), Vec3(cx + w / 2, cy + d / 2, height)), shade, shade,
-    shade * 0.92) };
+    MakeBox(Vec3(cx - w / 2, cy - d / 2, Footing), Vec3(cx + w / 2, cy + d / 2, height)), shade,
+    shade, shade * 0.92) };
   if (rng.Chance(0.4))
   {
     // Penthouse sunk 0.5 m into the roof: no coincident faces between union operands.
@@ -131,12 +131,12 @@ int32_t TowerBuilding(Scene& scene, Random& rng, double cx, double cy, int floor
 {
   const double r = rng.Uniform(5, 8.5), height = 3.0 * floors + 1;
   const double shade = rng.Uniform(0.6, 0.9);
-  const int32_t body = Leaf(scene, MakeCylinder(Vec3(cx, cy, Footing), Vec3(cx, cy, height), r), shade,
-    shade * 0.95, shade * 0.85);
+  const int32_t body = Leaf(scene, MakeCylinder(Vec3(cx, cy, Footing), Vec3(cx, cy, height), r),
+    shade, shade * 0.95, shade * 0.85);
   // The roof overhangs and starts 0.5 m below the top: no coincident faces.
   const int32_t roof = Leaf(scene,
-    MakeCone(Vec3(cx, cy, height - 0.5), Vec3(cx, cy, height + r * rng.Uniform(0.6, 1.2)),
-      1.05 * r, 0),
+    MakeCone(
+      Vec3(cx, cy, height - 0.5), Vec3(cx, cy, height + r * rng.Uniform(0.6, 1.2)), 1.05 * r, 0),
     0.6, 0.25, 0.2);
   std::vector<int32_t> windows;
   for (int f = 0; f < floors; ++f)
@@ -144,10 +144,12 @@ int32_t TowerBuilding(Scene& scene, Random& rng, double cx, double cy, int floor
     const double z0 = 3.0 * f + 0.8, z1 = z0 + 1.6;
     for (const double s : { -r, r })
     {
-      windows.push_back(Leaf(scene,
-        MakeBox(Vec3(cx + s - 0.4, cy - 0.9, z0), Vec3(cx + s + 0.4, cy + 0.9, z1)), 0.2, 0.3, 0.45));
-      windows.push_back(Leaf(scene,
-        MakeBox(Vec3(cx - 0.9, cy + s - 0.4, z0), Vec3(cx + 0.9, cy + s + 0.4, z1)), 0.2, 0.3, 0.45));
+      windows.push_back(
+        Leaf(scene, MakeBox(Vec3(cx + s - 0.4, cy - 0.9, z0), Vec3(cx + s + 0.4, cy + 0.9, z1)),
+          0.2, 0.3, 0.45));
+      windows.push_back(
+        Leaf(scene, MakeBox(Vec3(cx - 0.9, cy + s - 0.4, z0), Vec3(cx + 0.9, cy + s + 0.4, z1)),
+          0.2, 0.3, 0.45));
     }
   }
   return scene.AddOperation(NodeType::Difference, scene.AddOperation(NodeType::Union, body, roof),
@@ -179,8 +181,9 @@ Scene SatelliteDesign(Random& rng)
     : Leaf(s, MakeBox(Vec3(-r, -r, -h / 2), Vec3(r, r, h / 2)), 0.85, 0.7, 0.3);
   // Panels reach into the body (no coincident faces) and out along +-y.
   const double length = rng.Uniform(0.25, 0.4), width = rng.Uniform(0.12, 0.2);
-  const int32_t left = Leaf(s,
-    MakeBox(Vec3(-0.01, -r / 2 - length, -width / 2), Vec3(0.01, -r / 2, width / 2)), 0.1, 0.2, 0.6);
+  const int32_t left =
+    Leaf(s, MakeBox(Vec3(-0.01, -r / 2 - length, -width / 2), Vec3(0.01, -r / 2, width / 2)), 0.1,
+      0.2, 0.6);
   const int32_t right = Leaf(s,
     MakeBox(Vec3(-0.01, r / 2, -width / 2), Vec3(0.01, r / 2 + length, width / 2)), 0.1, 0.2, 0.6);
   // The dish: a sphere minus the same sphere moved outwards leaves a bowl facing +z.
@@ -225,8 +228,8 @@ Scene MakeCity(int size, uint64_t seed)
   }
   const int rows = (lot - 1) / 16 / perRow + 1;
   const int columns = std::min(perRow, (lot - 1) / 16 + 1);
-  parts[0] = Leaf(scene,
-    MakeBox(Vec3(-6, -6, -1), Vec3(columns * Pitch - 6, rows * Pitch - 6, 0)), 0.3, 0.3, 0.32);
+  parts[0] = Leaf(scene, MakeBox(Vec3(-6, -6, -1), Vec3(columns * Pitch - 6, rows * Pitch - 6, 0)),
+    0.3, 0.3, 0.32);
   scene.Root = Balanced(scene, NodeType::Union, parts);
   Finalize(scene);
   return scene;

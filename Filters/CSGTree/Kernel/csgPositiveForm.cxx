@@ -105,7 +105,8 @@ GeneralOperation ToGeneralOperation(NodeType type, bool leftNegated, bool rightN
   return { NodeType::Difference, intersection ? leftNegated : rightNegated, !intersection };
 }
 
-std::vector<Box> GeneralFormBounds(const PositiveTree& tree, const std::vector<Primitive>& primitives)
+std::vector<Box> GeneralFormBounds(
+  const PositiveTree& tree, const std::vector<Primitive>& primitives)
 {
   std::vector<Box> bounds(tree.Nodes.size());
   std::vector<uint8_t> negated(tree.Nodes.size(), 0);

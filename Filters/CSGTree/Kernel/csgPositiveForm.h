@@ -62,7 +62,8 @@ GeneralOperation ToGeneralOperation(NodeType type, bool leftNegated, bool rightN
  * ToGeneralForm's output), ignoring its own complement: a complemented leaf keeps its
  * primitive's bounds, as the paper's spatial optimization wants. Indexed by node id.
  */
-std::vector<Box> GeneralFormBounds(const PositiveTree& tree, const std::vector<Primitive>& primitives);
+std::vector<Box> GeneralFormBounds(
+  const PositiveTree& tree, const std::vector<Primitive>& primitives);
 
 /**
  * Back to general form in post-order (paper §2.3.1): the complements are removed from the

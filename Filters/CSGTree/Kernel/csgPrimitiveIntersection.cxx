@@ -206,7 +206,8 @@ int IntersectFrustum(const Primitive& p, const Vec3& o, const Vec3& d, Interval*
   };
   const auto capNormal = [&](int cap) { return (cap == 1 ? -1.0 : 1.0) * Normalized(axis); };
   out->Entry = sideIn > slabIn ? At(tIn, sideNormal(tIn), 0) : At(tIn, capNormal(capIn), capIn);
-  out->Exit = sideOut < slabOut ? At(tOut, sideNormal(tOut), 0) : At(tOut, capNormal(capOut), capOut);
+  out->Exit =
+    sideOut < slabOut ? At(tOut, sideNormal(tOut), 0) : At(tOut, capNormal(capOut), capOut);
   return 1;
 }
 
@@ -221,7 +222,8 @@ double Evaluate(const double* c, int n, double x)
   return v;
 }
 
-/** Root of the polynomial in [a, b] where it changes sign: Newton kept inside a bisection bracket. */
+/** Root of the polynomial in [a, b] where it changes sign: Newton kept inside a bisection bracket.
+ */
 double BracketedRoot(const double* c, const double* dc, int n, double a, double b)
 {
   const double fa = Evaluate(c, n, a);
@@ -379,9 +381,11 @@ int IntersectHalfspace(const Primitive& p, const Vec3& o, const Vec3& d, Interva
 }
 }
 
-int IntersectPrimitive(const Primitive& primitive, const Ray& ray, Interval out[MaxPrimitiveIntervals])
+int IntersectPrimitive(
+  const Primitive& primitive, const Ray& ray, Interval out[MaxPrimitiveIntervals])
 {
-  const Vec3 o = primitive.HasTransform ? TransformPoint(primitive.Inverse, ray.Origin) : ray.Origin;
+  const Vec3 o =
+    primitive.HasTransform ? TransformPoint(primitive.Inverse, ray.Origin) : ray.Origin;
   const Vec3 d =
     primitive.HasTransform ? TransformVector(primitive.Inverse, ray.Direction) : ray.Direction;
   int n = 0;

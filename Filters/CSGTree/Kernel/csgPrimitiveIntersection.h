@@ -38,7 +38,8 @@ constexpr int MaxPrimitiveIntervals = 2;
  * through the inverse transform, which leaves t unchanged; normals go back through the
  * inverse transpose. Tangent contacts give no interval.
  */
-int IntersectPrimitive(const Primitive& primitive, const Ray& ray, Interval out[MaxPrimitiveIntervals]);
+int IntersectPrimitive(
+  const Primitive& primitive, const Ray& ray, Interval out[MaxPrimitiveIntervals]);
 }
 
 #endif

@@ -156,8 +156,8 @@ void TorusFacets(Builder& b, const Vec3& center, const Vec3& axis, double major,
     for (int j = 0; j < minorSegments; ++j)
     {
       const int j1 = (j + 1) % minorSegments;
-      b.Facet({ ids[i * minorSegments + j], ids[i1 * minorSegments + j], ids[i1 * minorSegments + j1],
-                ids[i * minorSegments + j1] },
+      b.Facet({ ids[i * minorSegments + j], ids[i1 * minorSegments + j],
+                ids[i1 * minorSegments + j1], ids[i * minorSegments + j1] },
         0);
     }
   }
@@ -175,7 +175,8 @@ void HalfspaceFacets(Builder& b, const Vec3& point, const Vec3& normal, const Bo
   int64_t k[8];
   for (int i = 0; i < 8; ++i)
   {
-    k[i] = b.Point(o + (i & 1 ? size : -size) * u + (i & 2 ? size : -size) * v + (i & 4 ? 0.0 : -size) * n);
+    k[i] = b.Point(
+      o + (i & 1 ? size : -size) * u + (i & 2 ? size : -size) * v + (i & 4 ? 0.0 : -size) * n);
   }
   // A box in the (u, v, n) frame, right-handed like (x, y, z), with its +n face on the plane.
   b.Facet({ k[0], k[4], k[6], k[2] }, 0);
@@ -199,7 +200,8 @@ int CircleSegments(double radius, const TessellationOptions& o)
     {
       return std::max(3, static_cast<int>(o.Fn));
     }
-    return static_cast<int>(std::ceil(std::max(std::min(360.0 / o.Fa, radius * 2 * Pi / o.Fs), 5.0)));
+    return static_cast<int>(
+      std::ceil(std::max(std::min(360.0 / o.Fa, radius * 2 * Pi / o.Fs), 5.0)));
   }
   if (o.ChordTolerance > 0 && radius > o.ChordTolerance)
   {
@@ -219,8 +221,8 @@ Mesh TessellatePrimitive(const Primitive& p, const TessellationOptions& options,
   if (p.HasTransform && !options.OpenSCADFragments)
   {
     const double* m = p.Transform;
-    scale = std::cbrt(std::fabs(m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
-      m[2] * (m[4] * m[9] - m[5] * m[8])));
+    scale = std::cbrt(std::fabs(m[0] * (m[5] * m[10] - m[6] * m[9]) -
+      m[1] * (m[4] * m[10] - m[6] * m[8]) + m[2] * (m[4] * m[9] - m[5] * m[8])));
   }
   switch (p.Type)
   {

@@ -13,8 +13,8 @@ namespace csg
 /** How finely curved primitives are cut into facets. */
 struct TessellationOptions
 {
-  int Resolution = 32;        // segments of a full circle, used when ChordTolerance is 0
-  double ChordTolerance = 0;  // > 0: largest distance from a chord to its arc, world units
+  int Resolution = 32;       // segments of a full circle, used when ChordTolerance is 0
+  double ChordTolerance = 0; // > 0: largest distance from a chord to its arc, world units
   // OpenSCAD's $fn / $fa / $fs rule (get_fragments_from_r) when OpenSCADFragments is set,
   // on the radius as written (OpenSCAD tessellates before applying the multmatrix).
   double Fn = 0, Fa = 12, Fs = 2;

@@ -401,8 +401,8 @@ bool Scene::Finalize(std::string* error)
   const int32_t np = static_cast<int32_t>(this->Primitives.size());
   if (this->Root < 0 || this->Root >= n)
   {
-    return fail("root " + std::to_string(this->Root) + " is not a node id (" +
-      std::to_string(n) + " nodes)");
+    return fail(
+      "root " + std::to_string(this->Root) + " is not a node id (" + std::to_string(n) + " nodes)");
   }
   this->Parents.assign(n, -1);
   for (int32_t i = 0; i < n; ++i)
@@ -427,9 +427,9 @@ bool Scene::Finalize(std::string* error)
       if (this->Parents[child] != -1 || child == this->Root)
       {
         return fail("node " + std::to_string(i) + ": node " + std::to_string(child) +
-          (child == this->Root ? " is the root"
-                               : " is already a child of node " +
-                 std::to_string(this->Parents[child])) +
+          (child == this->Root
+              ? " is the root"
+              : " is already a child of node " + std::to_string(this->Parents[child])) +
           " (CSG nodes form a tree)");
       }
       this->Parents[child] = i;

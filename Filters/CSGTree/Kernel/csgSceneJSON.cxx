@@ -68,8 +68,9 @@ int32_t Index(const json& v, int64_t count, const char* what, const std::string&
   const int64_t i = v.get<int64_t>();
   if (i < 0 || i >= count)
   {
-    throw FileError{ path, std::string(what) + " " + std::to_string(i) + " out of range (" +
-        std::to_string(count) + " " + what + "s)" };
+    throw FileError{ path,
+      std::string(what) + " " + std::to_string(i) + " out of range (" + std::to_string(count) +
+        " " + what + "s)" };
   }
   return static_cast<int32_t>(i);
 }
@@ -253,7 +254,8 @@ void ReadScene(const json& doc, Scene& scene)
       ids[c] = Index(children[c], n, "node", at);
       if (parent[ids[c]] != -1)
       {
-        throw FileError{ at, "node " + std::to_string(ids[c]) + " is already a child of node " +
+        throw FileError{ at,
+          "node " + std::to_string(ids[c]) + " is already a child of node " +
             std::to_string(parent[ids[c]]) + " (CSG nodes form a tree)" };
       }
       parent[ids[c]] = static_cast<int32_t>(i);

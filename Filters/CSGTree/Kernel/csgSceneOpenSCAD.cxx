@@ -47,10 +47,7 @@ struct Token
   double Number = 0;
   int Line = 1, Column = 1;
 
-  bool Is(char symbol) const
-  {
-    return this->Kind == TokenKind::Symbol && this->Text[0] == symbol;
-  }
+  bool Is(char symbol) const { return this->Kind == TokenKind::Symbol && this->Text[0] == symbol; }
   std::string Describe() const
   {
     switch (this->Kind)
@@ -158,7 +155,9 @@ private:
     }
     const size_t start = this->Pos;
     const unsigned char c = static_cast<unsigned char>(this->Text[start]);
-    const auto identifierChar = [](unsigned char x) { return std::isalnum(x) || x == '_' || x == '$'; };
+    const auto identifierChar = [](unsigned char x) {
+      return std::isalnum(x) || x == '_' || x == '$';
+    };
     if (std::isalpha(c) || c == '_' || c == '$')
     {
       while (identifierChar(static_cast<unsigned char>(this->At(this->Pos))))
@@ -168,7 +167,8 @@ private:
       t.Kind = TokenKind::Identifier;
       t.Text = this->Text.substr(start, this->Pos - start);
     }
-    else if (std::isdigit(c) || (c == '.' && std::isdigit(static_cast<unsigned char>(this->At(start + 1)))))
+    else if (std::isdigit(c) ||
+      (c == '.' && std::isdigit(static_cast<unsigned char>(this->At(start + 1)))))
     {
       const auto digits = [this] {
         while (std::isdigit(static_cast<unsigned char>(this->At(this->Pos))))
@@ -323,7 +323,8 @@ Value ParseValue(Lexer& lexer, Token first, int depth)
           }
           if (!next.Is(','))
           {
-            Fail(next.Line, next.Column, "expected ',' or ']' in a vector, found " + next.Describe());
+            Fail(
+              next.Line, next.Column, "expected ',' or ']' in a vector, found " + next.Describe());
           }
         }
       }
@@ -415,8 +416,8 @@ Arguments ParseArguments(Lexer& lexer, const Token& module)
     }
     if (!next.Is(','))
     {
-      Fail(next.Line, next.Column, "expected ',' or ')' in the arguments of '" + module.Text +
-          "', found " + next.Describe());
+      Fail(next.Line, next.Column,
+        "expected ',' or ')' in the arguments of '" + module.Text + "', found " + next.Describe());
     }
   }
 }
@@ -532,8 +533,8 @@ Module Classify(const Token& name)
   static const std::pair<const char*, Module> known[] = { { "union", Module::Union },
     { "group", Module::Union }, { "render", Module::Union },
     { "intersection", Module::Intersection }, { "difference", Module::Difference },
-    { "multmatrix", Module::Multmatrix }, { "color", Module::Color },
-    { "sphere", Module::Sphere }, { "cube", Module::Cube }, { "cylinder", Module::Cylinder } };
+    { "multmatrix", Module::Multmatrix }, { "color", Module::Color }, { "sphere", Module::Sphere },
+    { "cube", Module::Cube }, { "cylinder", Module::Cylinder } };
   for (const auto& [text, module] : known)
   {
     if (name.Text == text)
@@ -542,9 +543,9 @@ Module Classify(const Token& name)
     }
   }
   // Names that only .scad source uses: the export writes transforms as multmatrix.
-  static const char* const source[] = { "module", "function", "for", "if", "else", "let",
-    "include", "use", "each", "echo", "assert", "intersection_for", "translate", "rotate",
-    "scale", "mirror", "children" };
+  static const char* const source[] = { "module", "function", "for", "if", "else", "let", "include",
+    "use", "each", "echo", "assert", "intersection_for", "translate", "rotate", "scale", "mirror",
+    "children" };
   std::string hint = " (supported: union, difference, intersection, group, render, multmatrix, "
                      "color, sphere, cube, cylinder)";
   for (const char* s : source)
@@ -600,8 +601,9 @@ public:
         if (this->Frames.size() == 1 || !this->Frames.back().Braced)
         {
           Fail(t.Line, t.Column,
-            this->Frames.size() == 1 ? "unexpected '}'"
-                                     : "expected a child statement after '" + this->Frames.back().Name + "'");
+            this->Frames.size() == 1
+              ? "unexpected '}'"
+              : "expected a child statement after '" + this->Frames.back().Name + "'");
         }
         this->Lex.Take();
         this->Close();
@@ -620,8 +622,9 @@ public:
       const Frame& open = this->Frames.back();
       const Token& end = this->Lex.Peek();
       Fail(end.Line, end.Column,
-        open.Braced ? "missing '}' of '" + open.Name + "' opened at line " + std::to_string(open.Line)
-                    : "expected a child statement after '" + open.Name + "' at line " +
+        open.Braced
+          ? "missing '}' of '" + open.Name + "' opened at line " + std::to_string(open.Line)
+          : "expected a child statement after '" + open.Name + "' at line " +
             std::to_string(open.Line));
     }
     return this->HasRoot ? this->RootResult : this->Fold(this->Frames.front());
@@ -662,7 +665,8 @@ private:
 
     if (module == Module::Sphere || module == Module::Cube || module == Module::Cylinder)
     {
-      this->Lex.Expect(';', ("after '" + name.Text + "(...)' (a primitive has no children)").c_str());
+      this->Lex.Expect(
+        ';', ("after '" + name.Text + "(...)' (a primitive has no children)").c_str());
       this->Deliver(this->AddPrimitive(module, args, frame), drop, root);
       return;
     }
@@ -932,8 +936,8 @@ private:
     }
     else
     {
-      const double full[16] = { m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9],
-        m[10], m[11], 0, 0, 0, 1 };
+      const double full[16] = { m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10],
+        m[11], 0, 0, 0, 1 };
       if (!SetTransform(prim, full))
       {
         return Empty; // singular: flattened to no volume
@@ -1010,8 +1014,8 @@ void Compact(Scene& scene, std::vector<OpenSCADFacets>& facets, int32_t root)
 }
 }
 
-bool ReadSceneOpenSCAD(const std::string& text, Scene& scene, std::string* error,
-  std::vector<OpenSCADFacets>* facets)
+bool ReadSceneOpenSCAD(
+  const std::string& text, Scene& scene, std::string* error, std::vector<OpenSCADFacets>* facets)
 {
   Scene result;
   std::vector<OpenSCADFacets> hints;
@@ -1056,8 +1060,8 @@ bool ReadSceneOpenSCAD(const std::string& text, Scene& scene, std::string* error
   return true;
 }
 
-bool ReadSceneOpenSCADFile(const std::string& path, Scene& scene, std::string* error,
-  std::vector<OpenSCADFacets>* facets)
+bool ReadSceneOpenSCADFile(
+  const std::string& path, Scene& scene, std::string* error, std::vector<OpenSCADFacets>* facets)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)

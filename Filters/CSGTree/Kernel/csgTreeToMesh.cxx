@@ -73,12 +73,23 @@ std::string Text(const std::vector<int32_t>& tokens)
   {
     switch (t)
     {
-      case Open: s += '('; break;
-      case Close: s += ')'; break;
-      case Or: s += '|'; break;
-      case And: s += '&'; break;
-      case Minus: s += '-'; break;
-      default: s += std::to_string(t);
+      case Open:
+        s += '(';
+        break;
+      case Close:
+        s += ')';
+        break;
+      case Or:
+        s += '|';
+        break;
+      case And:
+        s += '&';
+        break;
+      case Minus:
+        s += '-';
+        break;
+      default:
+        s += std::to_string(t);
     }
   }
   return s;
@@ -148,7 +159,8 @@ public:
     {
       out.Expression.push_back(Close);
     }
-    out.Expression.push_back(op == NodeType::Union ? Or : (op == NodeType::Intersection ? And : Minus));
+    out.Expression.push_back(
+      op == NodeType::Union ? Or : (op == NodeType::Intersection ? And : Minus));
     if (wrapRight)
     {
       out.Expression.push_back(Open);
@@ -174,7 +186,8 @@ public:
       return true;
     }
     ParseError parseError;
-    const auto f = BooleanFunction::Parse(Text(p.Expression), static_cast<int>(p.Solids.size()), &parseError);
+    const auto f =
+      BooleanFunction::Parse(Text(p.Expression), static_cast<int>(p.Solids.size()), &parseError);
     if (!f)
     {
       this->Result.ErrorMessage = "internal expression error: " + parseError.Message;

@@ -74,8 +74,8 @@ Vec3 Camera::BackProject(double u, double v, double depth) const
   return this->Center() + depth * this->PixelDirection(u, v);
 }
 
-Camera MakeLookAtCamera(const Vec3& eye, const Vec3& target, const Vec3& up, double focalPixels,
-  int width, int height)
+Camera MakeLookAtCamera(
+  const Vec3& eye, const Vec3& target, const Vec3& up, double focalPixels, int width, int height)
 {
   const Vec3 z = Normalized(target - eye);
   const Vec3 x = Normalized(Cross(z, up)); // right: forward x up
@@ -149,8 +149,7 @@ bool CameraFromProjectionMatrix(
 
 bool ValidateCamera(const Camera& camera, std::string* error)
 {
-  const auto fail = [error](const char* message)
-  {
+  const auto fail = [error](const char* message) {
     if (error)
     {
       *error = message;
@@ -178,7 +177,8 @@ bool ValidateCamera(const Camera& camera, std::string* error)
   {
     for (int j = 0; j < 3; ++j)
     {
-      const double dot = r[3 * i] * r[3 * j] + r[3 * i + 1] * r[3 * j + 1] + r[3 * i + 2] * r[3 * j + 2];
+      const double dot =
+        r[3 * i] * r[3 * j] + r[3 * i + 1] * r[3 * j + 1] + r[3 * i + 2] * r[3 * j + 2];
       if (!(std::abs(dot - (i == j ? 1.0 : 0.0)) <= 1e-4))
       {
         return fail("R is not a rotation (R R^T != I)");
@@ -287,7 +287,8 @@ bool ReadText(const std::string& path, std::string& text, std::string* error)
 
 bool EndsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 }
 
@@ -355,15 +356,15 @@ std::string WriteCamerasJSON(const std::vector<Camera>& cameras)
   return text + "\n]\n";
 }
 
-bool ReadMiddleburyCameras(const std::string& text, std::vector<Camera>& cameras, std::string* error)
+bool ReadMiddleburyCameras(
+  const std::string& text, std::vector<Camera>& cameras, std::string* error)
 {
   try
   {
     std::istringstream in(text);
     std::string line;
     int lineNumber = 0;
-    const auto nextLine = [&]()
-    {
+    const auto nextLine = [&]() {
       // Blank lines (a trailing newline, Windows line ends) carry nothing.
       while (std::getline(in, line))
       {
@@ -392,7 +393,8 @@ bool ReadMiddleburyCameras(const std::string& text, std::vector<Camera>& cameras
     {
       if (!nextLine())
       {
-        throw FileError{ "", "line 1 announces " + std::to_string(count) + " views, the file has " +
+        throw FileError{ "",
+          "line 1 announces " + std::to_string(count) + " views, the file has " +
             std::to_string(i) };
       }
       std::istringstream fields(line);
@@ -426,7 +428,8 @@ bool ReadMiddleburyCameras(const std::string& text, std::vector<Camera>& cameras
     }
     if (nextLine())
     {
-      throw FileError{ where(), "more views than the " + std::to_string(count) + " line 1 announces" };
+      throw FileError{ where(),
+        "more views than the " + std::to_string(count) + " line 1 announces" };
     }
     cameras = std::move(read);
     return true;

@@ -19,7 +19,7 @@ namespace csg
  */
 struct Camera
 {
-  std::string Image;                              // image file, relative to the camera file
+  std::string Image; // image file, relative to the camera file
   std::array<double, 9> K{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } }; // row-major intrinsics, k33 = 1
   std::array<double, 9> R{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } }; // row-major rotation, world to camera
   std::array<double, 3> T{ { 0, 0, 0 } };
@@ -44,8 +44,8 @@ struct Camera
 
 /** Camera at `eye` looking at `target`, image y axis along -up, square pixels, principal point
  * at the image centre ((width - 1) / 2, (height - 1) / 2). */
-Camera MakeLookAtCamera(const Vec3& eye, const Vec3& target, const Vec3& up, double focalPixels,
-  int width, int height);
+Camera MakeLookAtCamera(
+  const Vec3& eye, const Vec3& target, const Vec3& up, double focalPixels, int width, int height);
 
 /** The camera of a 3x4 projection matrix (row-major, any non-zero scale): the RQ
  * decomposition of its left 3x3 block into K (positive focal lengths, k33 = 1) and R

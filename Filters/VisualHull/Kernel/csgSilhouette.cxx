@@ -36,13 +36,13 @@ cv::Mat Morphology(const cv::Mat& mask, int operation, int size)
     return mask;
   }
   cv::Mat out;
-  cv::morphologyEx(mask, out, operation,
-    cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size)));
+  cv::morphologyEx(
+    mask, out, operation, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size)));
   return out;
 }
 
-double Orient(const std::array<double, 2>& a, const std::array<double, 2>& b,
-  const std::array<double, 2>& c)
+double Orient(
+  const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
 {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
@@ -116,8 +116,8 @@ struct Segment
   size_t loop, index; // index-th edge of the loop
 };
 
-bool OnSegment(const std::array<double, 2>& a, const std::array<double, 2>& b,
-  const std::array<double, 2>& p)
+bool OnSegment(
+  const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& p)
 {
   return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
     std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
@@ -130,10 +130,10 @@ bool Meet(const Segment& s, const Segment& t, std::array<double, 2>& where)
   const double d1 = Orient(s.a, s.b, t.a), d2 = Orient(s.a, s.b, t.b);
   const double d3 = Orient(t.a, t.b, s.a), d4 = Orient(t.a, t.b, s.b);
   const std::array<double, 2>* touch = (d1 == 0 && OnSegment(s.a, s.b, t.a)) ? &t.a
-    : (d2 == 0 && OnSegment(s.a, s.b, t.b))                                ? &t.b
-    : (d3 == 0 && OnSegment(t.a, t.b, s.a))                                ? &s.a
-    : (d4 == 0 && OnSegment(t.a, t.b, s.b))                                ? &s.b
-                                                                           : nullptr;
+    : (d2 == 0 && OnSegment(s.a, s.b, t.b))                                  ? &t.b
+    : (d3 == 0 && OnSegment(t.a, t.b, s.a))                                  ? &s.a
+    : (d4 == 0 && OnSegment(t.a, t.b, s.b))                                  ? &s.b
+                                                                             : nullptr;
   const bool cross =
     ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
   where = touch ? *touch : t.a;
@@ -174,9 +174,11 @@ bool FindContact(const std::vector<const PixelLoop*>& loops, std::array<double, 
           const auto& far1 = next ? s.a : s.b;
           const auto& far2 = next ? t.b : t.a;
           // Folding back onto itself is a contact; a straight or turning corner is not.
-          if (n > 2 && !(Orient(far1, shared, far2) == 0 &&
-                 (far2[0] - shared[0]) * (far1[0] - shared[0]) +
-                     (far2[1] - shared[1]) * (far1[1] - shared[1]) > 0))
+          if (n > 2 &&
+            !(Orient(far1, shared, far2) == 0 &&
+              (far2[0] - shared[0]) * (far1[0] - shared[0]) +
+                  (far2[1] - shared[1]) * (far1[1] - shared[1]) >
+                0))
           {
             continue;
           }
@@ -248,8 +250,7 @@ double SignedArea(const PixelLoop& loop)
 bool SilhouetteContains(const Silhouette& silhouette, double u, double v)
 {
   bool inside = false;
-  const auto cross = [&](const PixelLoop& loop)
-  {
+  const auto cross = [&](const PixelLoop& loop) {
     for (size_t i = 0, n = loop.size(); i < n; ++i)
     {
       const auto &p = loop[i], &q = loop[(i + 1) % n];
@@ -289,10 +290,10 @@ cv::Mat SilhouetteMask(
     cv::cvtColor(image, grey, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
   }
   cv::Mat mask;
-  cv::threshold(grey, mask, options.Threshold, 255,
-    options.Invert ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
-  return Morphology(Morphology(mask, cv::MORPH_OPEN, options.OpenSize), cv::MORPH_CLOSE,
-    options.CloseSize);
+  cv::threshold(
+    grey, mask, options.Threshold, 255, options.Invert ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+  return Morphology(
+    Morphology(mask, cv::MORPH_OPEN, options.OpenSize), cv::MORPH_CLOSE, options.CloseSize);
 }
 
 bool ExtractSilhouette(
@@ -323,9 +324,8 @@ bool ExtractSilhouette(
     if (tolerance == 0)
     {
       silhouette.Regions.clear();
-      return Fail("the silhouette boundary touches itself at pixel (" +
-          Coordinate(contact[0]) + ", " + Coordinate(contact[1]) +
-          ")",
+      return Fail("the silhouette boundary touches itself at pixel (" + Coordinate(contact[0]) +
+          ", " + Coordinate(contact[1]) + ")",
         error);
     }
   }
@@ -354,8 +354,8 @@ bool ReadSilhouette(const std::string& imagePath, const std::string& backgroundP
     }
   }
   std::string problem;
-  return ExtractSilhouette(SilhouetteMask(image, background, options), options, silhouette,
-           &problem) ||
+  return ExtractSilhouette(
+           SilhouetteMask(image, background, options), options, silhouette, &problem) ||
     Fail(imagePath + ": " + problem, error);
 }
 }

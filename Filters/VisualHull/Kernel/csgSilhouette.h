@@ -37,12 +37,12 @@ struct Silhouette
 
 struct SilhouetteOptions
 {
-  double Threshold = 127;  // foreground: grey (or background difference) above this, 8-bit scale
-  bool Invert = false;     // foreground below the threshold (dark object, light background)
-  int OpenSize = 0;        // diameter in pixels of the opening (removes specks); < 2: none
-  int CloseSize = 0;       // diameter in pixels of the closing (fills cracks); < 2: none
-  double Tolerance = 1.0;  // approxPolyDP distance in pixels; 0 keeps every contour corner
-  double MinimumArea = 4;  // regions and holes smaller than this many square pixels are dropped
+  double Threshold = 127; // foreground: grey (or background difference) above this, 8-bit scale
+  bool Invert = false;    // foreground below the threshold (dark object, light background)
+  int OpenSize = 0;       // diameter in pixels of the opening (removes specks); < 2: none
+  int CloseSize = 0;      // diameter in pixels of the closing (fills cracks); < 2: none
+  double Tolerance = 1.0; // approxPolyDP distance in pixels; 0 keeps every contour corner
+  double MinimumArea = 4; // regions and holes smaller than this many square pixels are dropped
 };
 
 /**
@@ -65,8 +65,8 @@ cv::Mat SilhouetteMask(
  * touch or cross (the cone would not be a 2-manifold), smaller tolerances are tried down to
  * the raw contour; false with a message should even that touch itself.
  */
-bool ExtractSilhouette(
-  const cv::Mat& mask, const SilhouetteOptions& options, Silhouette& silhouette, std::string* error);
+bool ExtractSilhouette(const cv::Mat& mask, const SilhouetteOptions& options,
+  Silhouette& silhouette, std::string* error);
 
 /** Reads `imagePath` (and `backgroundPath` unless empty), then SilhouetteMask and
  * ExtractSilhouette; errors name the file. */

@@ -37,7 +37,8 @@ bool FlipZeroAreaTriangles(const std::vector<Vec3>& pixels, std::vector<int32_t>
   {
     size_t t = 0;
     while (t < count &&
-      Orient(pixels[triangles[3 * t]], pixels[triangles[3 * t + 1]], pixels[triangles[3 * t + 2]]) != 0)
+      Orient(
+        pixels[triangles[3 * t]], pixels[triangles[3 * t + 1]], pixels[triangles[3 * t + 2]]) != 0)
     {
       ++t;
     }
@@ -71,7 +72,9 @@ bool FlipZeroAreaTriangles(const std::vector<Vec3>& pixels, std::vector<int32_t>
       return false;
     }
     int32_t* other = &triangles[3 * neighbour->second];
-    const int32_t d = other[0] != p && other[0] != r ? other[0] : other[1] != p && other[1] != r ? other[1] : other[2];
+    const int32_t d = other[0] != p && other[0] != r ? other[0]
+      : other[1] != p && other[1] != r               ? other[1]
+                                                     : other[2];
     tri[0] = p, tri[1] = m, tri[2] = d;
     other[0] = m, other[1] = r, other[2] = d;
   }
@@ -126,7 +129,8 @@ bool MakeSilhouetteCone(const Camera& camera, const Silhouette& silhouette, doub
   cone.Points.reserve(6 * pixels.size());
   for (const Vec3& p : pixels)
   {
-    const Vec3 n = camera.BackProject(p.x, p.y, nearDepth), f = camera.BackProject(p.x, p.y, farDepth);
+    const Vec3 n = camera.BackProject(p.x, p.y, nearDepth),
+               f = camera.BackProject(p.x, p.y, farDepth);
     cone.AddPoint(n.x, n.y, n.z);
     cone.AddPoint(f.x, f.y, f.z);
   }

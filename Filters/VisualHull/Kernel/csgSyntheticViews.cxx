@@ -33,8 +33,8 @@ bool Fail(const std::string& message, std::string* error)
 }
 }
 
-std::vector<Camera> MakeSphereCameras(int count, const Vec3& center, double distance,
-  double focalPixels, int width, int height)
+std::vector<Camera> MakeSphereCameras(
+  int count, const Vec3& center, double distance, double focalPixels, int width, int height)
 {
   std::vector<Camera> cameras;
   for (int i = 0; i < count; ++i)
@@ -50,8 +50,8 @@ std::vector<Camera> MakeSphereCameras(int count, const Vec3& center, double dist
   return cameras;
 }
 
-Mesh MakeTorusKnot(int p, int q, double majorRadius, double minorRadius, double tubeRadius,
-  int segments, int sides)
+Mesh MakeTorusKnot(
+  int p, int q, double majorRadius, double minorRadius, double tubeRadius, int segments, int sides)
 {
   Mesh mesh;
   for (int i = 0; i < segments; ++i)

@@ -18,8 +18,8 @@ namespace csg
  * sphere by equal area, so every prefix is spread evenly and the first N cameras of any
  * longer set are the same: visual hulls from growing counts are nested.
  */
-std::vector<Camera> MakeSphereCameras(int count, const Vec3& center, double distance,
-  double focalPixels, int width, int height);
+std::vector<Camera> MakeSphereCameras(
+  int count, const Vec3& center, double distance, double focalPixels, int width, int height);
 
 /**
  * A knotted rope, the object of the paper's visual hull case: a tube of radius `tubeRadius`
@@ -29,8 +29,8 @@ std::vector<Camera> MakeSphereCameras(int count, const Vec3& center, double dist
  * periodic, so the tube closes without twist. Triangles, outward; `segments` along the knot,
  * `sides` around it. Self-intersecting when the tube is thicker than the strands are apart.
  */
-Mesh MakeTorusKnot(int p, int q, double majorRadius, double minorRadius, double tubeRadius,
-  int segments, int sides);
+Mesh MakeTorusKnot(
+  int p, int q, double majorRadius, double minorRadius, double tubeRadius, int segments, int sides);
 
 /**
  * The silhouette of a closed mesh as a binary mask (CV_8U, 255 = object, camera.Width x

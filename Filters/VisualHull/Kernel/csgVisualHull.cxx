@@ -25,11 +25,12 @@ VisualHullResult IntersectCones(const std::vector<Mesh>& cones, const NaryBoolea
     result.Statistics.ConeFacets += cone.GetNumberOfFacets();
   }
   ParseError parseError;
-  const auto f = BooleanFunction::Parse("intersection", static_cast<int>(cones.size()), &parseError);
+  const auto f =
+    BooleanFunction::Parse("intersection", static_cast<int>(cones.size()), &parseError);
   if (!f)
   {
-    result.ErrorMessage = "intersection of " + std::to_string(cones.size()) + " inputs: " +
-      parseError.Message;
+    result.ErrorMessage =
+      "intersection of " + std::to_string(cones.size()) + " inputs: " + parseError.Message;
     return result;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -65,7 +66,8 @@ VisualHullResult ComputeVisualHull(const std::vector<Camera>& cameras,
     double nearDepth = options.NearDepth, farDepth = options.FarDepth;
     std::string problem;
     if ((options.UseBoundingBox &&
-          !BoxDepthRange(cameras[i], options.BoxMin, options.BoxMax, nearDepth, farDepth, &problem)) ||
+          !BoxDepthRange(
+            cameras[i], options.BoxMin, options.BoxMax, nearDepth, farDepth, &problem)) ||
       !MakeSilhouetteCone(cameras[i], silhouettes[i], nearDepth, farDepth, cones[i], &problem))
     {
       result.ErrorMessage = "view " + std::to_string(i) + " (" + cameras[i].Image + "): " + problem;

@@ -69,8 +69,8 @@ public:
     const double a = cu - i, b = cv - j;
     const float* top = this->Pixels.ptr<float>(j);
     const float* bottom = this->Pixels.ptr<float>(j + 1);
-    double value = (1 - b) * ((1 - a) * top[i] + a * top[i + 1]) +
-      b * ((1 - a) * bottom[i] + a * bottom[i + 1]);
+    double value =
+      (1 - b) * ((1 - a) * top[i] + a * top[i + 1]) + b * ((1 - a) * bottom[i] + a * bottom[i + 1]);
     const double beyond = std::hypot(u - cu, v - cv);
     if (beyond > 0)
     {
@@ -156,17 +156,16 @@ VoxelCarvingResult ComputeVoxelCarving(const std::vector<Camera>& cameras,
   const double margin = 1.5 * reach + band;
   std::vector<std::unique_ptr<std::array<float, Leaf::SIZE>>> carved(numberOfBlocks);
   const auto voxelCenter = [&](int i, int j, int k) { return boxMin + h * Vec3(i, j, k); };
-  tbb::parallel_for(tbb::blocked_range<int64_t>(0, numberOfBlocks),
-    [&](const tbb::blocked_range<int64_t>& range)
-    {
+  tbb::parallel_for(
+    tbb::blocked_range<int64_t>(0, numberOfBlocks), [&](const tbb::blocked_range<int64_t>& range) {
       for (int64_t b = range.begin(); b < range.end(); ++b)
       {
         const int bi = BlockSize * static_cast<int>(b % blocks[0]);
         const int bj = BlockSize * static_cast<int>(b / blocks[0] % blocks[1]);
         const int bk = BlockSize * static_cast<int>(b / (int64_t(blocks[0]) * blocks[1]));
         const double half = 0.5 * (BlockSize - 1);
-        const double centre = CarvedDistance(views,
-          boxMin + h * Vec3(bi + half, bj + half, bk + half), margin);
+        const double centre =
+          CarvedDistance(views, boxMin + h * Vec3(bi + half, bj + half, bk + half), margin);
         if (std::abs(centre) > margin)
         {
           continue; // wholly outside, or wholly inside and filled by the flood fill

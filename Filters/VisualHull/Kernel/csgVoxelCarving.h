@@ -17,18 +17,18 @@ struct VoxelCarvingOptions
 {
   double BoxMin[3] = { 0, 0, 0 }, BoxMax[3] = { 0, 0, 0 }; // the carved region
   double VoxelSize = 0;
-  double BandVoxels = 3;  // half width of the narrow band stored around the surface
+  double BandVoxels = 3;   // half width of the narrow band stored around the surface
   int NumberOfThreads = 0; // 0: all hardware threads
 };
 
 struct VoxelCarvingStatistics
 {
-  int64_t Blocks = 0;        // 8^3 voxel blocks of the box
-  int64_t CarvedBlocks = 0;  // blocks near the surface, evaluated voxel by voxel
-  int64_t ActiveVoxels = 0;  // narrow-band voxels in the grid
-  int64_t GridBytes = 0;     // the sparse grid's memory
-  double CarveSeconds = 0;   // distance transforms and voxel values
-  double MeshSeconds = 0;    // sign flood fill and volumeToMesh
+  int64_t Blocks = 0;       // 8^3 voxel blocks of the box
+  int64_t CarvedBlocks = 0; // blocks near the surface, evaluated voxel by voxel
+  int64_t ActiveVoxels = 0; // narrow-band voxels in the grid
+  int64_t GridBytes = 0;    // the sparse grid's memory
+  double CarveSeconds = 0;  // distance transforms and voxel values
+  double MeshSeconds = 0;   // sign flood fill and volumeToMesh
 };
 
 struct VoxelCarvingResult

@@ -26,9 +26,8 @@ float Outward(double v, bool up)
 {
   const float f = Clamped(v);
   const bool inward = up ? static_cast<double>(f) < v : static_cast<double>(f) > v;
-  return inward && std::fabs(f) < GpuInfinity
-    ? std::nextafter(f, up ? GpuInfinity : -GpuInfinity)
-    : f;
+  return inward && std::fabs(f) < GpuInfinity ? std::nextafter(f, up ? GpuInfinity : -GpuInfinity)
+                                              : f;
 }
 
 void AppendBox(std::vector<float>& out, const Box& b)

@@ -29,7 +29,7 @@ struct TopLevelBVH
     int32_t Left = -1, Right = -1; // children of an interior node
     int32_t First = 0, Count = 0;  // a leaf (Count > 0): Order[First, First + Count)
   };
-  std::vector<Node> Nodes; // Nodes[0] is the root; empty without instances
+  std::vector<Node> Nodes;    // Nodes[0] is the root; empty without instances
   std::vector<int32_t> Order; // instance ids, leaf after leaf
   int32_t Depth = 0;          // nodes on the longest root-to-leaf path
 };

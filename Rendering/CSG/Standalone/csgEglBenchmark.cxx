@@ -41,7 +41,8 @@ void PrintUsage(const char* program)
 {
   std::printf(
     "usage: %s [SCENE.csg.json | --paper city|cheese|satellites [--variant a|b|c | --count N]]\n"
-    "          [--size WxH] [--frames N] [--no-optimize] [--platform auto|device|surfaceless|default]\n"
+    "          [--size WxH] [--frames N] [--no-optimize] [--platform "
+    "auto|device|surfaceless|default]\n"
     "          [--image OUT.ppm] [--check] [--flatten]\n"
     "Draws frames with vtkOpenGLCSGMapper's traversal shader on a 20 degree orbit and prints\n"
     "ms_per_frame (default: cheese variant a at 1280x720, 10 frames, optimized). --check\n"
@@ -156,7 +157,8 @@ bool LoadScene(
     : o.Paper == "cheese"                         ? csg::PaperScene::Cheese
                                                   : csg::PaperScene::Satellites;
   const int size = o.Count > 0 ? o.Count : csg::PaperSceneSize(paper, o.Variant);
-  name = o.Paper + (o.Count > 0 ? " " + std::to_string(o.Count) : std::string("-") + char('a' + o.Variant));
+  name = o.Paper +
+    (o.Count > 0 ? " " + std::to_string(o.Count) : std::string("-") + char('a' + o.Variant));
   if (paper == csg::PaperScene::Satellites)
   {
     satellites = csg::MakeSatellites(size);
@@ -232,7 +234,8 @@ int main(int argc, char* argv[])
   {
     return 2;
   }
-  if (scene.Root < 0 || !std::isfinite(csg::Norm(scene.Bounds[scene.Root].hi - scene.Bounds[scene.Root].lo)))
+  if (scene.Root < 0 ||
+    !std::isfinite(csg::Norm(scene.Bounds[scene.Root].hi - scene.Bounds[scene.Root].lo)))
   {
     Fail("'" + name + "' is empty or unbounded: nothing to frame");
     return 1;
@@ -272,8 +275,7 @@ int main(int argc, char* argv[])
     }
   }
   std::printf("scene           %s: %zu primitives, %s height %d%s\n", name.c_str(),
-    scene.Primitives.size(), animated ? "satellites mode (top-level BVH), object" : "tree",
-    height,
+    scene.Primitives.size(), animated ? "satellites mode (top-level BVH), object" : "tree", height,
     o.Optimize ? (" (optimized in " + std::to_string(optimizeSeconds) + " s)").c_str()
                : " (not optimized)");
 
@@ -310,8 +312,7 @@ int main(int argc, char* argv[])
     const csg::ObjectInstance& planet = satellites.Instances[0];
     const int firstSatelliteId =
       static_cast<int>(satellites.Objects[planet.Object].Primitives.size());
-    return Check(gl, satellites.Flatten(), csg::FrameBounds(bounds, 20), firstSatelliteId) ? 0
-                                                                                          : 1;
+    return Check(gl, satellites.Flatten(), csg::FrameBounds(bounds, 20), firstSatelliteId) ? 0 : 1;
   }
   if (o.Check)
   {

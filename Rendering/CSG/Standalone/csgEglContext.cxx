@@ -72,8 +72,7 @@ bool EglContext::CreateOn(void* display, std::string* error)
 
 bool EglContext::Create(const std::string& platform, std::string* error)
 {
-  auto getPlatformDisplay =
-    Extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
+  auto getPlatformDisplay = Extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   auto queryDevices = Extension<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
   error->clear();
   if (platform == "auto" || platform == "device")
@@ -99,7 +98,8 @@ bool EglContext::Create(const std::string& platform, std::string* error)
   {
     *error += "surfaceless:";
     if (getPlatformDisplay &&
-      this->CreateOn(getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), error))
+      this->CreateOn(
+        getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), error))
     {
       this->Platform = "surfaceless";
       return true;
@@ -115,7 +115,8 @@ bool EglContext::Create(const std::string& platform, std::string* error)
       return true;
     }
   }
-  if (platform != "auto" && platform != "device" && platform != "surfaceless" && platform != "default")
+  if (platform != "auto" && platform != "device" && platform != "surfaceless" &&
+    platform != "default")
   {
     *error = "unknown platform '" + platform + "' (auto, device, surfaceless, default)";
   }

@@ -88,8 +88,8 @@ void SetMatrix(GLuint program, const char* name, const double m[16])
 
 void SetVector(GLuint program, const char* name, const Vec3& v)
 {
-  glUniform3f(glGetUniformLocation(program, name), static_cast<float>(v.x),
-    static_cast<float>(v.y), static_cast<float>(v.z));
+  glUniform3f(glGetUniformLocation(program, name), static_cast<float>(v.x), static_cast<float>(v.y),
+    static_cast<float>(v.z));
 }
 
 template <typename T>

@@ -60,7 +60,7 @@ private:
   int Width = 0, Height = 0;
   int32_t Root = -1;
   int32_t InstanceCount = 0, BVHRoot = -1, InstanceFirst = -1; // satellites mode's
-  size_t ObjectPrimitiveTexels = 0;                               // what UpdateInstances keeps
+  size_t ObjectPrimitiveTexels = 0;                            // what UpdateInstances keeps
   unsigned int Program = 0, VertexArray = 0;
   unsigned int Buffers[3] = {}, Textures[3] = {}; // nodes, bounds, primitives
   unsigned int Framebuffer = 0, ColourTarget = 0, IdTarget = 0;

@@ -12,11 +12,11 @@
 //     averages, which forgive a different shading altogether.)
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkImageDifference.h"
+#include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkXMLImageDataReader.h"
 
 #include <cmath>
@@ -36,7 +36,8 @@ vtkDataArray* PointArray(vtkImageData* image, const char* name, const char* path
   return array;
 }
 
-int CompareBuffers(const char* testPath, const char* referencePath, double minAgreement, double maxDepthError)
+int CompareBuffers(
+  const char* testPath, const char* referencePath, double minAgreement, double maxDepthError)
 {
   vtkNew<vtkXMLImageDataReader> test, reference;
   test->SetFileName(testPath);
@@ -80,7 +81,8 @@ int CompareBuffers(const char* testPath, const char* referencePath, double minAg
     if (id >= 0)
     {
       const double reference = depthB->GetComponent(p, 0);
-      worstDepth = std::max(worstDepth, std::fabs(depthA->GetComponent(p, 0) - reference) / reference);
+      worstDepth =
+        std::max(worstDepth, std::fabs(depthA->GetComponent(p, 0) - reference) / reference);
       ++compared;
     }
   }
@@ -108,7 +110,8 @@ int CompareBuffers(const char* testPath, const char* referencePath, double minAg
   return ok ? 0 : 1;
 }
 
-int CompareImage(const char* testPath, const char* baselinePath, double maxError, const char* differencePath)
+int CompareImage(
+  const char* testPath, const char* baselinePath, double maxError, const char* differencePath)
 {
   vtkNew<vtkPNGReader> test, baseline;
   for (auto* reader : { test.Get(), baseline.Get() })
@@ -150,7 +153,8 @@ int CompareImage(const char* testPath, const char* baselinePath, double maxError
   writer->SetInputConnection(difference->GetOutputPort());
   writer->SetFileName(differencePath);
   writer->Write();
-  std::cerr << "the image differs from " << baselinePath << "; difference in " << differencePath << std::endl;
+  std::cerr << "the image differs from " << baselinePath << "; difference in " << differencePath
+            << std::endl;
   return 1;
 }
 }

@@ -57,7 +57,8 @@ int vtkCSGTreeRepresentation::RequestData(
     bool finite = true;
     for (int i = 0; i < 6; i += 2)
     {
-      finite &= std::isfinite(bounds[i]) && std::isfinite(bounds[i + 1]) && bounds[i] <= bounds[i + 1];
+      finite &=
+        std::isfinite(bounds[i]) && std::isfinite(bounds[i + 1]) && bounds[i] <= bounds[i + 1];
     }
     // Halfspaces make unbounded trees: they are drawn, but cannot frame a camera.
     if (finite)

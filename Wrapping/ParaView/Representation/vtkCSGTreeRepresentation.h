@@ -82,9 +82,9 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
-  vtkNew<vtkCSGTree> Tree;        // this rank's tree, a shallow copy of the input
-  vtkNew<vtkPolyData> Outline;    // what the view delivers: the box of the tree's bounds
-  double Bounds[6];               // the tree's bounds, uninitialized when empty or unbounded
+  vtkNew<vtkCSGTree> Tree;     // this rank's tree, a shallow copy of the input
+  vtkNew<vtkPolyData> Outline; // what the view delivers: the box of the tree's bounds
+  double Bounds[6];            // the tree's bounds, uninitialized when empty or unbounded
   vtkNew<vtkOpenGLCSGMapper> Mapper;
   vtkNew<vtkActor> Actor;
 

@@ -117,8 +117,8 @@ void TestTruthTables()
     "0|1^2&3", 4, [](const std::vector<bool>& b) { return b[0] || (b[1] != (b[2] && b[3])); });
   CheckTruthTable("~0^1", 2, [](const std::vector<bool>& b) { return !b[0] != b[1]; });
   CheckTruthTable("~~0", 1, [](const std::vector<bool>& b) { return b[0]; });
-  CheckTruthTable(" ( 0 |\t1 ) - 2 ", 3,
-    [](const std::vector<bool>& b) { return (b[0] || b[1]) && !b[2]; });
+  CheckTruthTable(
+    " ( 0 |\t1 ) - 2 ", 3, [](const std::vector<bool>& b) { return (b[0] || b[1]) && !b[2]; });
   // Shorthands over all inputs.
   CheckTruthTable("union", 5, [](const std::vector<bool>& b) { return Count(b, 0, 4) > 0; });
   CheckTruthTable(
@@ -146,8 +146,8 @@ void TestTruthTables()
   // Both operands compound: their results meet on the stack.
   CheckTruthTable("~((0|1)&(2^3))", 4,
     [](const std::vector<bool>& b) { return !((b[0] || b[1]) && (b[2] != b[3])); });
-  CheckTruthTable("(0&1)-(2|3)", 4,
-    [](const std::vector<bool>& b) { return b[0] && b[1] && !(b[2] || b[3]); });
+  CheckTruthTable(
+    "(0&1)-(2|3)", 4, [](const std::vector<bool>& b) { return b[0] && b[1] && !(b[2] || b[3]); });
   CheckTruthTable("0-(1&2)-(3|0)", 4,
     [](const std::vector<bool>& b) { return b[0] && !(b[1] && b[2]) && !(b[3] || b[0]); });
   // A deep right-nested chain needs a shallow stack once deeper operands go first.
@@ -262,8 +262,8 @@ void TestTernary()
     "intersection(u,u,1,u)");
   CSG_CHECK(MustParse("min2", 4)->EvaluateTernary(cell) == Ternary::Undecided, "min2(u,u,1,u)");
   cell.Value.Set(2, false);
-  CSG_CHECK(MustParse("intersection", 4)->EvaluateTernary(cell) == Ternary::False,
-    "intersection(u,u,0,u)");
+  CSG_CHECK(
+    MustParse("intersection", 4)->EvaluateTernary(cell) == Ternary::False, "intersection(u,u,0,u)");
   CSG_CHECK(MustParse("min4", 4)->EvaluateTernary(cell) == Ternary::False, "min4(u,u,0,u)");
   for (int i = 0; i < 3; ++i)
   {

@@ -23,8 +23,8 @@ namespace
 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Tree = CGAL::AABB_tree<
-  CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>>>;
+using Tree =
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>>>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 /** Polygons fanned into triangles: corefinement takes triangle meshes; all facets here are
@@ -93,8 +93,8 @@ void Compare(const std::string& name, const csg::Mesh& a, const csg::Mesh& b)
     // CGAL's result once; both kernels against it.
     SurfaceMesh ca = ToSurfaceMesh(a), cb = ToSurfaceMesh(b), reference;
     const bool done = op.Label[0] == 'u' ? PMP::corefine_and_compute_union(ca, cb, reference)
-      : op.Label[0] == 'i'              ? PMP::corefine_and_compute_intersection(ca, cb, reference)
-                                        : PMP::corefine_and_compute_difference(ca, cb, reference);
+      : op.Label[0] == 'i'               ? PMP::corefine_and_compute_intersection(ca, cb, reference)
+                                         : PMP::corefine_and_compute_difference(ca, cb, reference);
     CSG_CHECK(done, "%s %s: CGAL failed", name.c_str(), op.Label);
     for (bool exact : { false, true })
     {
@@ -110,8 +110,8 @@ void Compare(const std::string& name, const csg::Mesh& a, const csg::Mesh& b)
       }
       const auto topology =
         csgtest::CheckTopology(result.Points, result.PolygonOffsets, result.PolygonVertices);
-      CSG_CHECK(topology.IsClosedManifold(), "%s %s: output not a closed manifold", name.c_str(),
-        op.Label);
+      CSG_CHECK(
+        topology.IsClosedManifold(), "%s %s: output not a closed manifold", name.c_str(), op.Label);
 
       const SurfaceMesh ours =
         ToSurfaceMesh(result.Points, result.PolygonOffsets, result.PolygonVertices);
@@ -125,7 +125,8 @@ void Compare(const std::string& name, const csg::Mesh& a, const csg::Mesh& b)
       CSG_CHECK(missed <= tolerance, "%s %s: a CGAL vertex is %g from the output", name.c_str(),
         op.Label, missed);
       std::printf("%-16s %-12s %-6s %6lld triangles  volume %.12f (CGAL %.12f)\n", name.c_str(),
-        op.Label, exact ? "exact" : "jitter", (long long)result.GetNumberOfPolygons(), volume, expected);
+        op.Label, exact ? "exact" : "jitter", (long long)result.GetNumberOfPolygons(), volume,
+        expected);
     }
   }
 }

@@ -18,7 +18,8 @@ namespace
 /** Seeds 0 to 11 jitter; this one runs the exact predicates. */
 constexpr uint64_t ExactSeed = 12;
 
-csg::NaryBooleanResult Run(const std::vector<csg::Mesh>& inputs, const char* expression, uint64_t seed)
+csg::NaryBooleanResult Run(
+  const std::vector<csg::Mesh>& inputs, const char* expression, uint64_t seed)
 {
   csg::ParseError error;
   auto f = csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
@@ -51,9 +52,8 @@ void Check(const std::string& name, const std::vector<csg::Mesh>& inputs, const 
       "%s seed %d: not a closed manifold (unmatched %lld, repeated %lld, duplicate points %lld)",
       name.c_str(), int(seed), (long long)t.UnmatchedEdges, (long long)t.RepeatedEdges,
       (long long)t.DuplicatePoints);
-    CSG_CHECK(t.EulerCharacteristic() == 2 * genus0Shells,
-      "%s seed %d: Euler characteristic %lld", name.c_str(), int(seed),
-      (long long)t.EulerCharacteristic());
+    CSG_CHECK(t.EulerCharacteristic() == 2 * genus0Shells, "%s seed %d: Euler characteristic %lld",
+      name.c_str(), int(seed), (long long)t.EulerCharacteristic());
   }
 }
 }
@@ -100,9 +100,11 @@ void CheckTouchingCubes()
       const csg::NaryBooleanResult r = Run({ touching, across }, c.Expression, seed);
       const int64_t unbalanced = csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices);
       const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
-      CSG_CHECK(r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - c.Volume) <= 1e-12,
-        "touching cubes %s seed %d: %s, %lld errors, %lld unbalanced edges, volume %.15g", c.Expression,
-        int(seed), r.ErrorMessage.c_str(), (long long)r.Statistics.Errors, (long long)unbalanced, v);
+      CSG_CHECK(
+        r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - c.Volume) <= 1e-12,
+        "touching cubes %s seed %d: %s, %lld errors, %lld unbalanced edges, volume %.15g",
+        c.Expression, int(seed), r.ErrorMessage.c_str(), (long long)r.Statistics.Errors,
+        (long long)unbalanced, v);
     }
   }
 }

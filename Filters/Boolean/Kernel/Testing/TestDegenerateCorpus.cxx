@@ -11,6 +11,7 @@
 #include "csgTestTopology.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/IO/OBJ.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -18,7 +19,6 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/IO/OBJ.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -150,13 +150,16 @@ int main()
         CSG_CHECK(csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) == 0,
           "%s %s %s: not closed", pair[0], op[1], mode);
         const double volume = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
-        CSG_CHECK(std::isnan(expected) || std::fabs(volume - expected) <= 1e-6 * std::fabs(expected),
+        CSG_CHECK(
+          std::isnan(expected) || std::fabs(volume - expected) <= 1e-6 * std::fabs(expected),
           "%s %s %s: volume %.12g, CGAL %.12g", pair[0], op[1], mode, volume, expected);
-        std::printf("%-28s %-12s %-6s volume %.12g (CGAL %.12g)\n", pair[0], op[1], mode, volume, expected);
+        std::printf(
+          "%-28s %-12s %-6s volume %.12g (CGAL %.12g)\n", pair[0], op[1], mode, volume, expected);
       }
     }
   }
-  std::printf("whole: %d with the jitter, %d exact, of 24; refused: %d and %d; %d CGAL references\n",
+  std::printf(
+    "whole: %d with the jitter, %d exact, of 24; refused: %d and %d; %d CGAL references\n",
     whole[0], whole[1], refused[0], refused[1], compared);
   return csgtest::Finish("TestDegenerateCorpus");
 }

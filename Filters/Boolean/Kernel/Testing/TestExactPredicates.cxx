@@ -31,7 +31,10 @@ struct QPlane
   Q Eval(const QPoint& p) const { return n[0] * p.x[0] + n[1] * p.x[1] + n[2] * p.x[2] + d; }
 };
 
-int QSign(const Q& v) { return sgn(v); }
+int QSign(const Q& v)
+{
+  return sgn(v);
+}
 
 /** A facet of the test: the plane through three grid points of input `mesh`. */
 struct Facet
@@ -101,7 +104,8 @@ QPoint Crossing(const QPoint& p, const QPoint& q, const QPlane& cut)
 Q Det3(const Q (&m)[3][3])
 {
   return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
 /** Cramer's rule over the rationals. */
@@ -141,7 +145,10 @@ public:
   {
   }
   /** Uniform in [-range, range] (plain modulo: the same numbers on every standard library). */
-  int64_t Next(int64_t range) { return static_cast<int64_t>(this->Engine() % (2 * range + 1)) - range; }
+  int64_t Next(int64_t range)
+  {
+    return static_cast<int64_t>(this->Engine() % (2 * range + 1)) - range;
+  }
   GridPoint Point(int64_t range)
   {
     GridPoint p;
@@ -179,7 +186,8 @@ void CheckRandom(Random& random, int64_t range, int cases, int& zeros)
   for (int n = 0; n < cases; ++n)
   {
     const Facet p = random.MakeFacet(range, 3), e = random.MakeFacet(range, 1);
-    const Facet a = random.MakeFacet(range, 0), b = random.MakeFacet(range, 1), c = random.MakeFacet(range, 2);
+    const Facet a = random.MakeFacet(range, 0), b = random.MakeFacet(range, 1),
+                c = random.MakeFacet(range, 2);
     const GridPoint s = random.Point(range), t = random.Point(range);
     if (p.plane.Degenerate() || e.plane.Degenerate() || a.plane.Degenerate() ||
       b.plane.Degenerate() || c.plane.Degenerate())
@@ -191,12 +199,15 @@ void CheckRandom(Random& random, int64_t range, int cases, int& zeros)
       const QPlane qp = Through(p, perturbed);
       // Order 1: the point s of input 2.
       const int side1 = perturbed ? csg::PerturbedSide(p.plane, s, 2) : csg::Side(p.plane, s);
-      CSG_CHECK(side1 == QSign(qp.Eval(Lift(s, 2, perturbed))), "order 1, range %lld case %d", (long long)range, n);
+      CSG_CHECK(side1 == QSign(qp.Eval(Lift(s, 2, perturbed))), "order 1, range %lld case %d",
+        (long long)range, n);
       // Order 2: the segment s -> t of input 0 through e.
       if (csg::Sign(e.plane.Eval(s)) * csg::Sign(e.plane.Eval(t)) < 0)
       {
-        const int side2 = perturbed ? csg::PerturbedSide(p.plane, s, t, 0, e.plane) : csg::Side(p.plane, s, t, e.plane);
-        const QPoint x = Crossing(Lift(s, 0, perturbed), Lift(t, 0, perturbed), Through(e, perturbed));
+        const int side2 = perturbed ? csg::PerturbedSide(p.plane, s, t, 0, e.plane)
+                                    : csg::Side(p.plane, s, t, e.plane);
+        const QPoint x =
+          Crossing(Lift(s, 0, perturbed), Lift(t, 0, perturbed), Through(e, perturbed));
         CSG_CHECK(side2 == QSign(qp.Eval(x)), "order 2, range %lld case %d", (long long)range, n);
         zeros += side2 == 0;
       }
@@ -232,7 +243,8 @@ void CheckDegenerate(Random& random, int64_t range, int cases)
     {
       continue;
     }
-    CSG_CHECK(csg::Side(p.plane, a.plane, b.plane, c.plane) == 0, "order 3 through one point, case %d", n);
+    CSG_CHECK(
+      csg::Side(p.plane, a.plane, b.plane, c.plane) == 0, "order 3 through one point, case %d", n);
     const int perturbed = csg::PerturbedSide(p.plane, a.plane, b.plane, c.plane);
     const QPoint moved = Meet(Through(a, true), Through(b, true), Through(c, true));
     CSG_CHECK(perturbed != 0 && perturbed == QSign(Through(p, true).Eval(moved)),
@@ -251,10 +263,12 @@ void CheckDegenerate(Random& random, int64_t range, int cases)
       CSG_CHECK(csg::Side(p.plane, s, t, a.plane) == 0, "order 2 through a grid point, case %d", n);
       const int side = csg::PerturbedSide(p.plane, s, t, 1, a.plane);
       const QPoint y = Crossing(Lift(s, 1, true), Lift(t, 1, true), Through(a, true));
-      CSG_CHECK(side != 0 && side == QSign(Through(p, true).Eval(y)), "order 2 perturbed, case %d: %d", n, side);
+      CSG_CHECK(side != 0 && side == QSign(Through(p, true).Eval(y)),
+        "order 2 perturbed, case %d: %d", n, side);
     }
     const int side1 = csg::PerturbedSide(p.plane, x, 1);
-    CSG_CHECK(side1 != 0 && side1 == QSign(Through(p, true).Eval(Lift(x, 1, true))), "order 1 perturbed, case %d", n);
+    CSG_CHECK(side1 != 0 && side1 == QSign(Through(p, true).Eval(Lift(x, 1, true))),
+      "order 1 perturbed, case %d", n);
   }
 }
 
@@ -286,8 +300,8 @@ void CheckEdgePlanes(Random& random, int64_t range, int cases)
         w[i] = x.x[i] - u.x[i];
       }
       // (e x w) . n > 0: x is to the left of the edge, inside.
-      const Q left = (e[1] * w[2] - e[2] * w[1]) * plane.n[0] + (e[2] * w[0] - e[0] * w[2]) * plane.n[1] +
-        (e[0] * w[1] - e[1] * w[0]) * plane.n[2];
+      const Q left = (e[1] * w[2] - e[2] * w[1]) * plane.n[0] +
+        (e[2] * w[0] - e[0] * w[2]) * plane.n[1] + (e[0] * w[1] - e[1] * w[0]) * plane.n[2];
       CSG_CHECK(csg::Side(edge, s, t, f.plane) == -QSign(left), "edge plane %d, case %d", k, n);
     }
   }
@@ -306,16 +320,18 @@ void CheckGrid()
     CSG_CHECK(back.x == p.x && back.y == p.y && back.z == p.z, "coarse points snap to themselves");
     for (int64_t x : q.x)
     {
-      CSG_CHECK(x <= (int64_t(1) << csg::GridBits) && x >= -(int64_t(1) << csg::GridBits), "within the grid's bits");
+      CSG_CHECK(x <= (int64_t(1) << csg::GridBits) && x >= -(int64_t(1) << csg::GridBits),
+        "within the grid's bits");
     }
   }
   const csg::Vec3 odd(0.1, 1.0 / 3.0, 2 * std::acos(0.0));
   const csg::Vec3 snapped = grid.ToWorld(grid.Snap(odd));
   const double step = std::ldexp(1.0, -grid.GetExponent());
-  CSG_CHECK(std::fabs(snapped.x - odd.x) <= 0.5 * step && std::fabs(snapped.y - odd.y) <= 0.5 * step &&
-      std::fabs(snapped.z - odd.z) <= 0.5 * step,
+  CSG_CHECK(std::fabs(snapped.x - odd.x) <= 0.5 * step &&
+      std::fabs(snapped.y - odd.y) <= 0.5 * step && std::fabs(snapped.z - odd.z) <= 0.5 * step,
     "a snap moves by half a step at most");
-  CSG_CHECK(step <= 4.0 / std::ldexp(1.0, csg::GridBits - 2), "the step resolves the box to the grid's bits");
+  CSG_CHECK(step <= 4.0 / std::ldexp(1.0, csg::GridBits - 2),
+    "the step resolves the box to the grid's bits");
 
   // Far from the origin the step is the doubles' own: every double there snaps to itself.
   csg::Box far;
@@ -324,13 +340,15 @@ void CheckGrid()
   const csg::SnapGrid fine = csg::SnapGrid::Fit(far);
   const csg::Vec3 inside(std::nextafter(1e6, 2e6), 1e6 + 5e-7, std::nextafter(1e6 + 1e-6, 0.0));
   const csg::Vec3 kept = fine.ToWorld(fine.Snap(inside));
-  CSG_CHECK(kept.x == inside.x && kept.y == inside.y && kept.z == inside.z, "doubles far out snap to themselves");
+  CSG_CHECK(kept.x == inside.x && kept.y == inside.y && kept.z == inside.z,
+    "doubles far out snap to themselves");
 
   // Order-3 positions round once, near the rational vertex.
   Random random(7);
   for (int n = 0; n < 200; ++n)
   {
-    const Facet a = random.MakeFacet(1 << 20, 0), b = random.MakeFacet(1 << 20, 1), c = random.MakeFacet(1 << 20, 2);
+    const Facet a = random.MakeFacet(1 << 20, 0), b = random.MakeFacet(1 << 20, 1),
+                c = random.MakeFacet(1 << 20, 2);
     if (!csg::MeetInPoint(a.plane, b.plane, c.plane))
     {
       continue;
@@ -341,7 +359,8 @@ void CheckGrid()
     for (int i = 0; i < 3; ++i)
     {
       const double exact = origin[i] + x.x[i].get_d() * step;
-      CSG_CHECK(std::fabs(w[i] - exact) <= 1e-12 * std::fabs(exact), "order-3 position, case %d", n);
+      CSG_CHECK(
+        std::fabs(w[i] - exact) <= 1e-12 * std::fabs(exact), "order-3 position, case %d", n);
     }
   }
 }
@@ -358,16 +377,27 @@ void CheckPolygons()
   };
   using S = csg::PolygonShape;
   CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 0, 2, 0 } }) == S::Convex, "square");
-  CSG_CHECK(shape({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 0, 2, 0 } }) == S::Convex, "straight corner");
-  CSG_CHECK(shape({ { 0, 0, 0 }, { 0, 2, 0 }, { 2, 2, 0 }, { 2, 0, 0 } }) == S::Convex, "clockwise square");
-  CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 } }) == S::PlanarNotConvex, "L");
-  CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 2, 1 }, { 0, 2, 0 } }) == S::NotPlanar, "bent quad");
+  CSG_CHECK(shape({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 0, 2, 0 } }) == S::Convex,
+    "straight corner");
+  CSG_CHECK(
+    shape({ { 0, 0, 0 }, { 0, 2, 0 }, { 2, 2, 0 }, { 2, 0, 0 } }) == S::Convex, "clockwise square");
+  CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 },
+              { 0, 2, 0 } }) == S::PlanarNotConvex,
+    "L");
+  CSG_CHECK(
+    shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 2, 1 }, { 0, 2, 0 } }) == S::NotPlanar, "bent quad");
   CSG_CHECK(shape({ { 0, 0, 0 }, { 1, 1, 1 }, { 3, 3, 3 } }) == S::ZeroArea, "collinear");
-  CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 } }) == S::PlanarNotConvex, "repeated corner");
-  CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 } }) == S::PlanarNotConvex, "spike");
+  CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 } }) == S::PlanarNotConvex,
+    "repeated corner");
+  CSG_CHECK(shape({ { 0, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 } }) ==
+      S::PlanarNotConvex,
+    "spike");
   // A pentagram's corners in star order turn one way but wind twice.
-  CSG_CHECK(shape({ { 0, 100, 0 }, { 59, -81, 0 }, { -95, 31, 0 }, { 95, 31, 0 }, { -59, -81, 0 } }) == S::PlanarNotConvex, "pentagram");
-  CSG_CHECK(shape({ { 0, 0, 5 }, { 0, 3, 5 }, { 0, 3, 8 }, { 0, 1, 9 }, { 0, 0, 8 } }) == S::Convex, "pentagon across x");
+  CSG_CHECK(shape({ { 0, 100, 0 }, { 59, -81, 0 }, { -95, 31, 0 }, { 95, 31, 0 },
+              { -59, -81, 0 } }) == S::PlanarNotConvex,
+    "pentagram");
+  CSG_CHECK(shape({ { 0, 0, 5 }, { 0, 3, 5 }, { 0, 3, 8 }, { 0, 1, 9 }, { 0, 0, 8 } }) == S::Convex,
+    "pentagon across x");
 }
 }
 
@@ -386,7 +416,8 @@ int main()
   CheckPolygons();
   const csg::PredicateCounts& counts = csg::ThreadPredicateCounts();
   std::printf("predicates: %llu decided by the filter, %llu exactly\n",
-    static_cast<unsigned long long>(counts.Filtered), static_cast<unsigned long long>(counts.Exact));
+    static_cast<unsigned long long>(counts.Filtered),
+    static_cast<unsigned long long>(counts.Exact));
   CSG_CHECK(counts.Filtered > 0 && counts.Exact > 0, "both paths run");
   return csgtest::Finish("TestExactPredicates");
 }

@@ -30,8 +30,8 @@ void TestLeafSizeInvariance(const char* name, int largeLeaf)
   CSG_CHECK(reference.Ok && reference.Statistics.Errors == 0 && reference.GetNumberOfPolygons() > 0,
     "%s: leaf size 20: ok %d, %lld errors, %lld polygons", name, reference.Ok,
     (long long)reference.Statistics.Errors, (long long)reference.GetNumberOfPolygons());
-  const csgtest::TopologyReport topology = csgtest::CheckTopology(
-    reference.Points, reference.PolygonOffsets, reference.PolygonVertices);
+  const csgtest::TopologyReport topology =
+    csgtest::CheckTopology(reference.Points, reference.PolygonOffsets, reference.PolygonVertices);
   CSG_CHECK(topology.IsClosedManifold(), "%s: leaf size 20: not a closed manifold", name);
   for (int leafSize : { 7, 100, largeLeaf })
   {

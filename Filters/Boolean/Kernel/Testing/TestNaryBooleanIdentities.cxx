@@ -37,10 +37,9 @@ Run Compute(const std::string& label, const std::vector<csg::Mesh>& inputs,
 {
   Run run;
   csg::ParseError error;
-  const auto f =
-    csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
-  CSG_CHECK(f != nullptr, "%s: '%s' column %d: %s", label.c_str(), expression.c_str(),
-    error.Column, error.Message.c_str());
+  const auto f = csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
+  CSG_CHECK(f != nullptr, "%s: '%s' column %d: %s", label.c_str(), expression.c_str(), error.Column,
+    error.Message.c_str());
   if (!f)
   {
     return run;
@@ -80,8 +79,9 @@ void CheckVolume(const std::string& label, double volume, double expected, doubl
 
 void CheckEuler(const std::string& label, const Run& run, int64_t expected)
 {
-  CSG_CHECK(run.Topology.EulerCharacteristic() == expected, "%s: Euler characteristic %lld, expected %lld",
-    label.c_str(), (long long)run.Topology.EulerCharacteristic(), (long long)expected);
+  CSG_CHECK(run.Topology.EulerCharacteristic() == expected,
+    "%s: Euler characteristic %lld, expected %lld", label.c_str(),
+    (long long)run.Topology.EulerCharacteristic(), (long long)expected);
 }
 
 csg::Mesh Transformed(csg::Mesh mesh, double angle, Point axis, Point shift)
@@ -166,7 +166,8 @@ std::vector<Polygon> Clip(const std::vector<Polygon>& faces, const Point& n, dou
       if ((sp < 0) != (sq < 0))
       {
         const double t = sp / (sp - sq);
-        const Point x = { p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2]) };
+        const Point x = { p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]),
+          p[2] + t * (q[2] - p[2]) };
         kept.push_back(x);
         cap.push_back(x);
       }
@@ -187,12 +188,15 @@ std::vector<Polygon> Clip(const std::vector<Polygon>& faces, const Point& n, dou
       }
     }
     const Point u = std::abs(n[0]) < 0.9 ? Point{ 0, -n[2], n[1] } : Point{ -n[2], 0, n[0] };
-    const Point v = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0] };
+    const Point v = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
+      n[0] * u[1] - n[1] * u[0] };
     const auto angle = [&](const Point& p) {
       const Point r = { p[0] - center[0], p[1] - center[1], p[2] - center[2] };
-      return std::atan2(r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[0] * u[0] + r[1] * u[1] + r[2] * u[2]);
+      return std::atan2(
+        r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[0] * u[0] + r[1] * u[1] + r[2] * u[2]);
     };
-    std::sort(cap.begin(), cap.end(), [&](const Point& a, const Point& b) { return angle(a) < angle(b); });
+    std::sort(
+      cap.begin(), cap.end(), [&](const Point& a, const Point& b) { return angle(a) < angle(b); });
     clipped.push_back(cap);
   }
   return clipped;
@@ -256,7 +260,8 @@ void TestOverlappingBoxes()
   bool flippedIsB = true;
   for (size_t p = 0; p < difference.Result.Flipped.size(); ++p)
   {
-    flippedIsB = flippedIsB && (difference.Result.Flipped[p] == 1) == (difference.Result.InputIndex[p] == 1);
+    flippedIsB =
+      flippedIsB && (difference.Result.Flipped[p] == 1) == (difference.Result.InputIndex[p] == 1);
   }
   CSG_CHECK(flippedIsB, "boxes 0 - 1: Flipped does not mark exactly the facets of input 1");
 }
@@ -273,7 +278,9 @@ void TestConvexPairs()
     csg::Mesh Other;
   } others[] = {
     { "rotated box", Transformed(csg::MakeBox(b0, b1), 0.7, { 1, 2, 0.5 }, { 1.6, 1.5, 1.3 }) },
-    { "prism", Transformed(MakePrism(p[0], p[1], p[2], -0.5, 1.2), 1.1, { -0.3, 1, 0.8 }, { 1.2, 1.4, 0.6 }) },
+    { "prism",
+      Transformed(
+        MakePrism(p[0], p[1], p[2], -0.5, 1.2), 1.1, { -0.3, 1, 0.8 }, { 1.2, 1.4, 0.6 }) },
   };
   for (const auto& o : others)
   {
@@ -332,7 +339,8 @@ void TestAnalyticNonConvex()
   CheckEuler("torus - cutting box", Compute("torus - cutting box", { torus, cut }, "0 - 1"), 2);
   CheckEuler("torus & cutting box", Compute("torus & cutting box", { torus, cut }, "0 & 1"), 2);
   const double hole0[3] = { -0.3, -0.3, -0.2 }, hole1[3] = { 0.3, 0.3, 0.2 };
-  const Run ring = Compute("torus | box in the hole", { torus, csg::MakeBox(hole0, hole1) }, "0 | 1");
+  const Run ring =
+    Compute("torus | box in the hole", { torus, csg::MakeBox(hole0, hole1) }, "0 | 1");
   CheckVolume("torus | box in the hole", ring.Volume, vt + 0.6 * 0.6 * 0.4, vt);
   CheckEuler("torus | box in the hole", ring, 2); // a torus and a separate box: 0 + 2
 }
@@ -414,8 +422,8 @@ void TestMinTwo()
     }
   }
   // Where three tubes meet, the pairwise pieces overlap: the union is at most their sum.
-  CSG_CHECK(min2.Volume <= pairwise * (1 + 1e-9), "min2 volume %g, sum of pairwise intersections %g",
-    min2.Volume, pairwise);
+  CSG_CHECK(min2.Volume <= pairwise * (1 + 1e-9),
+    "min2 volume %g, sum of pairwise intersections %g", min2.Volume, pairwise);
 }
 
 /** The output as a set of triangles, each rotated to start at its smallest corner (keeping

@@ -38,14 +38,15 @@ double MaxNonPlanarity(const csg::Mesh& m)
     const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     double normal[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
       u[0] * w[1] - u[1] * w[0] };
-    const double length = std::sqrt(
-      normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    const double length =
+      std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
     for (int64_t k = 3; k < n; ++k)
     {
       const double* q = p + 3 * v[k];
       worst = std::max(worst,
-        std::abs(normal[0] * (q[0] - a[0]) + normal[1] * (q[1] - a[1]) +
-          normal[2] * (q[2] - a[2])) / length);
+        std::abs(
+          normal[0] * (q[0] - a[0]) + normal[1] * (q[1] - a[1]) + normal[2] * (q[2] - a[2])) /
+          length);
     }
   }
   return worst;
@@ -93,20 +94,19 @@ void TestSphere()
     const csg::Mesh sphere = csg::MakeUVSphere(center, r, slices, stacks);
     const auto t = Topology(sphere);
     CSG_CHECK(t.IsClosedManifold(), "sphere %dx%d not a closed manifold", slices, stacks);
-    CSG_CHECK(t.EulerCharacteristic() == 2, "sphere Euler %lld",
-      (long long)t.EulerCharacteristic());
+    CSG_CHECK(
+      t.EulerCharacteristic() == 2, "sphere Euler %lld", (long long)t.EulerCharacteristic());
     CSG_CHECK(sphere.GetNumberOfFacets() == int64_t(slices) * stacks, "sphere facets %lld",
       (long long)sphere.GetNumberOfFacets());
-    CSG_CHECK(MaxNonPlanarity(sphere) < 1e-13, "sphere facet off plane by %g",
-      MaxNonPlanarity(sphere));
+    CSG_CHECK(
+      MaxNonPlanarity(sphere) < 1e-13, "sphere facet off plane by %g", MaxNonPlanarity(sphere));
 
     double exactVolume, exactArea;
     PolyhedralSphere(r, slices, stacks, &exactVolume, &exactArea);
     const double volume = csg::MeshVolume(sphere), area = csg::MeshArea(sphere);
-    CSG_CHECK(Near(volume, exactVolume, 1e-12), "sphere volume %.17g, polyhedral %.17g",
-      volume, exactVolume);
-    CSG_CHECK(Near(area, exactArea, 1e-12), "sphere area %.17g, polyhedral %.17g", area,
-      exactArea);
+    CSG_CHECK(Near(volume, exactVolume, 1e-12), "sphere volume %.17g, polyhedral %.17g", volume,
+      exactVolume);
+    CSG_CHECK(Near(area, exactArea, 1e-12), "sphere area %.17g, polyhedral %.17g", area, exactArea);
     // Inscribed polyhedron: below the ball, with a deficit of the order of the squared
     // angular resolution (the 1/6 expansion of sin and cos, with margin).
     const double ball = 4.0 / 3.0 * Pi * r * r * r;
@@ -128,12 +128,12 @@ void TestTorus()
       const csg::Mesh torus = csg::MakeTorus(center, axis, R, r, major, minor);
       const auto t = Topology(torus);
       CSG_CHECK(t.IsClosedManifold(), "torus %dx%d not a closed manifold", major, minor);
-      CSG_CHECK(t.EulerCharacteristic() == 0, "torus Euler %lld",
-        (long long)t.EulerCharacteristic());
+      CSG_CHECK(
+        t.EulerCharacteristic() == 0, "torus Euler %lld", (long long)t.EulerCharacteristic());
       CSG_CHECK(torus.GetNumberOfFacets() == int64_t(major) * minor, "torus facets %lld",
         (long long)torus.GetNumberOfFacets());
-      CSG_CHECK(MaxNonPlanarity(torus) < 1e-13, "torus facet off plane by %g",
-        MaxNonPlanarity(torus));
+      CSG_CHECK(
+        MaxNonPlanarity(torus) < 1e-13, "torus facet off plane by %g", MaxNonPlanarity(torus));
 
       // Horizontal slices of one segment are sectors between two chords of radii linear in
       // the height, so a segment holds sin(2 pi / M) times the meridian polygon's first
@@ -141,8 +141,8 @@ void TestTorus()
       const double meridian = 0.5 * minor * r * r * std::sin(2 * Pi / minor);
       const double exactVolume = major * std::sin(2 * Pi / major) * R * meridian;
       const double volume = csg::MeshVolume(torus);
-      CSG_CHECK(Near(volume, exactVolume, 1e-12), "torus volume %.17g, polyhedral %.17g",
-        volume, exactVolume);
+      CSG_CHECK(Near(volume, exactVolume, 1e-12), "torus volume %.17g, polyhedral %.17g", volume,
+        exactVolume);
 
       // Quads are isosceles trapezoids between the chords of two neighbouring minor angles.
       double exactArea = 0;
@@ -160,8 +160,8 @@ void TestTorus()
       // Against the smooth torus 2 pi^2 R r^2: each sin(x)/x factor loses at most x^2/6.
       const double smooth = 2 * Pi * Pi * R * r * r;
       const double h = (std::pow(2 * Pi / major, 2) + std::pow(2 * Pi / minor, 2)) / 6;
-      CSG_CHECK(volume < smooth && volume > smooth * (1 - h), "torus %dx%d volume %.17g, smooth %.17g",
-        major, minor, volume, smooth);
+      CSG_CHECK(volume < smooth && volume > smooth * (1 - h),
+        "torus %dx%d volume %.17g, smooth %.17g", major, minor, volume, smooth);
     }
   }
 }
@@ -171,8 +171,8 @@ void TestPaperCase(const std::string& name, int64_t targetFacets, int inputs)
   const csg::PaperCase c = csg::MakePaperCase(name, 7);
   CSG_CHECK(c.Name == name && !c.Expression.empty() && !c.Description.empty(), "%s: metadata",
     name.c_str());
-  CSG_CHECK(static_cast<int>(c.Inputs.size()) == inputs, "%s: %zu inputs", name.c_str(),
-    c.Inputs.size());
+  CSG_CHECK(
+    static_cast<int>(c.Inputs.size()) == inputs, "%s: %zu inputs", name.c_str(), c.Inputs.size());
   int64_t facets = 0;
   for (size_t i = 0; i < c.Inputs.size(); ++i)
   {
@@ -276,8 +276,8 @@ void TestPaperCases()
       {
         b += fine.Inputs[i].Points[p];
       }
-      worst = std::max(worst, std::abs(a / t1.Inputs[i].GetNumberOfPoints() -
-                                b / fine.Inputs[i].GetNumberOfPoints()));
+      worst = std::max(worst,
+        std::abs(a / t1.Inputs[i].GetNumberOfPoints() - b / fine.Inputs[i].GetNumberOfPoints()));
     }
   }
   CSG_CHECK(worst < 1e-12, "t1-100k tori moved from t1's by %g", worst);

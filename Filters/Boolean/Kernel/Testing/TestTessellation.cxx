@@ -34,7 +34,8 @@ struct Loops
     {
       for (int32_t k = Offsets[l]; k < Offsets[l + 1]; ++k)
       {
-        const csg::Vec3 &a = Points[Ids[k]], &b = Points[Ids[k + 1 < Offsets[l + 1] ? k + 1 : Offsets[l]]];
+        const csg::Vec3 &a = Points[Ids[k]],
+                        &b = Points[Ids[k + 1 < Offsets[l + 1] ? k + 1 : Offsets[l]]];
         area += 0.5 * (a.x * b.y - a.y * b.x);
       }
     }
@@ -130,8 +131,8 @@ int main()
     CSG_CHECK(tessellator.Tessellate(loops.Offsets, loops.Ids, loops.Points.data(), up, triangles),
       "plate with holes tessellated");
     const Shape shape = Examine(loops, triangles);
-    CSG_CHECK(std::fabs(shape.Covered - loops.Area()) <= 1e-9 * loops.Area(), "covered %.12g of %.12g",
-      shape.Covered, loops.Area());
+    CSG_CHECK(std::fabs(shape.Covered - loops.Area()) <= 1e-9 * loops.Area(),
+      "covered %.12g of %.12g", shape.Covered, loops.Area());
     CSG_CHECK(shape.Reversed == 0 && shape.LoopEdgesOnce, "%d reversed triangles, loop edges %s",
       shape.Reversed, shape.LoopEdgesOnce ? "once" : "not once");
     CSG_CHECK(shape.NotDelaunay == 0, "%d interior edges not locally Delaunay", shape.NotDelaunay);
@@ -161,9 +162,11 @@ int main()
     loops.Add({ { 0, 0, 0 }, { 10, 0, 0 }, { 10, 10, 0 }, { 0, 10, 0 } });
     loops.Add({ { 2, 2, 0 }, { 5, 10 + 1e-13, 0 }, { 8, 2, 0 }, { 5, 1, 0 } });
     std::vector<int32_t> triangles;
-    const bool ok = tessellator.Tessellate(loops.Offsets, loops.Ids, loops.Points.data(), up, triangles);
+    const bool ok =
+      tessellator.Tessellate(loops.Offsets, loops.Ids, loops.Points.data(), up, triangles);
     const Shape shape = Examine(loops, triangles);
-    CSG_CHECK(ok && shape.Reversed == 0 && std::fabs(shape.Covered - loops.Area()) <= 1e-9 * loops.Area(),
+    CSG_CHECK(
+      ok && shape.Reversed == 0 && std::fabs(shape.Covered - loops.Area()) <= 1e-9 * loops.Area(),
       "crossing loops: tessellated %d, covered %.12g of %.12g", ok, shape.Covered, loops.Area());
   }
 
@@ -216,7 +219,8 @@ int main()
           const int64_t* ids = &cube.FacetVertices[cube.FacetOffsets[f]];
           const csg::Vec3 a(&cube.Points[3 * ids[k]]), b(&cube.Points[3 * ids[(k + 1) % 3]]),
             c(&cube.Points[3 * ids[(k + 2) % 3]]);
-          smallest = std::min(smallest, std::atan2(csg::Norm(csg::Cross(b - a, c - a)), csg::Dot(b - a, c - a)));
+          smallest = std::min(
+            smallest, std::atan2(csg::Norm(csg::Cross(b - a, c - a)), csg::Dot(b - a, c - a)));
         }
       }
       return smallest;
@@ -249,11 +253,12 @@ int main()
       top += onTop;
       labelled &= onTop == (labelOf[f] == 5);
     }
-    CSG_CHECK(top == 20 && labelled, "top: %d triangles, labels %s", top, labelled ? "kept" : "lost");
+    CSG_CHECK(
+      top == 20 && labelled, "top: %d triangles, labels %s", top, labelled ? "kept" : "lost");
     const double merged = smallestTopAngle(labelOf);
     // Points along straight edges bound what any tessellation of them reaches (5.1 degrees).
-    CSG_CHECK(merged > 1.5 * fan, "smallest angle on top: fan %.1f, merged %.1f degrees", fan * 180 / Pi,
-      merged * 180 / Pi);
+    CSG_CHECK(merged > 1.5 * fan, "smallest angle on top: fan %.1f, merged %.1f degrees",
+      fan * 180 / Pi, merged * 180 / Pi);
   }
   return csgtest::Finish("TestTessellation");
 }

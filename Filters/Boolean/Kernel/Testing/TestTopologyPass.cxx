@@ -26,7 +26,7 @@ csg::Mesh LPrism(double z0, double z1)
       m.AddPoint(p[0], p[1], z);
     }
   }
-  m.AddFacet({ 5, 4, 3, 2, 1, 0 });  // bottom, seen from below
+  m.AddFacet({ 5, 4, 3, 2, 1, 0 });   // bottom, seen from below
   m.AddFacet({ 6, 7, 8, 9, 10, 11 }); // top
   for (int64_t k = 0; k < 6; ++k)
   {
@@ -43,12 +43,12 @@ csg::NaryBooleanResult Run(const std::vector<csg::Mesh>& inputs, const char* exp
   return csg::ComputeNaryBoolean(inputs, *f, csg::NaryBooleanOptions());
 }
 
-void ExpectRefused(const std::string& name, const std::vector<csg::Mesh>& inputs, const char* expression,
-  const std::string& mention)
+void ExpectRefused(const std::string& name, const std::vector<csg::Mesh>& inputs,
+  const char* expression, const std::string& mention)
 {
   const csg::NaryBooleanResult r = Run(inputs, expression);
-  CSG_CHECK(!r.Ok && r.GetNumberOfPolygons() == 0 && r.Points.empty(), "%s: refused with an empty result",
-    name.c_str());
+  CSG_CHECK(!r.Ok && r.GetNumberOfPolygons() == 0 && r.Points.empty(),
+    "%s: refused with an empty result", name.c_str());
   CSG_CHECK(r.ErrorMessage.find(mention) != std::string::npos, "%s: message '%s' mentions '%s'",
     name.c_str(), r.ErrorMessage.c_str(), mention.c_str());
 }
@@ -65,11 +65,13 @@ int main()
   {
     const char* Expression;
     double Volume;
-  } cases[] = { { "0 | 1", 3 + 0.125 }, { "0 & 1", 0.375 }, { "0 - 1", 3 - 0.375 }, { "1 - 0", 0.125 } };
+  } cases[] = { { "0 | 1", 3 + 0.125 }, { "0 & 1", 0.375 }, { "0 - 1", 3 - 0.375 },
+    { "1 - 0", 0.125 } };
   for (const auto& c : cases)
   {
     const csg::NaryBooleanResult r = Run({ l, box }, c.Expression);
-    const csgtest::TopologyReport t = csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices);
+    const csgtest::TopologyReport t =
+      csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices);
     CSG_CHECK(r.Ok && r.Statistics.Errors == 0, "L %s: %s", c.Expression, r.ErrorMessage.c_str());
     const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
     CSG_CHECK(std::abs(v - c.Volume) < 1e-12, "L %s: volume %.15g, expected %.15g", c.Expression, v,
@@ -94,12 +96,14 @@ int main()
   nan.Points[4] = std::numeric_limits<double>::quiet_NaN();
   ExpectRefused("NaN", { nan, l }, "0 | 1", "input 0");
   csg::Mesh inverted = box;
-  std::reverse(inverted.FacetVertices.begin(), inverted.FacetVertices.begin() + inverted.FacetOffsets[1]);
+  std::reverse(
+    inverted.FacetVertices.begin(), inverted.FacetVertices.begin() + inverted.FacetOffsets[1]);
   ExpectRefused("one facet reversed", { l, inverted }, "0 | 1", "consistently oriented");
   ExpectRefused("empty", { l, csg::Mesh() }, "0 | 1", "input 1 is empty");
   csg::Mesh bowtie;
   // A figure of eight with lobes of different sizes, and the same polygon reversed.
-  for (const auto& p : { csg::Vec3(0, 0, 0), csg::Vec3(2, 2, 0), csg::Vec3(2, 0, 0), csg::Vec3(0, 1, 0) })
+  for (const auto& p :
+    { csg::Vec3(0, 0, 0), csg::Vec3(2, 2, 0), csg::Vec3(2, 0, 0), csg::Vec3(0, 1, 0) })
   {
     bowtie.AddPoint(p.x, p.y, p.z);
   }

@@ -77,7 +77,8 @@ inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
   const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, options);
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double volume = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
-  const int64_t unmatched = r.Ok ? csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) : -1;
+  const int64_t unmatched =
+    r.Ok ? csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) : -1;
   // The exact predicates also leave no polygon without area (fins the rounding flattened).
   const int64_t flat = r.Ok && exact
     ? csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices).DegenerateFacets

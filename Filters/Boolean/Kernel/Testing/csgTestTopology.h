@@ -20,12 +20,12 @@ struct TopologyReport
   int64_t Vertices = 0; // points used by a polygon
   int64_t Edges = 0;    // undirected
   int64_t Facets = 0;
-  int64_t DuplicatePoints = 0;   // points with the coordinates of another point
+  int64_t DuplicatePoints = 0; // points with the coordinates of another point
   int64_t UnusedPoints = 0;
-  int64_t DegenerateFacets = 0;  // fewer than 3 corners, or a point repeated in the loop
-  int64_t UnmatchedEdges = 0;    // directed edge a->b with no b->a
-  int64_t RepeatedEdges = 0;     // directed edge a->b used more than once (bad orientation)
-  int64_t PinchedVertices = 0;   // polygons around a point do not form a single fan
+  int64_t DegenerateFacets = 0; // fewer than 3 corners, or a point repeated in the loop
+  int64_t UnmatchedEdges = 0;   // directed edge a->b with no b->a
+  int64_t RepeatedEdges = 0;    // directed edge a->b used more than once (bad orientation)
+  int64_t PinchedVertices = 0;  // polygons around a point do not form a single fan
 
   bool IsClosedManifold() const
   {
@@ -65,8 +65,8 @@ inline TopologyReport CheckTopology(const std::vector<double>& points,
     }
     for (int64_t k = 0; k < n; ++k)
     {
-      corners.push_back({ vertices[begin + k], vertices[begin + (k + n - 1) % n],
-        vertices[begin + (k + 1) % n] });
+      corners.push_back(
+        { vertices[begin + k], vertices[begin + (k + n - 1) % n], vertices[begin + (k + 1) % n] });
     }
   }
 
@@ -121,7 +121,8 @@ inline TopologyReport CheckTopology(const std::vector<double>& points,
 
 /** Directed edges walked more often one way than the other: 0 for a closed surface, manifold
  * or not (solids meeting along an edge walk it twice each way). */
-inline int64_t UnbalancedEdges(const std::vector<int64_t>& offsets, const std::vector<int64_t>& vertices)
+inline int64_t UnbalancedEdges(
+  const std::vector<int64_t>& offsets, const std::vector<int64_t>& vertices)
 {
   std::map<std::pair<int64_t, int64_t>, int> walks;
   for (size_t p = 0; p + 1 < offsets.size(); ++p)

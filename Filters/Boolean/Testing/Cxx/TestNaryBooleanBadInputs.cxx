@@ -99,15 +99,15 @@ int TestNaryBooleanBadInputs(int, char*[])
 {
   auto sphere = [] { return MakeSphere(0, 0, 0, 1); };
   const BadCase cases[] = {
-    { "no input", "union", [] { return std::vector<vtkSmartPointer<vtkPolyData>>(); },
-      "No input" },
+    { "no input", "union", [] { return std::vector<vtkSmartPointer<vtkPolyData>>(); }, "No input" },
     { "empty input", "union",
       [&] {
         return std::vector<vtkSmartPointer<vtkPolyData>>{ sphere(),
           vtkSmartPointer<vtkPolyData>::New() };
       },
       "Input 1 is empty" },
-    { "open mesh", "union", [] { return std::vector<vtkSmartPointer<vtkPolyData>>{ EditSphere(5, -1, -1) }; },
+    { "open mesh", "union",
+      [] { return std::vector<vtkSmartPointer<vtkPolyData>>{ EditSphere(5, -1, -1) }; },
       "input 0 is not closed" },
     { "inconsistent orientation", "union",
       [] { return std::vector<vtkSmartPointer<vtkPolyData>>{ EditSphere(-1, 7, -1) }; },
@@ -140,10 +140,14 @@ int TestNaryBooleanBadInputs(int, char*[])
       },
       "Input 0 has 0 vertex and 1 line cells" },
     { "expression naming a missing input", "0 | 2",
-      [&] { return std::vector<vtkSmartPointer<vtkPolyData>>{ sphere(), sphere() }; },
+      [&] {
+        return std::vector<vtkSmartPointer<vtkPolyData>>{ sphere(), sphere() };
+      },
       "over 2 inputs" },
     { "syntax error", "0 | (1",
-      [&] { return std::vector<vtkSmartPointer<vtkPolyData>>{ sphere(), sphere() }; },
+      [&] {
+        return std::vector<vtkSmartPointer<vtkPolyData>>{ sphere(), sphere() };
+      },
       "column" },
   };
 
@@ -162,8 +166,9 @@ int TestNaryBooleanBadInputs(int, char*[])
     vtkPolyData* output = boolean->GetOutput();
     const std::string name = bad.Name;
     ok &= Check(!observer->Errors.empty(), name + ": an error event");
-    ok &= Check(observer->Mentions(bad.Message), name + ": the error mentions '" + bad.Message +
-        "'" + (observer->Errors.empty() ? "" : ", got: " + observer->Errors.front()));
+    ok &= Check(observer->Mentions(bad.Message),
+      name + ": the error mentions '" + bad.Message + "'" +
+        (observer->Errors.empty() ? "" : ", got: " + observer->Errors.front()));
     ok &= Check(output->GetNumberOfPoints() == 0 && output->GetNumberOfCells() == 0,
       name + ": an empty output");
   }

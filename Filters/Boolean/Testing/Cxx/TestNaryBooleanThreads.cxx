@@ -53,8 +53,8 @@ std::vector<Triangle> Run(vtkNaryBooleanPolyDataFilter* boolean, int threads, bo
   vtkPolyData* output = boolean->GetOutput();
   vtkDataArray* used = output->GetFieldData()->GetArray("Threads");
   ok &= Check(output->GetNumberOfPolys() > 0, "a non-empty result");
-  ok &= Check(used && used->GetComponent(0, 0) == threads,
-    "Threads reports " + std::to_string(threads));
+  ok &= Check(
+    used && used->GetComponent(0, 0) == threads, "Threads reports " + std::to_string(threads));
   return TriangleSet(output);
 }
 }

@@ -28,8 +28,8 @@
 
 namespace vtkNaryBooleanTest
 {
-using vtkCSGTesting::ErrorObserver;
 using vtkCSGTesting::Check;
+using vtkCSGTesting::ErrorObserver;
 
 /** A closed triangulated box with shared points, faces outward. */
 inline vtkSmartPointer<vtkPolyData> MakeBox(
@@ -97,8 +97,7 @@ inline vtkIdType EulerCharacteristic(vtkPolyData* mesh)
     }
   }
   std::sort(edges.begin(), edges.end());
-  const vtkIdType numberOfEdges =
-    std::unique(edges.begin(), edges.end()) - edges.begin();
+  const vtkIdType numberOfEdges = std::unique(edges.begin(), edges.end()) - edges.begin();
   return mesh->GetNumberOfPoints() - numberOfEdges + mesh->GetNumberOfPolys();
 }
 

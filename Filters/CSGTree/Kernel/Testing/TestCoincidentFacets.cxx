@@ -38,34 +38,45 @@ int main()
     csg::Scene dish, both, inner;
     for (csg::Scene* s : { &dish, &both })
     {
-      const int32_t a = s->AddLeaf(s->AddPrimitive(csg::MakeSphere({ 0, 0, base + 0.3 * radius }, radius)));
-      const int32_t b = s->AddLeaf(s->AddPrimitive(csg::MakeSphere({ 0, 0, base + 0.6 * radius }, radius)));
-      s->Root = s->AddOperation(s == &dish ? csg::NodeType::Difference : csg::NodeType::Union, a, b);
+      const int32_t a =
+        s->AddLeaf(s->AddPrimitive(csg::MakeSphere({ 0, 0, base + 0.3 * radius }, radius)));
+      const int32_t b =
+        s->AddLeaf(s->AddPrimitive(csg::MakeSphere({ 0, 0, base + 0.6 * radius }, radius)));
+      s->Root =
+        s->AddOperation(s == &dish ? csg::NodeType::Difference : csg::NodeType::Union, a, b);
       s->Finalize();
     }
-    inner.Root = inner.AddLeaf(inner.AddPrimitive(csg::MakeSphere({ 0, 0, base + 0.6 * radius }, radius)));
+    inner.Root =
+      inner.AddLeaf(inner.AddPrimitive(csg::MakeSphere({ 0, 0, base + 0.6 * radius }, radius)));
     inner.Finalize();
     const csg::TreeToMeshResult difference = Mesh(dish, resolution), sum = Mesh(both, resolution),
                                 b = Mesh(inner, resolution);
     CSG_CHECK(Closed(difference) && Closed(sum), "dish at %d segments: difference %s, union %s",
-      resolution, Closed(difference) ? "closed" : "not closed", Closed(sum) ? "closed" : "not closed");
+      resolution, Closed(difference) ? "closed" : "not closed",
+      Closed(sum) ? "closed" : "not closed");
     const double expected = csg::MeshVolume(sum.Surface) - csg::MeshVolume(b.Surface);
     const double volume = csg::MeshVolume(difference.Surface);
-    CSG_CHECK(std::fabs(volume - expected) <= 1e-6 * expected, "dish at %d segments: volume %.12g, expected %.12g",
-      resolution, volume, expected);
+    CSG_CHECK(std::fabs(volume - expected) <= 1e-6 * expected,
+      "dish at %d segments: volume %.12g, expected %.12g", resolution, volume, expected);
   }
 
   csg::Scene boxes;
-  const int32_t floor = boxes.AddLeaf(boxes.AddPrimitive(csg::MakeBox({ -30, -10, -10 }, { 40, 40, -8 })));
-  const int32_t side = boxes.AddLeaf(boxes.AddPrimitive(csg::MakeBox({ 40, -10, -10 }, { 42, 42, 20 })));
-  const int32_t back = boxes.AddLeaf(boxes.AddPrimitive(csg::MakeBox({ -30, 40, -10 }, { 40, 42, 20 })));
-  boxes.Root = boxes.AddOperation(csg::NodeType::Union, boxes.AddOperation(csg::NodeType::Union, floor, side), back);
+  const int32_t floor =
+    boxes.AddLeaf(boxes.AddPrimitive(csg::MakeBox({ -30, -10, -10 }, { 40, 40, -8 })));
+  const int32_t side =
+    boxes.AddLeaf(boxes.AddPrimitive(csg::MakeBox({ 40, -10, -10 }, { 42, 42, 20 })));
+  const int32_t back =
+    boxes.AddLeaf(boxes.AddPrimitive(csg::MakeBox({ -30, 40, -10 }, { 40, 42, 20 })));
+  boxes.Root = boxes.AddOperation(
+    csg::NodeType::Union, boxes.AddOperation(csg::NodeType::Union, floor, side), back);
   boxes.Finalize();
   const csg::TreeToMeshResult r = Mesh(boxes, 32);
-  const double volume = csg::MeshVolume(r.Surface), expected = 70.0 * 50 * 2 + 2.0 * 52 * 30 + 70.0 * 2 * 30;
+  const double volume = csg::MeshVolume(r.Surface),
+               expected = 70.0 * 50 * 2 + 2.0 * 52 * 30 + 70.0 * 2 * 30;
   // Points where the shared faces meet come back from the working frame (their planes are
   // dependent in the input frame), off by up to about a jitter length: 1e-6, not rounding.
   CSG_CHECK(Closed(r) && std::fabs(volume - expected) <= 1e-6 * expected,
-    "touching boxes: %s, volume %.12g, expected %.12g", Closed(r) ? "closed" : "not closed", volume, expected);
+    "touching boxes: %s, volume %.12g, expected %.12g", Closed(r) ? "closed" : "not closed", volume,
+    expected);
   return csgtest::Finish("TestCoincidentFacets");
 }

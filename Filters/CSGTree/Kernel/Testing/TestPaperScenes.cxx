@@ -40,7 +40,8 @@ void CheckFinalized(const Scene& s, const char* name)
 {
   Scene copy = s;
   std::string error;
-  CSG_CHECK(s.Bounds.size() == s.Nodes.size() && s.Parents.size() == s.Nodes.size(), "%s: not finalized", name);
+  CSG_CHECK(s.Bounds.size() == s.Nodes.size() && s.Parents.size() == s.Nodes.size(),
+    "%s: not finalized", name);
   CSG_CHECK(copy.Finalize(&error), "%s: %s", name, error.c_str());
   const csg::Box& b = s.Bounds[s.Root];
   CSG_CHECK(std::isfinite(b.lo.x) && std::isfinite(b.hi.z) && b.lo.x < b.hi.x && b.lo.y < b.hi.y &&
@@ -70,13 +71,15 @@ void TestCity()
     CSG_CHECK(b.lo.x == -6 && b.lo.y == -6 && b.lo.z == -1 && b.hi.z < 100, "city bounds");
     // Roughly square: the blocks per row follow the expected building count.
     const double aspect = (b.hi.x - b.lo.x) / (b.hi.y - b.lo.y);
-    CSG_CHECK(variant == 0 || (aspect > 0.8 && aspect < 1.25), "city %d aspect %g", variant, aspect);
+    CSG_CHECK(
+      variant == 0 || (aspect > 0.8 && aspect < 1.25), "city %d aspect %g", variant, aspect);
     std::printf("City %c: %d primitives (paper %d), height %d (paper %d), %.2f s\n", 'a' + variant,
       n, size, city.Height(), paperDepth[variant], seconds);
     CSG_CHECK(city.Height() <= paperDepth[variant] + 3, "city height %d", city.Height());
     // The street corner of the ground slab is solid, the air above the city is not.
     CSG_CHECK(city.Contains(city.Root, Vec3(-3, -3, -0.5)) &&
-        !city.Contains(city.Root, Vec3(-3, -3, 0.5)) && !city.Contains(city.Root, Vec3(40, 40, 150)),
+        !city.Contains(city.Root, Vec3(-3, -3, 0.5)) &&
+        !city.Contains(city.Root, Vec3(40, 40, 150)),
       "ground and sky");
   }
 
@@ -94,7 +97,8 @@ void TestCity()
   CSG_CHECK(windows > city.Primitives.size() / 2, "windows are most primitives: %zu", windows);
 
   CSG_CHECK(SamePrimitives(csg::MakeCity(5000, 3), csg::MakeCity(5000, 3)), "city deterministic");
-  CSG_CHECK(!SamePrimitives(csg::MakeCity(5000, 3), csg::MakeCity(5000, 4)), "city depends on the seed");
+  CSG_CHECK(
+    !SamePrimitives(csg::MakeCity(5000, 3), csg::MakeCity(5000, 4)), "city depends on the seed");
   CSG_CHECK(csg::MakeCity(1).Primitives.size() > 1, "tiny budget still builds one building");
 }
 
@@ -129,23 +133,27 @@ void TestCheese()
   CSG_CHECK(csg::Norm(kept - hole) <= r || one.Contains(one.Root, kept), "top at x = -1 kept");
   CSG_CHECK(!one.Contains(one.Root, cut), "top at x = +1 bevelled away");
 
-  CSG_CHECK(SamePrimitives(csg::MakeCheese(500, 5), csg::MakeCheese(500, 5)), "cheese deterministic");
-  CSG_CHECK(!SamePrimitives(csg::MakeCheese(500, 5), csg::MakeCheese(500, 6)), "cheese depends on the seed");
+  CSG_CHECK(
+    SamePrimitives(csg::MakeCheese(500, 5), csg::MakeCheese(500, 5)), "cheese deterministic");
+  CSG_CHECK(!SamePrimitives(csg::MakeCheese(500, 5), csg::MakeCheese(500, 6)),
+    "cheese depends on the seed");
 }
 
 void TestSatellites()
 {
   const int n = csg::PaperSceneSize(PaperScene::Satellites, 0);
   csg::SatelliteScene sats = csg::MakeSatellites(n);
-  CSG_CHECK(sats.PrimitiveCount() == static_cast<size_t>(5 * n + 1), "%zu primitives", sats.PrimitiveCount());
-  CSG_CHECK(sats.Instances.size() == static_cast<size_t>(n + 1) && sats.Orbits.size() == static_cast<size_t>(n),
+  CSG_CHECK(sats.PrimitiveCount() == static_cast<size_t>(5 * n + 1), "%zu primitives",
+    sats.PrimitiveCount());
+  CSG_CHECK(sats.Instances.size() == static_cast<size_t>(n + 1) &&
+      sats.Orbits.size() == static_cast<size_t>(n),
     "one instance per satellite plus the planet");
   for (const Scene& object : sats.Objects)
   {
     CheckFinalized(object, "satellite object");
   }
-  CSG_CHECK(csg::MakeSatellites(csg::PaperSceneSize(PaperScene::Satellites, 1)).PrimitiveCount() ==
-      1120066,
+  CSG_CHECK(
+    csg::MakeSatellites(csg::PaperSceneSize(PaperScene::Satellites, 1)).PrimitiveCount() == 1120066,
     "Satellites b size");
 
   const auto start = std::chrono::steady_clock::now();
@@ -165,7 +173,8 @@ void TestSatellites()
     const Vec3 p = csg::TransformPoint(inst.Transform, Vec3());
     const Scene& object = sats.Objects[inst.Object];
     CSG_CHECK(world.Contains(world.Root, p), "satellite %zu in the world", i);
-    CSG_CHECK(object.Contains(object.Root, csg::TransformPoint(inst.Inverse, p)), "satellite %zu in object space", i);
+    CSG_CHECK(object.Contains(object.Root, csg::TransformPoint(inst.Inverse, p)),
+      "satellite %zu in object space", i);
     CSG_CHECK(std::fabs(csg::Norm(p) - sats.Orbits[i - 1].Radius) < 1e-12, "on its orbit");
   }
 
@@ -174,20 +183,24 @@ void TestSatellites()
   sats.SetTime(0.5);
   const Vec3 after = csg::TransformPoint(sats.Instances[1].Transform, Vec3());
   const csg::Orbit& o = sats.Orbits[0];
-  const double angle = std::acos(std::clamp(csg::Dot(before, after) / (o.Radius * o.Radius), -1.0, 1.0));
-  CSG_CHECK(std::fabs(angle - 0.5 * o.Speed) < 1e-9 && std::fabs(csg::Norm(after) - o.Radius) < 1e-12,
+  const double angle =
+    std::acos(std::clamp(csg::Dot(before, after) / (o.Radius * o.Radius), -1.0, 1.0));
+  CSG_CHECK(
+    std::fabs(angle - 0.5 * o.Speed) < 1e-9 && std::fabs(csg::Norm(after) - o.Radius) < 1e-12,
     "moved by %g rad, expected %g", angle, 0.5 * o.Speed);
   const Scene moved = sats.Flatten();
   CSG_CHECK(moved.Contains(moved.Root, after), "flattened after the move");
 
-  const auto a = csg::MakeSatellites(300, 9), c = csg::MakeSatellites(300, 9), d = csg::MakeSatellites(300, 10);
+  const auto a = csg::MakeSatellites(300, 9), c = csg::MakeSatellites(300, 9),
+             d = csg::MakeSatellites(300, 10);
   CSG_CHECK(SamePrimitives(a.Flatten(), c.Flatten()), "satellites deterministic");
   CSG_CHECK(!SamePrimitives(a.Flatten(), d.Flatten()), "satellites depend on the seed");
 
   // SetInstanceTransform rejects what SetTransform rejects.
   csg::ObjectInstance inst;
   const double singular[16] = { 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-  CSG_CHECK(!csg::SetInstanceTransform(inst, singular) && inst.Transform[5] == 1, "singular instance");
+  CSG_CHECK(
+    !csg::SetInstanceTransform(inst, singular) && inst.Transform[5] == 1, "singular instance");
 }
 }
 

@@ -55,7 +55,7 @@ void TestType(std::mt19937_64& rng, PrimitiveType type)
     {
       Ray ray;
       ray.Origin = csgtest::Uniform(rng, 0, 1) < 0.8 ? 4.0 * csgtest::UnitVector(rng)
-                                                   : csgtest::UniformPoint(rng, -1.5, 1.5);
+                                                     : csgtest::UniformPoint(rng, -1.5, 1.5);
       ray.Direction = csgtest::Uniform(rng, 0.5, 2) *
         csg::Normalized(csgtest::UniformPoint(rng, -1.2, 1.2) - ray.Origin);
       csg::Interval in[csg::MaxPrimitiveIntervals];
@@ -118,9 +118,10 @@ void TestSpecialCases()
   CSG_CHECK(csg::IntersectPrimitive(half, Ray{ Vec3(0, 0, -1), Vec3(1, 0, 0) }, in) == 1 &&
       std::isinf(in[0].Entry.T) && std::isinf(in[0].Exit.T),
     "parallel halfspace");
-  CSG_CHECK(csg::IntersectPrimitive(half, Ray{ Vec3(0, 0, 1), Vec3(1, 0, 0) }, in) == 0, "outside halfspace");
-  CSG_CHECK(csg::IntersectPrimitive(half, Ray{ Vec3(0, 0, 2), Vec3(0, 0, -1) }, in) == 1 && in[0].Entry.T == 2 &&
-      std::isinf(in[0].Exit.T) && in[0].Entry.Normal.z == 1,
+  CSG_CHECK(csg::IntersectPrimitive(half, Ray{ Vec3(0, 0, 1), Vec3(1, 0, 0) }, in) == 0,
+    "outside halfspace");
+  CSG_CHECK(csg::IntersectPrimitive(half, Ray{ Vec3(0, 0, 2), Vec3(0, 0, -1) }, in) == 1 &&
+      in[0].Entry.T == 2 && std::isinf(in[0].Exit.T) && in[0].Entry.Normal.z == 1,
     "half-infinite interval");
   // Along a cylinder's axis: both caps.
   const auto cylinder = csg::MakeCylinder(Vec3(0, 0, 0), Vec3(0, 0, 2), 1);
@@ -129,7 +130,8 @@ void TestSpecialCases()
     "cylinder caps");
   // Through the torus hole along the axis: nothing; across it: two intervals.
   const auto torus = csg::MakeTorus(Vec3(0, 0, 0), Vec3(0, 0, 1), 2, 0.5);
-  CSG_CHECK(csg::IntersectPrimitive(torus, Ray{ Vec3(0, 0, -5), Vec3(0, 0, 1) }, in) == 0, "torus hole");
+  CSG_CHECK(
+    csg::IntersectPrimitive(torus, Ray{ Vec3(0, 0, -5), Vec3(0, 0, 1) }, in) == 0, "torus hole");
   CSG_CHECK(csg::IntersectPrimitive(torus, Ray{ Vec3(-5, 0, 0), Vec3(1, 0, 0) }, in) == 2 &&
       std::fabs(in[0].Entry.T - 2.5) < 1e-12 && std::fabs(in[1].Exit.T - 7.5) < 1e-12,
     "torus across: %g %g", in[0].Entry.T, in[1].Exit.T);

@@ -61,32 +61,42 @@ void TestPrimitiveMembership()
 {
   using csg::PrimitiveContains;
   const auto sphere = csg::MakeSphere(Vec3(1, 0, 0), 0.5);
-  CSG_CHECK(PrimitiveContains(sphere, Vec3(1.4, 0, 0)) && !PrimitiveContains(sphere, Vec3(1.6, 0, 0)), "sphere");
+  CSG_CHECK(
+    PrimitiveContains(sphere, Vec3(1.4, 0, 0)) && !PrimitiveContains(sphere, Vec3(1.6, 0, 0)),
+    "sphere");
   const auto box = csg::MakeBox(Vec3(0, 0, 0), Vec3(1, 2, 3));
-  CSG_CHECK(PrimitiveContains(box, Vec3(0.5, 1.9, 2.9)) && !PrimitiveContains(box, Vec3(0.5, 2.1, 1)), "box");
+  CSG_CHECK(
+    PrimitiveContains(box, Vec3(0.5, 1.9, 2.9)) && !PrimitiveContains(box, Vec3(0.5, 2.1, 1)),
+    "box");
   const auto cylinder = csg::MakeCylinder(Vec3(0, 0, 0), Vec3(0, 0, 2), 1);
   CSG_CHECK(PrimitiveContains(cylinder, Vec3(0.9, 0, 1.9)) &&
-      !PrimitiveContains(cylinder, Vec3(0, 0, 2.1)) && !PrimitiveContains(cylinder, Vec3(0.8, 0.8, 1)),
+      !PrimitiveContains(cylinder, Vec3(0, 0, 2.1)) &&
+      !PrimitiveContains(cylinder, Vec3(0.8, 0.8, 1)),
     "cylinder");
   const auto cone = csg::MakeCone(Vec3(0, 0, 0), Vec3(0, 0, 2), 1, 0);
-  CSG_CHECK(PrimitiveContains(cone, Vec3(0.4, 0, 1)) && !PrimitiveContains(cone, Vec3(0.6, 0, 1)), "cone");
+  CSG_CHECK(
+    PrimitiveContains(cone, Vec3(0.4, 0, 1)) && !PrimitiveContains(cone, Vec3(0.6, 0, 1)), "cone");
   const auto torus = csg::MakeTorus(Vec3(0, 0, 0), Vec3(0, 0, 3), 2, 0.5);
-  CSG_CHECK(!PrimitiveContains(torus, Vec3(0, 0, 0)) && PrimitiveContains(torus, Vec3(0, 2.4, 0.2)) &&
-      !PrimitiveContains(torus, Vec3(0, 2, 0.6)),
+  CSG_CHECK(!PrimitiveContains(torus, Vec3(0, 0, 0)) &&
+      PrimitiveContains(torus, Vec3(0, 2.4, 0.2)) && !PrimitiveContains(torus, Vec3(0, 2, 0.6)),
     "torus");
   const auto half = csg::MakeHalfspace(Vec3(0, 0, 1), Vec3(0, 0, 2));
-  CSG_CHECK(PrimitiveContains(half, Vec3(5, -7, 0.9)) && !PrimitiveContains(half, Vec3(0, 0, 1.1)), "halfspace");
+  CSG_CHECK(PrimitiveContains(half, Vec3(5, -7, 0.9)) && !PrimitiveContains(half, Vec3(0, 0, 1.1)),
+    "halfspace");
 
   // The transform places the object: a unit sphere scaled by 2 along x and moved to x = 10.
   auto ellipsoid = csg::MakeSphere(Vec3(), 1);
   const double m[16] = { 2, 0, 0, 10, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
   csg::SetTransform(ellipsoid, m);
-  CSG_CHECK(PrimitiveContains(ellipsoid, Vec3(11.9, 0, 0)) && !PrimitiveContains(ellipsoid, Vec3(10, 1.1, 0)),
+  CSG_CHECK(PrimitiveContains(ellipsoid, Vec3(11.9, 0, 0)) &&
+      !PrimitiveContains(ellipsoid, Vec3(10, 1.1, 0)),
     "transformed sphere");
   const csg::Box b = csg::PrimitiveBounds(ellipsoid);
-  CSG_CHECK(b.lo.x == 8 && b.hi.x == 12 && b.hi.y == 1, "ellipsoid bounds %g %g %g", b.lo.x, b.hi.x, b.hi.y);
+  CSG_CHECK(b.lo.x == 8 && b.hi.x == 12 && b.hi.y == 1, "ellipsoid bounds %g %g %g", b.lo.x, b.hi.x,
+    b.hi.y);
   const csg::Box hb = csg::PrimitiveBounds(half);
-  CSG_CHECK(hb.hi.z == 1 && std::isinf(hb.lo.z) && std::isinf(hb.hi.x), "axis-aligned halfspace bounds");
+  CSG_CHECK(
+    hb.hi.z == 1 && std::isinf(hb.lo.z) && std::isinf(hb.hi.x), "axis-aligned halfspace bounds");
 }
 
 /** Every sampled point inside a primitive lies in its bounds, and the bounds are not loose. */
@@ -111,7 +121,8 @@ void TestPrimitiveBounds(std::mt19937_64& rng)
           reached.Add(x);
         }
       }
-      CSG_CHECK(outside == 0, "%s: %d inside points out of bounds", csg::PrimitiveTypeName(p.Type), outside);
+      CSG_CHECK(outside == 0, "%s: %d inside points out of bounds", csg::PrimitiveTypeName(p.Type),
+        outside);
       const bool pointed = p.Type == csg::PrimitiveType::Cone && (p.R0 == 0 || p.R1 == 0);
       if ((!p.HasTransform || p.Type == csg::PrimitiveType::Sphere) && !pointed)
       {

@@ -19,7 +19,8 @@ bool SamePrimitive(const csg::Primitive& a, const csg::Primitive& b)
 {
   return a.Type == b.Type && std::memcmp(&a.A, &b.A, sizeof(Vec3)) == 0 &&
     std::memcmp(&a.B, &b.B, sizeof(Vec3)) == 0 && a.R0 == b.R0 && a.R1 == b.R1 &&
-    a.HasTransform == b.HasTransform && std::memcmp(a.Transform, b.Transform, sizeof(a.Transform)) == 0 &&
+    a.HasTransform == b.HasTransform &&
+    std::memcmp(a.Transform, b.Transform, sizeof(a.Transform)) == 0 &&
     std::memcmp(a.Inverse, b.Inverse, sizeof(a.Inverse)) == 0 && a.HasColor == b.HasColor &&
     std::memcmp(a.Color, b.Color, sizeof(a.Color)) == 0;
 }
@@ -44,8 +45,8 @@ void TestRoundTrip(std::mt19937_64& rng)
     Scene back;
     std::string error;
     CSG_CHECK(csg::ReadSceneJSON(text, back, &error), "%s", error.c_str());
-    bool same = back.Primitives.size() == s.Primitives.size() && back.Nodes.size() == s.Nodes.size() &&
-      back.Root == s.Root && back.Parents == s.Parents;
+    bool same = back.Primitives.size() == s.Primitives.size() &&
+      back.Nodes.size() == s.Nodes.size() && back.Root == s.Root && back.Parents == s.Parents;
     for (size_t i = 0; same && i < s.Primitives.size(); ++i)
     {
       same = SamePrimitive(s.Primitives[i], back.Primitives[i]);
@@ -53,7 +54,8 @@ void TestRoundTrip(std::mt19937_64& rng)
     for (size_t i = 0; same && i < s.Nodes.size(); ++i)
     {
       const csg::Node &a = s.Nodes[i], &b = back.Nodes[i];
-      same = a.Type == b.Type && a.Left == b.Left && a.Right == b.Right && a.Primitive == b.Primitive;
+      same =
+        a.Type == b.Type && a.Left == b.Left && a.Right == b.Right && a.Primitive == b.Primitive;
     }
     CSG_CHECK(same && csg::WriteSceneJSON(back) == text, "trial %d does not round trip", trial);
   }
@@ -75,17 +77,17 @@ void TestFoldLeft()
   Scene s;
   std::string error;
   CSG_CHECK(csg::ReadSceneJSON(text, s, &error), "%s", error.c_str());
-  CSG_CHECK(s.Nodes.size() == 9 && s.Nodes[3].Type == NodeType::Difference && s.Nodes[3].Right == 2 &&
-      s.Nodes[s.Nodes[3].Left].Left == 0 && s.Nodes[s.Nodes[3].Left].Right == 1,
+  CSG_CHECK(s.Nodes.size() == 9 && s.Nodes[3].Type == NodeType::Difference &&
+      s.Nodes[3].Right == 2 && s.Nodes[s.Nodes[3].Left].Left == 0 &&
+      s.Nodes[s.Nodes[3].Left].Right == 1,
     "difference [0, 1, 2] is not (0 - 1) - 2");
   // Node 5 puts sphere 1 back into the union.
   CSG_CHECK(s.Contains(s.Root, Vec3(0, 0, 0)) && !s.Contains(3, Vec3(-1, 0, 0)) &&
-      s.Contains(s.Root, Vec3(-1, 0, 0)) &&
-      !s.Contains(s.Root, Vec3(1.2, 0, 0)) && s.Contains(s.Root, Vec3(5.5, 2, 0)) &&
-      !s.Contains(s.Root, Vec3(5.5, 0, 0)),
+      s.Contains(s.Root, Vec3(-1, 0, 0)) && !s.Contains(s.Root, Vec3(1.2, 0, 0)) &&
+      s.Contains(s.Root, Vec3(5.5, 2, 0)) && !s.Contains(s.Root, Vec3(5.5, 0, 0)),
     "n-ary membership");
-  CSG_CHECK(s.Primitives[2].HasColor && s.Primitives[2].Color[0] == 1 && s.Primitives[2].Color[1] == 0 &&
-      s.Primitives[2].Color[3] == 1,
+  CSG_CHECK(s.Primitives[2].HasColor && s.Primitives[2].Color[0] == 1 &&
+      s.Primitives[2].Color[1] == 0 && s.Primitives[2].Color[3] == 1,
     "colour");
 }
 
@@ -121,34 +123,54 @@ void TestErrors()
   expect(Edit("\"version\": 1", "\"version\": 2"), "/version: unsupported version 2");
   expect(Edit("\"primitives\": [", "\"primitives\": 5, \"unused\": ["),
     "/primitives: expected an array, got number");
-  expect(Edit("\"nodes\": [{\"prim\": 0}, {\"prim\": 1}, {\"op\": \"union\", \"children\": [0, 1]}]",
-           "\"nodes\": 3"),
+  expect(
+    Edit("\"nodes\": [{\"prim\": 0}, {\"prim\": 1}, {\"op\": \"union\", \"children\": [0, 1]}]",
+      "\"nodes\": 3"),
     "/nodes: expected an array, got number");
   expect(Edit(", \"radius\": 1", ""), "/primitives/0: missing field \"radius\"");
-  expect(Edit("\"radius\": 1", "\"radius\": \"1\""), "/primitives/0/radius: expected a number, got string");
+  expect(Edit("\"radius\": 1", "\"radius\": \"1\""),
+    "/primitives/0/radius: expected a number, got string");
   expect(Edit("\"radius\": 1", "\"radius\": -1"), "/primitives/0/radius: must be a positive");
   expect(Edit("\"radius\": 1", "\"radius\": 1e999"), "number overflow parsing '1e999'");
-  expect(Edit("[0, 0, 0], \"radius\"", "[0, 0], \"radius\""), "/primitives/0/center: expected an array of 3 numbers");
-  expect(Edit("[0, 0, 0], \"radius\"", "[0, null, 0], \"radius\""), "/primitives/0/center/1: expected a number, got null");
-  expect(Edit("\"type\": \"sphere\"", "\"type\": \"blob\""), "/primitives/0/type: unknown primitive type \"blob\"");
-  expect(Edit("\"type\": \"sphere\"", "\"type\": 3"), "/primitives/0/type: expected a string, got number");
-  expect(Edit("\"minor\": 0.5", "\"minor\": 2"), "/primitives/1/minor: must satisfy 0 < minor < major");
-  expect(Edit("\"axis\": [0, 0, 1]", "\"axis\": [0, 0, 0]"), "/primitives/1/axis: must be a finite non-zero");
-  expect(Edit("\"radius\": 1", "\"radius\": 1, \"transform\": [1, 0, 0]"), "/primitives/0/transform: expected an array of 16");
-  expect(Edit("\"radius\": 1", "\"radius\": 1, \"transform\": [1,0,0,0, 0,0,0,0, 0,0,1,0, 0,0,0,1]"),
+  expect(Edit("[0, 0, 0], \"radius\"", "[0, 0], \"radius\""),
+    "/primitives/0/center: expected an array of 3 numbers");
+  expect(Edit("[0, 0, 0], \"radius\"", "[0, null, 0], \"radius\""),
+    "/primitives/0/center/1: expected a number, got null");
+  expect(Edit("\"type\": \"sphere\"", "\"type\": \"blob\""),
+    "/primitives/0/type: unknown primitive type \"blob\"");
+  expect(Edit("\"type\": \"sphere\"", "\"type\": 3"),
+    "/primitives/0/type: expected a string, got number");
+  expect(
+    Edit("\"minor\": 0.5", "\"minor\": 2"), "/primitives/1/minor: must satisfy 0 < minor < major");
+  expect(Edit("\"axis\": [0, 0, 1]", "\"axis\": [0, 0, 0]"),
+    "/primitives/1/axis: must be a finite non-zero");
+  expect(Edit("\"radius\": 1", "\"radius\": 1, \"transform\": [1, 0, 0]"),
+    "/primitives/0/transform: expected an array of 16");
+  expect(
+    Edit("\"radius\": 1", "\"radius\": 1, \"transform\": [1,0,0,0, 0,0,0,0, 0,0,1,0, 0,0,0,1]"),
     "/primitives/0/transform: not an invertible affine matrix");
-  expect(Edit("\"radius\": 1", "\"radius\": 1, \"color\": [1, 2, 0]"), "/primitives/0/color/1: colour components");
-  expect(Edit("{\"prim\": 1}", "{\"prim\": 1, \"op\": \"union\"}"), "/nodes/1: expected exactly one of");
+  expect(Edit("\"radius\": 1", "\"radius\": 1, \"color\": [1, 2, 0]"),
+    "/primitives/0/color/1: colour components");
+  expect(
+    Edit("{\"prim\": 1}", "{\"prim\": 1, \"op\": \"union\"}"), "/nodes/1: expected exactly one of");
   expect(Edit("{\"prim\": 1}", "{}"), "/nodes/1: expected exactly one of");
-  expect(Edit("{\"prim\": 1}", "{\"prim\": 2}"), "/nodes/1/prim: primitive 2 out of range (2 primitives)");
-  expect(Edit("{\"prim\": 1}", "{\"prim\": 0.5}"), "/nodes/1/prim: expected an integer primitive id, got number");
-  expect(Edit("\"union\", \"children\": [0, 1]", "\"xor\", \"children\": [0, 1]"), "/nodes/2/op: unknown operation \"xor\"");
-  expect(Edit("\"children\": [0, 1]", "\"children\": [0]"), "/nodes/2/children: an operation needs at least 2 children");
-  expect(Edit("\"children\": [0, 1]", "\"children\": [0, 7]"), "/nodes/2/children/1: node 7 out of range (3 nodes)");
-  expect(Edit("\"children\": [0, 1]", "\"children\": [0, \"1\"]"), "/nodes/2/children/1: expected an integer node id, got string");
-  expect(Edit("\"children\": [0, 1]", "\"children\": [0, 0]"), "/nodes/2/children/1: node 0 is already a child of node 2");
+  expect(Edit("{\"prim\": 1}", "{\"prim\": 2}"),
+    "/nodes/1/prim: primitive 2 out of range (2 primitives)");
+  expect(Edit("{\"prim\": 1}", "{\"prim\": 0.5}"),
+    "/nodes/1/prim: expected an integer primitive id, got number");
+  expect(Edit("\"union\", \"children\": [0, 1]", "\"xor\", \"children\": [0, 1]"),
+    "/nodes/2/op: unknown operation \"xor\"");
+  expect(Edit("\"children\": [0, 1]", "\"children\": [0]"),
+    "/nodes/2/children: an operation needs at least 2 children");
+  expect(Edit("\"children\": [0, 1]", "\"children\": [0, 7]"),
+    "/nodes/2/children/1: node 7 out of range (3 nodes)");
+  expect(Edit("\"children\": [0, 1]", "\"children\": [0, \"1\"]"),
+    "/nodes/2/children/1: expected an integer node id, got string");
+  expect(Edit("\"children\": [0, 1]", "\"children\": [0, 0]"),
+    "/nodes/2/children/1: node 0 is already a child of node 2");
   // The issue's own sketch, {"op": ..., "children": [1, 0]} at index 1: a self-cycle.
-  expect(Edit("{\"prim\": 1}, {\"op\": \"union\", \"children\": [0, 1]}]", "{\"op\": \"difference\", \"children\": [1, 0]}, {\"prim\": 1}]"),
+  expect(Edit("{\"prim\": 1}, {\"op\": \"union\", \"children\": [0, 1]}]",
+           "{\"op\": \"difference\", \"children\": [1, 0]}, {\"prim\": 1}]"),
     "/nodes: node 1 is on a cycle");
   expect(Edit("\"root\": 2", "\"root\": 0"), "/root: node 0 is a child of node 2");
   expect(Edit("\"root\": 2", "\"root\": 3"), "/root: node 3 out of range (3 nodes)");
@@ -168,8 +190,8 @@ void TestLargeFiles()
   int32_t tree = chain.AddLeaf(chain.AddPrimitive(csg::MakeSphere(Vec3(0, 0, 0), 0.4)));
   for (int i = 1; i < n; ++i)
   {
-    tree = chain.AddOperation(
-      NodeType::Union, tree, chain.AddLeaf(chain.AddPrimitive(csg::MakeSphere(Vec3(i, 0, 0), 0.4))));
+    tree = chain.AddOperation(NodeType::Union, tree,
+      chain.AddLeaf(chain.AddPrimitive(csg::MakeSphere(Vec3(i, 0, 0), 0.4))));
   }
   chain.Root = tree;
   chain.Finalize();
@@ -182,7 +204,8 @@ void TestLargeFiles()
       back.Contains(back.Root, Vec3(n - 1, 0.3, 0)),
     "deep chain");
   std::printf("deep chain, %zu nodes, %.1f MB: write + read %.2f s\n", chain.Nodes.size(),
-    text.size() / 1e6, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    text.size() / 1e6,
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 
   start = std::chrono::steady_clock::now();
   std::string wide = "{\"format\": \"vtkcsg-scene\", \"version\": 1, \"primitives\": "

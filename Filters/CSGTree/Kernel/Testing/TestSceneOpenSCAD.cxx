@@ -73,12 +73,13 @@ void TestPrimitives()
   if (Read("cylinder(4, 2, 0, false);", s))
   {
     CSG_CHECK(s.Primitives[0].Type == csg::PrimitiveType::Cone, "r1 != r2 is a cone");
-    CSG_CHECK(In(s, 1.9, 0, 0.01) && In(s, 0.9, 0, 2) && !In(s, 1.1, 0, 2) && !In(s, 0, 0, -0.1),
-      "cone");
+    CSG_CHECK(
+      In(s, 1.9, 0, 0.01) && In(s, 0.9, 0, 2) && !In(s, 1.1, 0, 2) && !In(s, 0, 0, -0.1), "cone");
   }
   if (Read("cylinder(h = 2, d1 = 4, d2 = 2);", s)) // frustum: radius 2 at the bottom, 1 on top
   {
-    CSG_CHECK(In(s, 1.4, 0, 1) && !In(s, 1.6, 0, 1) && In(s, 1.0, 0, 1.9) && !In(s, 1.1, 0, 1.9), "frustum from d1, d2");
+    CSG_CHECK(In(s, 1.4, 0, 1) && !In(s, 1.6, 0, 1) && In(s, 1.0, 0, 1.9) && !In(s, 1.1, 0, 1.9),
+      "frustum from d1, d2");
   }
   if (Read("cylinder(h = 2, r = 3, r2 = 1);", s)) // r1 falls back to r
   {
@@ -100,7 +101,8 @@ void TestBooleans()
         !In(s, 5.1, 0, 0),
       "cube minus cylinder");
   }
-  if (Read("union() { cube(1); multmatrix([[1,0,0,3],[0,1,0,0],[0,0,1,0],[0,0,0,1]]) cube(1); }", s))
+  if (Read(
+        "union() { cube(1); multmatrix([[1,0,0,3],[0,1,0,0],[0,0,1,0],[0,0,0,1]]) cube(1); }", s))
   {
     CSG_CHECK(In(s, 0.5, 0.5, 0.5) && In(s, 3.5, 0.5, 0.5) && !In(s, 2, 0.5, 0.5), "union");
   }
@@ -117,7 +119,8 @@ void TestBooleans()
            "multmatrix([[1,0,0,2],[0,1,0,2],[0,0,1,2],[0,0,0,1]]) cube(2); }",
         s))
   {
-    CSG_CHECK(!In(s, 1, 1, 1) && !In(s, 3, 3, 3) && In(s, 3, 1, 1) && In(s, 1, 3, 3), "n-ary difference");
+    CSG_CHECK(
+      !In(s, 1, 1, 1) && !In(s, 3, 3, 3) && In(s, 3, 1, 1) && In(s, 1, 3, 3), "n-ary difference");
   }
 }
 
@@ -136,7 +139,8 @@ void TestTransforms()
       "scale then translate");
   }
   // A rotation by 90 degrees about z maps the cube [0,3]x[0,1]x[0,1] onto x in [-1, 0].
-  if (Read("multmatrix([[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube([3, 1, 1]);", s))
+  if (Read("multmatrix([[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube([3, 1, 1]);",
+        s))
   {
     CSG_CHECK(In(s, -0.5, 2.5, 0.5) && !In(s, 2.5, 0.5, 0.5), "rotation");
     CSG_CHECK(s.Primitives[0].HasTransform, "general matrix kept as a transform");
@@ -175,7 +179,8 @@ void TestColorsAndFacets()
                      "cube(0.1);\n";
   if (Read(text, s, nullptr, &facets))
   {
-    CSG_CHECK(s.Primitives.size() == 5 && facets.size() == 5, "%zu primitives", s.Primitives.size());
+    CSG_CHECK(
+      s.Primitives.size() == 5 && facets.size() == 5, "%zu primitives", s.Primitives.size());
     const auto& p = s.Primitives;
     CSG_CHECK(p[0].HasColor && p[0].Color[0] == 1 && p[0].Color[1] == 0 && p[0].Color[3] == 0.5,
       "vector colour");
@@ -183,13 +188,14 @@ void TestColorsAndFacets()
     CSG_CHECK(p[1].HasColor && p[1].Color[0] == 30 / 255.0 && p[1].Color[1] == 144 / 255.0 &&
         p[1].Color[2] == 1 && p[1].Color[3] == 0.25,
       "named colour, case-insensitive, with alpha");
-    CSG_CHECK(p[2].Color[0] == 0 && p[2].Color[1] == 1 && p[2].Color[2] == 0 &&
-        p[2].Color[3] == 8 / 15.0,
+    CSG_CHECK(
+      p[2].Color[0] == 0 && p[2].Color[1] == 1 && p[2].Color[2] == 0 && p[2].Color[3] == 8 / 15.0,
       "#rgba colour");
     CSG_CHECK(p[3].HasColor && p[3].Color[0] == 1 && p[3].Color[3] == 0.5, "color() inherits");
     CSG_CHECK(!p[4].HasColor, "uncoloured");
     CSG_CHECK(facets[0].Fn == 24 && facets[0].Fa == 6 && facets[0].Fs == 0.5, "facets read");
-    CSG_CHECK(facets[1].Fn == 0 && facets[1].Fa == 12 && facets[1].Fs == 2, "OpenSCAD's default facets");
+    CSG_CHECK(
+      facets[1].Fn == 0 && facets[1].Fa == 12 && facets[1].Fs == 2, "OpenSCAD's default facets");
   }
 }
 
@@ -206,11 +212,13 @@ void TestEmptyAndModifiers()
   }
   if (Read("union() { difference() { group(); cube(5); } sphere(1); }", s))
   {
-    CSG_CHECK(s.Primitives.size() == 1 && !In(s, 3, 3, 3), "difference with an empty first child is empty");
+    CSG_CHECK(
+      s.Primitives.size() == 1 && !In(s, 3, 3, 3), "difference with an empty first child is empty");
   }
   if (Read("union() { intersection() { cube(5); sphere(r = 0); } sphere(1); }", s))
   {
-    CSG_CHECK(s.Primitives.size() == 1 && !In(s, 3, 3, 3), "intersection with an empty child is empty");
+    CSG_CHECK(
+      s.Primitives.size() == 1 && !In(s, 3, 3, 3), "intersection with an empty child is empty");
   }
   if (Read("difference() { cube(5, true); group(); sphere(1); }", s))
   {
@@ -219,10 +227,12 @@ void TestEmptyAndModifiers()
   // '%' and '*' remove the child from the list: here the sphere becomes the first operand.
   if (Read("difference() {\n%\tcube(10, center = true);\n\tsphere(1);\n*\tcube(1);\n}", s))
   {
-    CSG_CHECK(s.Primitives.size() == 1 && In(s, 0.5, 0, 0), "background and disabled children removed");
+    CSG_CHECK(
+      s.Primitives.size() == 1 && In(s, 0.5, 0, 0), "background and disabled children removed");
   }
   // ... but a transform around a '%' child is an empty child, not a removed one.
-  if (!Read("difference() { multmatrix([[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]) { %cube(10); } sphere(1); }",
+  if (!Read("difference() { multmatrix([[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]) { %cube(10); } "
+            "sphere(1); }",
         s, &error))
   {
     CSG_CHECK(error.find("empty") != std::string::npos, "empty model reported: %s", error.c_str());
@@ -240,7 +250,8 @@ void TestEmptyAndModifiers()
            "  cube(1);\n  !sphere(2);\n}\ncube(50);",
         s))
   {
-    CSG_CHECK(s.Primitives.size() == 1 && In(s, 0, 0, 0) && !s.Primitives[0].HasColor, "root modifier");
+    CSG_CHECK(
+      s.Primitives.size() == 1 && In(s, 0, 0, 0) && !s.Primitives[0].HasColor, "root modifier");
   }
   CSG_CHECK(!Read("group() { } %sphere(1);", s, &error) && error.find("empty") != std::string::npos,
     "an empty model is an error: %s", error.c_str());
@@ -250,10 +261,11 @@ void TestSyntax()
 {
   Scene s;
   // Comments, blank statements, exponents, signs, brace-less children, CRLF line ends.
-  const char* text = "// a comment\r\n/* block\n comment */ ;;\n"
-                     "multmatrix(m = [[1e0, 0, 0, -2.5E+1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n"
-                     "  multmatrix([[1, 0, 0, +.5e1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n"
-                     "    sphere(r = 1, unknown = \"text \\\" with a quote\", flag = true, none = undef);\n";
+  const char* text =
+    "// a comment\r\n/* block\n comment */ ;;\n"
+    "multmatrix(m = [[1e0, 0, 0, -2.5E+1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n"
+    "  multmatrix([[1, 0, 0, +.5e1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n"
+    "    sphere(r = 1, unknown = \"text \\\" with a quote\", flag = true, none = undef);\n";
   if (Read(text, s))
   {
     CSG_CHECK(In(s, -20, 0, 0) && !In(s, 0, 0, 0), "syntax variants");
@@ -266,7 +278,8 @@ void ExpectError(const std::string& text, int line, int column, const char* what
   Scene s;
   std::string error;
   const bool ok = csg::ReadSceneOpenSCAD(text, s, &error);
-  const std::string where = "line " + std::to_string(line) + ", column " + std::to_string(column) + ":";
+  const std::string where =
+    "line " + std::to_string(line) + ", column " + std::to_string(column) + ":";
   CSG_CHECK(!ok && error.rfind(where, 0) == 0 && error.find(what) != std::string::npos,
     "expected '%s ... %s', got '%s'", where.c_str(), what, error.c_str());
 }
@@ -279,8 +292,9 @@ void TestErrors()
     "resize", "translate", "module", "frobnicate" };
   for (const char* name : unsupported)
   {
-    ExpectError(std::string("union() {\n\tcube(1);\n\t\t") + name + "(points = [[0, 0], [1, 0]]);\n}\n",
-      3, 3, (std::string("unsupported construct '") + name + "'").c_str());
+    ExpectError(
+      std::string("union() {\n\tcube(1);\n\t\t") + name + "(points = [[0, 0], [1, 0]]);\n}\n", 3, 3,
+      (std::string("unsupported construct '") + name + "'").c_str());
   }
   ExpectError("difference() {\n  cube(1);\n  %  hull() { cube(1); }\n}", 3, 6, "'hull'");
 
@@ -297,14 +311,16 @@ void TestErrors()
   ExpectError("sphere(r = [1]);", 1, 12, "'r' must be a number");
   ExpectError("cube(size = [1, 2]);", 1, 13, "'size' must be a number or [x, y, z]");
   ExpectError("cube(1) { sphere(1); }", 1, 9, "a primitive has no children");
-  ExpectError("multmatrix([[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]) cube(1);", 1, 12, "projective");
+  ExpectError(
+    "multmatrix([[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]) cube(1);", 1, 12, "projective");
   const std::string childless = "multmatrix([[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]])";
   ExpectError(childless, 1, static_cast<int>(childless.size()) + 1,
     "expected a child statement after 'multmatrix'");
   ExpectError("color(\"no such colour\") cube(1);", 1, 7, "unknown colour 'no such colour'");
   ExpectError(";\n  = cube(1);", 2, 3, "expected a module name");
-  ExpectError(std::string("cube(size = ") + std::string(40, '[') + "1" + std::string(40, ']') + ");",
-    1, 29, "nested deeper");
+  ExpectError(
+    std::string("cube(size = ") + std::string(40, '[') + "1" + std::string(40, ']') + ");", 1, 29,
+    "nested deeper");
 }
 
 void TestDeepFile()
@@ -315,7 +331,8 @@ void TestDeepFile()
   text.reserve(Depth * 70);
   for (int i = 0; i < Depth; ++i)
   {
-    text += i % 2 ? "group() {\n" : "multmatrix([[1, 0, 0, 0.00001], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n";
+    text += i % 2 ? "group() {\n"
+                  : "multmatrix([[1, 0, 0, 0.00001], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n";
   }
   text += "union() { sphere(1); cube(1); }\n";
   for (int i = 0; i < Depth / 2; ++i)
@@ -325,8 +342,8 @@ void TestDeepFile()
   Scene s;
   if (Read(text, s))
   {
-    CSG_CHECK(s.Primitives.size() == 2 && In(s, 1.5, 0.5, 0.5) && In(s, 0.05, 0, 0) &&
-        !In(s, -0.05, 0, 0),
+    CSG_CHECK(
+      s.Primitives.size() == 2 && In(s, 1.5, 0.5, 0.5) && In(s, 0.05, 0, 0) && !In(s, -0.05, 0, 0),
       "deep file: translated by 1");
   }
   // A 100k-level chain of differences builds a 100k-deep scene.
@@ -342,7 +359,8 @@ void TestDeepFile()
   }
   if (Read(chain, s))
   {
-    CSG_CHECK(s.Height() == 100000 && In(s, 5, 5, 5) && !In(s, 0.1, 0.1, 0.1), "deep difference chain");
+    CSG_CHECK(
+      s.Height() == 100000 && In(s, 5, 5, 5) && !In(s, 0.1, 0.1, 0.1), "deep difference chain");
   }
 }
 

@@ -181,11 +181,13 @@ void TestRandomScenes(std::mt19937_64& rng)
 }
 
 /** One ray through a hand-made scene: expected primitive and face (or -1 for a miss). */
-void CheckRay(const Scene& s, const Ray& ray, int32_t primitive, int32_t face, double t, const char* what)
+void CheckRay(
+  const Scene& s, const Ray& ray, int32_t primitive, int32_t face, double t, const char* what)
 {
   csg::TraversalStacks stacks;
   const csg::Hit h = csg::Traverse(s, ray, 0, stacks).Nearest;
-  CSG_CHECK(h.Primitive == primitive && h.Face == face && (primitive < 0 || std::fabs(h.T - t) < 1e-12),
+  CSG_CHECK(
+    h.Primitive == primitive && h.Face == face && (primitive < 0 || std::fabs(h.T - t) < 1e-12),
     "%s: prim %d face %d t %.17g", what, h.Primitive, h.Face, h.T);
 }
 
@@ -202,7 +204,9 @@ Scene Pair(const csg::Primitive& a, const csg::Primitive& b, NodeType op)
 void TestTableCells()
 {
   const Ray x{ Vec3(-5, 0, 0), Vec3(1, 0, 0) };
-  const auto box = [](double lo, double hi) { return csg::MakeBox(Vec3(lo, -1, -1), Vec3(hi, 1, 1)); };
+  const auto box = [](double lo, double hi) {
+    return csg::MakeBox(Vec3(lo, -1, -1), Vec3(hi, 1, 1));
+  };
   // Union, Exit L / Exit R: from inside both, loop both until the farther exit.
   CheckRay(Pair(box(-1, 1), box(0, 2), NodeType::Union), Ray{ Vec3(0.5, 0, 0), Vec3(1, 0, 0) }, 1,
     1, 1.5, "union exit/exit");
@@ -212,14 +216,16 @@ void TestTableCells()
   // and its normal flips to face the ray.
   CheckRay(Pair(box(-2, 2), box(-3, 0), NodeType::Difference), x, 1, 1, 5, "difference flips R");
   csg::TraversalStacks stacks;
-  const csg::Hit h = csg::Traverse(Pair(box(-2, 2), box(-3, 0), NodeType::Difference), x, 0, stacks).Nearest;
+  const csg::Hit h =
+    csg::Traverse(Pair(box(-2, 2), box(-3, 0), NodeType::Difference), x, 0, stacks).Nearest;
   CSG_CHECK(h.Normal.x == -1 && h.State == csg::HitState::Enter, "flipped normal %g", h.Normal.x);
   // Intersection of disjoint boxes: empty bounds, a miss without looping for ever.
-  CheckRay(Pair(box(-2, -1), box(1, 2), NodeType::Intersection), x, -1, -1, 0, "empty intersection");
+  CheckRay(
+    Pair(box(-2, -1), box(1, 2), NodeType::Intersection), x, -1, -1, 0, "empty intersection");
   // A halfspace the ray never leaves: Exit at +inf keeps "Miss" meaning outside.
   const auto half = csg::MakeHalfspace(Vec3(0, 0, 0), Vec3(0, 1, 0)); // y < 0
-  CheckRay(Pair(box(-2, 2), half, NodeType::Difference), Ray{ Vec3(-5, -0.5, 0), Vec3(1, 0, 0) }, -1,
-    -1, 0, "difference with a halfspace holding the ray");
+  CheckRay(Pair(box(-2, 2), half, NodeType::Difference), Ray{ Vec3(-5, -0.5, 0), Vec3(1, 0, 0) },
+    -1, -1, 0, "difference with a halfspace holding the ray");
   CheckRay(Pair(box(-2, 2), half, NodeType::Intersection), Ray{ Vec3(-5, -0.5, 0), Vec3(1, 0, 0) },
     0, 0, 3, "intersection with a halfspace holding the ray");
   CheckRay(Pair(half, box(-2, 2), NodeType::Union), Ray{ Vec3(-5, -0.5, 0), Vec3(1, 0, 0) }, -1, -1,
@@ -247,13 +253,16 @@ void TestDeepTrees()
     s.Finalize();
     const auto start = std::chrono::steady_clock::now();
     csg::TraversalStacks stacks;
-    const csg::TraversalResult r = csg::Traverse(s, Ray{ Vec3(-1, 0, 0), Vec3(1, 0, 0) }, 0, stacks);
+    const csg::TraversalResult r =
+      csg::Traverse(s, Ray{ Vec3(-1, 0, 0), Vec3(1, 0, 0) }, 0, stacks);
     const csg::TraversalResult inside =
       csg::Traverse(s, Ray{ Vec3(n / 2 + 0.5, 0, 0), Vec3(1, 0, 0) }, 0, stacks);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (leftDeep)
     {
-      CSG_CHECK(r.Nearest.Primitive == 0 && r.Nearest.Face == 0 && r.Nearest.T == 1, "left-deep entry");
+      CSG_CHECK(
+        r.Nearest.Primitive == 0 && r.Nearest.Face == 0 && r.Nearest.T == 1, "left-deep entry");
       CSG_CHECK(inside.Nearest.Primitive == n / 2 + 1 && inside.Nearest.Face == 1 &&
           std::fabs(inside.Nearest.T - 0.1) < 1e-9 && inside.Nearest.State == csg::HitState::Enter,
         "left-deep: slot wall, prim %d t %g", inside.Nearest.Primitive, inside.Nearest.T);
@@ -265,8 +274,8 @@ void TestDeepTrees()
           inside.Nearest.T == n - (n / 2 + 0.5) && inside.Nearest.State == csg::HitState::Exit,
         "right-deep: bar exit, prim %d t %g", inside.Nearest.Primitive, inside.Nearest.T);
     }
-    std::printf("%s tree of %zu nodes: %d and %d steps, %.3f s\n", leftDeep ? "left-deep" : "right-deep",
-      s.Nodes.size(), r.Steps, inside.Steps, seconds);
+    std::printf("%s tree of %zu nodes: %d and %d steps, %.3f s\n",
+      leftDeep ? "left-deep" : "right-deep", s.Nodes.size(), r.Steps, inside.Steps, seconds);
   }
 }
 }

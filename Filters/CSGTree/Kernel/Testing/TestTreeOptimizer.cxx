@@ -29,7 +29,8 @@ double Since(Clock::time_point start)
 }
 
 /** Uniform points over [lo, hi]^3 and pairs of points straddling primitive boundaries. */
-std::vector<Vec3> TestPoints(std::mt19937_64& rng, const Scene& scene, int count, double lo, double hi)
+std::vector<Vec3> TestPoints(
+  std::mt19937_64& rng, const Scene& scene, int count, double lo, double hi)
 {
   std::vector<Vec3> points;
   for (int i = 0; i < count; ++i)
@@ -87,7 +88,8 @@ std::vector<uint8_t> Membership(const Scene& scene, const std::vector<Vec3>& poi
   return inside;
 }
 
-int Mismatches(const std::vector<uint8_t>& expected, const Scene& scene, const std::vector<Vec3>& points)
+int Mismatches(
+  const std::vector<uint8_t>& expected, const Scene& scene, const std::vector<Vec3>& points)
 {
   const std::vector<uint8_t> inside = Membership(scene, points);
   int mismatches = 0;
@@ -132,16 +134,18 @@ bool WellFormed(const Scene& in, const Scene& out)
       return false;
     }
   }
-  return reached == static_cast<int64_t>(out.Nodes.size()) && out.Primitives.size() == in.Primitives.size();
+  return reached == static_cast<int64_t>(out.Nodes.size()) &&
+    out.Primitives.size() == in.Primitives.size();
 }
 
 void Print(const char* name, const csg::TreeOptimizerStatistics& s)
 {
   std::printf("  %-34s nodes %8lld -> %8lld  height %7d -> %3d  SAH %10.1f -> %8.1f  dup %6lld"
               "  rot %7lld  dist %5lld  %.3f s\n",
-    name, static_cast<long long>(s.NodesBefore), static_cast<long long>(s.NodesAfter), s.HeightBefore,
-    s.HeightAfter, s.SAHBefore, s.SAHAfter, static_cast<long long>(s.DuplicatedLeaves),
-    static_cast<long long>(s.Rotations), static_cast<long long>(s.Distributions), s.Seconds);
+    name, static_cast<long long>(s.NodesBefore), static_cast<long long>(s.NodesAfter),
+    s.HeightBefore, s.HeightAfter, s.SAHBefore, s.SAHAfter,
+    static_cast<long long>(s.DuplicatedLeaves), static_cast<long long>(s.Rotations),
+    static_cast<long long>(s.Distributions), s.Seconds);
 }
 
 csg::TreeOptimizerOptions Phases(int mask)
@@ -196,7 +200,8 @@ void TestSmallRandomTrees(std::mt19937_64& rng)
       const Scene out = csg::OptimizeTree(scene, Phases(mask));
       CSG_CHECK(WellFormed(scene, out), "trial %d, phases %d: malformed output", trial, mask);
       const int bad = Mismatches(inside, out, points);
-      CSG_CHECK(bad == 0, "trial %d, phases %d: %d of %zu points change", trial, mask, bad, points.size());
+      CSG_CHECK(
+        bad == 0, "trial %d, phases %d: %d of %zu points change", trial, mask, bad, points.size());
       checked += static_cast<int>(points.size());
     }
   }
@@ -226,7 +231,8 @@ void TestUnionTreelets(std::mt19937_64& rng)
     before += stats.SAHBefore;
     after += stats.SAHAfter;
   }
-  std::printf("  random union trees: SAH lower in %d of 300, in all %.0f -> %.0f\n", lower, before, after);
+  std::printf(
+    "  random union trees: SAH lower in %d of 300, in all %.0f -> %.0f\n", lower, before, after);
   CSG_CHECK(lower >= 290 && after < before, "SAH lower in %d of 300 union trees", lower);
 }
 
@@ -236,7 +242,9 @@ void TestHeightMinimization(std::mt19937_64& rng)
   // 5 (the paper's h(T3) > h(T1) + 1 stops one level short of 4), then h(T4) > h(T1) + 2
   // calls for one type 2, which turns the root into a union and lets type 1 lift again.
   Scene scene;
-  const auto leaf = [&] { return scene.AddLeaf(scene.AddPrimitive(csgtest::RandomPrimitive(rng, 0.1))); };
+  const auto leaf = [&] {
+    return scene.AddLeaf(scene.AddPrimitive(csgtest::RandomPrimitive(rng, 0.1)));
+  };
   const int32_t t1 = leaf(), t2 = leaf(), t3 = leaf();
   int32_t t4 = leaf();
   for (int i = 1; i < 16; ++i)
@@ -254,16 +262,19 @@ void TestHeightMinimization(std::mt19937_64& rng)
     csg::PositiveTree tree = csg::ToPositiveForm(scene);
     const csg::HeightMinimizationStatistics stats = csg::MinimizeHeight(tree, budget);
     const Scene out = csg::ToGeneralForm(tree, scene.Primitives);
-    std::printf("  type-2 example, budget %lld: height %d -> %d, %lld rotations, %lld distributions, %d passes\n",
-      static_cast<long long>(budget), scene.Height(), out.Height(), static_cast<long long>(stats.Rotations),
-      static_cast<long long>(stats.Distributions), stats.Passes);
+    std::printf("  type-2 example, budget %lld: height %d -> %d, %lld rotations, %lld "
+                "distributions, %d passes\n",
+      static_cast<long long>(budget), scene.Height(), out.Height(),
+      static_cast<long long>(stats.Rotations), static_cast<long long>(stats.Distributions),
+      stats.Passes);
     CSG_CHECK(stats.Distributions == budget && stats.DuplicatedLeaves == budget,
       "budget %lld: %lld distributions", static_cast<long long>(budget),
       static_cast<long long>(stats.Distributions));
     CSG_CHECK(budget == 0 ? out.Height() == 3 + 5 : out.Height() < heightWithoutTypeTwo,
       "budget %lld: height %d", static_cast<long long>(budget), out.Height());
     heightWithoutTypeTwo = out.Height();
-    CSG_CHECK(Mismatches(scene, out, points) == 0, "budget %lld: membership changes", static_cast<long long>(budget));
+    CSG_CHECK(Mismatches(scene, out, points) == 0, "budget %lld: membership changes",
+      static_cast<long long>(budget));
   }
 }
 
@@ -298,8 +309,8 @@ Scene ScatteredChain(std::mt19937_64& rng, int n, NodeType op)
   {
     const Vec3 c = csgtest::UniformPoint(rng, -50, 50);
     const double r = csgtest::Uniform(rng, 0.3, 2.5);
-    const int32_t leaf = scene.AddLeaf(scene.AddPrimitive(i % 2 ? csg::MakeSphere(c, r)
-                                                               : csg::MakeBox(c - Vec3(r, r, r), c + Vec3(r, r, r))));
+    const int32_t leaf = scene.AddLeaf(scene.AddPrimitive(
+      i % 2 ? csg::MakeSphere(c, r) : csg::MakeBox(c - Vec3(r, r, r), c + Vec3(r, r, r))));
     root = root < 0 ? leaf : scene.AddOperation(op, root, leaf);
   }
   scene.Root = root;
@@ -332,16 +343,18 @@ void TestChains(std::mt19937_64& rng)
         stats.SAHAfter);
     }
     // A binned SAH build is not balanced, but close; rotations alone make it so.
-    CSG_CHECK(stats.HeightAfter <= 3 * logN, "%s: height %d for %d leaves", c.Name, stats.HeightAfter, n);
+    CSG_CHECK(
+      stats.HeightAfter <= 3 * logN, "%s: height %d for %d leaves", c.Name, stats.HeightAfter, n);
   }
 
   const Scene cheese = ScatteredChain(rng, 8000, NodeType::Difference);
   csg::TreeOptimizerStatistics stats;
   const Scene out = csg::OptimizeTree(cheese, {}, &stats);
   Print("cheese: box - 8k, left-deep", stats);
-  CSG_CHECK(Mismatches(cheese, out, TestPoints(rng, cheese, 1000, -52, 52)) == 0, "cheese: membership changes");
-  CSG_CHECK(stats.HeightAfter <= 3 * 13 && stats.SAHAfter < stats.SAHBefore, "cheese: height %d, SAH %g -> %g",
-    stats.HeightAfter, stats.SAHBefore, stats.SAHAfter);
+  CSG_CHECK(Mismatches(cheese, out, TestPoints(rng, cheese, 1000, -52, 52)) == 0,
+    "cheese: membership changes");
+  CSG_CHECK(stats.HeightAfter <= 3 * 13 && stats.SAHAfter < stats.SAHBefore,
+    "cheese: height %d, SAH %g -> %g", stats.HeightAfter, stats.SAHBefore, stats.SAHAfter);
 
   // Interleaved operations defeat type 1: type-2 transformations, within their budget.
   Scene zigzag;

@@ -26,8 +26,9 @@ double Winding(const csg::Mesh& m, const csg::Vec3& p)
       const csg::Vec3 u = csg::Vec3(&m.Points[3 * m.FacetVertices[k]]) - p;
       const csg::Vec3 v = csg::Vec3(&m.Points[3 * m.FacetVertices[k + 1]]) - p;
       const double la = csg::Norm(a), lu = csg::Norm(u), lv = csg::Norm(v);
-      total += 2 * std::atan2(csg::Dot(a, csg::Cross(u, v)),
-                     la * lu * lv + csg::Dot(a, u) * lv + csg::Dot(a, v) * lu + csg::Dot(u, v) * la);
+      total += 2 *
+        std::atan2(csg::Dot(a, csg::Cross(u, v)),
+          la * lu * lv + csg::Dot(a, u) * lv + csg::Dot(a, v) * lu + csg::Dot(u, v) * la);
     }
   }
   return total / (4 * Pi);
@@ -53,7 +54,8 @@ csg::Scene RandomBoxTree(uint64_t seed, int leaves)
     csg::Primitive box = csg::MakeBox(c - h, c + h);
     double r[9];
     csgtest::RandomRotation(rng, r);
-    const double m[16] = { r[0], r[1], r[2], 0, r[3], r[4], r[5], 0, r[6], r[7], r[8], 0, 0, 0, 0, 1 };
+    const double m[16] = { r[0], r[1], r[2], 0, r[3], r[4], r[5], 0, r[6], r[7], r[8], 0, 0, 0, 0,
+      1 };
     csg::SetTransform(box, m);
     nodes.push_back(scene.AddLeaf(scene.AddPrimitive(box)));
   }
@@ -81,19 +83,21 @@ int main()
     const int32_t a = s.AddLeaf(s.AddPrimitive(csg::MakeBox({ 0, 0, 0 }, { 2, 2, 2 })));
     const int32_t b = s.AddLeaf(s.AddPrimitive(csg::MakeBox({ 1, 1, 1 }, { 3, 3, 3 })));
     const int32_t c = s.AddLeaf(s.AddPrimitive(csg::MakeBox({ 1.5, -1, 0.5 }, { 2.5, 4, 1.5 })));
-    s.Root = s.AddOperation(csg::NodeType::Difference, s.AddOperation(csg::NodeType::Union, a, b), c);
+    s.Root =
+      s.AddOperation(csg::NodeType::Difference, s.AddOperation(csg::NodeType::Union, a, b), c);
     s.Finalize();
     // |A u B| = 15; C removes 1 x 2 x 1 from A u B's x in [1.5, 2], y in [0, 3] ... by pieces:
-    // A part: x [1.5, 2] y [0, 2] z [0.5, 1.5] = 1; B part beyond A: x [2, 2.5] y [1, 3] z [1, 1.5] = 0.5,
-    // plus x [1.5, 2] y [2, 3] z [1, 1.5] = 0.25.
+    // A part: x [1.5, 2] y [0, 2] z [0.5, 1.5] = 1; B part beyond A: x [2, 2.5] y [1, 3] z [1, 1.5]
+    // = 0.5, plus x [1.5, 2] y [2, 3] z [1, 1.5] = 0.25.
     const double expected = 15 - 1 - 0.5 - 0.25;
     for (int g : { 2, 3, 0 })
     {
       const csg::TreeToMeshResult r = Mesh(s, g);
       CSG_CHECK(r.Ok && r.Errors == 0, "boxes G=%d: %s", g, r.ErrorMessage.c_str());
-      CSG_CHECK(std::abs(csg::MeshVolume(r.Surface) - expected) < 1e-12, "boxes G=%d: volume %.15g, expected %.15g",
-        g, csg::MeshVolume(r.Surface), expected);
-      CSG_CHECK(r.Booleans == (g == 2 ? 2 : 1), "boxes G=%d: %lld booleans", g, (long long)r.Booleans);
+      CSG_CHECK(std::abs(csg::MeshVolume(r.Surface) - expected) < 1e-12,
+        "boxes G=%d: volume %.15g, expected %.15g", g, csg::MeshVolume(r.Surface), expected);
+      CSG_CHECK(
+        r.Booleans == (g == 2 ? 2 : 1), "boxes G=%d: %lld booleans", g, (long long)r.Booleans);
     }
   }
 
@@ -103,7 +107,8 @@ int main()
     const int32_t a = s.AddLeaf(s.AddPrimitive(csg::MakeBox({ 0, 0, 0 }, { 1, 1, 1 })));
     const int32_t b = s.AddLeaf(s.AddPrimitive(csg::MakeBox({ 2, 0, 0 }, { 3, 1, 1 })));
     const int32_t c = s.AddLeaf(s.AddPrimitive(csg::MakeBox({ 0, 2, 0 }, { 1, 4, 1 })));
-    s.Root = s.AddOperation(csg::NodeType::Union, s.AddOperation(csg::NodeType::Intersection, a, b), c);
+    s.Root =
+      s.AddOperation(csg::NodeType::Union, s.AddOperation(csg::NodeType::Intersection, a, b), c);
     s.Finalize();
     const csg::TreeToMeshResult r = Mesh(s, 2);
     CSG_CHECK(r.Ok && std::abs(csg::MeshVolume(r.Surface) - 2) < 1e-12, "empty folding: volume %g",
@@ -125,10 +130,10 @@ int main()
         std::abs(csg::MeshVolume(grouped.Surface) - v) <= 1e-9 * std::max(1.0, v),
       "tree %d: volumes %.12g (G=2) %.12g (G=4) %.12g (G=inf)", int(seed),
       csg::MeshVolume(binary.Surface), csg::MeshVolume(grouped.Surface), v);
-    const csgtest::TopologyReport t =
-      csgtest::CheckTopology(all.Surface.Points, all.Surface.FacetOffsets, all.Surface.FacetVertices);
-    CSG_CHECK(all.Surface.GetNumberOfFacets() == 0 || t.IsClosedManifold(), "tree %d: closed 2-manifold",
-      int(seed));
+    const csgtest::TopologyReport t = csgtest::CheckTopology(
+      all.Surface.Points, all.Surface.FacetOffsets, all.Surface.FacetVertices);
+    CSG_CHECK(all.Surface.GetNumberOfFacets() == 0 || t.IsClosedManifold(),
+      "tree %d: closed 2-manifold", int(seed));
 
     // Membership at random points, away from the surface (the winding number is 0 or 1 there).
     std::mt19937_64 rng(100 + seed);
@@ -172,9 +177,12 @@ int main()
   {
     csg::Scene s;
     const int32_t sphere = s.AddLeaf(s.AddPrimitive(csg::MakeSphere({ 0, 0, 0 }, 1)));
-    const int32_t drill = s.AddLeaf(s.AddPrimitive(csg::MakeCylinder({ 0.1, 0, -2 }, { 0.1, 0, 2 }, 0.4)));
-    const int32_t cap = s.AddLeaf(s.AddPrimitive(csg::MakeCone({ 0, 0, 0.5 }, { 0, 0, 1.6 }, 0.8, 0)));
-    s.Root = s.AddOperation(csg::NodeType::Union, s.AddOperation(csg::NodeType::Difference, sphere, drill), cap);
+    const int32_t drill =
+      s.AddLeaf(s.AddPrimitive(csg::MakeCylinder({ 0.1, 0, -2 }, { 0.1, 0, 2 }, 0.4)));
+    const int32_t cap =
+      s.AddLeaf(s.AddPrimitive(csg::MakeCone({ 0, 0, 0.5 }, { 0, 0, 1.6 }, 0.8, 0)));
+    s.Root = s.AddOperation(
+      csg::NodeType::Union, s.AddOperation(csg::NodeType::Difference, sphere, drill), cap);
     s.Finalize();
     const csg::TreeToMeshResult a = Mesh(s, 2), b = Mesh(s, 0);
     CSG_CHECK(a.Ok && b.Ok && a.Errors == 0 && b.Errors == 0, "drilled sphere meshed");
@@ -193,7 +201,8 @@ int main()
     for (int k = 0; k < 16; ++k)
     {
       const double x = 24 + 47.5 * (k % 4), y = 24 + 47.5 * (k / 4);
-      const int32_t hole = s.AddLeaf(s.AddPrimitive(csg::MakeCylinder({ x, y, -1 }, { x, y, 6 }, 11.4)));
+      const int32_t hole =
+        s.AddLeaf(s.AddPrimitive(csg::MakeCylinder({ x, y, -1 }, { x, y, 6 }, 11.4)));
       node = s.AddOperation(csg::NodeType::Difference, node, hole);
     }
     s.Root = node;

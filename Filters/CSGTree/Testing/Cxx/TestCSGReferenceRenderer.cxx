@@ -125,7 +125,8 @@ bool TestAgainstBruteForce()
 
     // Random trees are often small or empty: look at a point of the solid, from a distance
     // at which its bounds about fill the view, and skip trees where none is found.
-    csg::Box box = scene.Bounds[scene.Root].Intersection(csg::Box{ Vec3(-2, -2, -2), Vec3(2, 2, 2) });
+    csg::Box box =
+      scene.Bounds[scene.Root].Intersection(csg::Box{ Vec3(-2, -2, -2), Vec3(2, 2, 2) });
     if (box.Empty())
     {
       continue;
@@ -135,8 +136,8 @@ bool TestAgainstBruteForce()
     for (int attempt = 0; attempt < 200 && !found; ++attempt)
     {
       const Vec3 u = csgtest::UniformPoint(rng, 0, 1);
-      target = box.lo + Vec3(u.x * (box.hi.x - box.lo.x), u.y * (box.hi.y - box.lo.y),
-                          u.z * (box.hi.z - box.lo.z));
+      target = box.lo +
+        Vec3(u.x * (box.hi.x - box.lo.x), u.y * (box.hi.y - box.lo.y), u.z * (box.hi.z - box.lo.z));
       found = scene.Contains(scene.Root, target);
     }
     if (!found)
@@ -165,7 +166,8 @@ bool TestAgainstBruteForce()
     {
       for (int i = 0; i < Width; ++i)
       {
-        expected[i + j * Width] = BruteForce(scene, vtkCSGTreeTest::UnprojectedRay(camera, Width, Height, i, j));
+        expected[i + j * Width] =
+          BruteForce(scene, vtkCSGTreeTest::UnprojectedRay(camera, Width, Height, i, j));
       }
     }
     for (int j = 1; j + 1 < Height; ++j)
@@ -198,8 +200,8 @@ bool TestAgainstBruteForce()
       }
     }
   }
-  std::cout << "brute force: " << scenes << " scenes, " << compared << " interior pixels, " << hits << " hits, " << failures
-            << " mismatches\n";
+  std::cout << "brute force: " << scenes << " scenes, " << compared << " interior pixels, " << hits
+            << " hits, " << failures << " mismatches\n";
   ok &= Check(failures == 0, std::to_string(failures) + " pixels differ from the brute force");
   ok &= Check(hits > 20000 && compared - hits > 20000, "too few informative pixels");
   return ok;
@@ -235,7 +237,8 @@ bool TestCameraConvention()
   for (int k = 0; k < 2; ++k)
   {
     // Pinhole projection at distance 10; pixel i covers [i, i + 1) from the left edge.
-    const double expectedI = (centres[k].x / (10 * tanHalf * Width / Height) + 1) * 0.5 * Width - 0.5;
+    const double expectedI =
+      (centres[k].x / (10 * tanHalf * Width / Height) + 1) * 0.5 * Width - 0.5;
     const double expectedJ = (centres[k].y / (10 * tanHalf) + 1) * 0.5 * Height - 0.5;
     double sumI = 0, sumJ = 0;
     int count = 0;
@@ -256,7 +259,8 @@ bool TestCameraConvention()
       "sphere " + std::to_string(k) + " centred at pixel (" + std::to_string(sumI / count) + ", " +
         std::to_string(sumJ / count) + "), expected (" + std::to_string(expectedI) + ", " +
         std::to_string(expectedJ) + ")");
-    const int centre = static_cast<int>(std::lround(expectedI)) + Width * static_cast<int>(std::lround(expectedJ));
+    const int centre =
+      static_cast<int>(std::lround(expectedI)) + Width * static_cast<int>(std::lround(expectedJ));
     const double distance = csg::Norm(centres[k] - Vec3(0, 0, 10)) - radius;
     ok &= Check(ids->GetValue(centre) == k && std::fabs(depth->GetValue(centre) - distance) < 0.02,
       "depth at sphere " + std::to_string(k) + ": " + std::to_string(depth->GetValue(centre)));
@@ -318,13 +322,16 @@ bool TestDefaultCamera()
     double distance = 0;
     for (int k = 0; k < 3; ++k)
     {
-      distance = std::max(distance, std::fabs(fd->GetArray("CameraPosition")->GetComponent(0, k) - position[k]));
-      distance =
-        std::max(distance, std::fabs(fd->GetArray("CameraFocalPoint")->GetComponent(0, k) - focalPoint[k]));
+      distance = std::max(
+        distance, std::fabs(fd->GetArray("CameraPosition")->GetComponent(0, k) - position[k]));
+      distance = std::max(
+        distance, std::fabs(fd->GetArray("CameraFocalPoint")->GetComponent(0, k) - focalPoint[k]));
     }
     ok &= Check(distance < 1e-9,
-      std::to_string(c.Width) + "x" + std::to_string(c.Height) + ": the camera differs from "
-        "vtkRenderer::ResetCamera's by " + std::to_string(distance));
+      std::to_string(c.Width) + "x" + std::to_string(c.Height) +
+        ": the camera differs from "
+        "vtkRenderer::ResetCamera's by " +
+        std::to_string(distance));
     // The framed box fills the view without touching the border.
     auto* ids = renderer->GetOutput()->GetPointData()->GetArray("PrimitiveId");
     const int w = c.Width, h = c.Height;
@@ -352,11 +359,13 @@ bool TestOutputArrays()
       pd->GetArray("Normal")->GetNumberOfComponents() == 3 &&
       vtkUnsignedCharArray::SafeDownCast(pd->GetScalars()) &&
       std::string(pd->GetScalars()->GetName()) == "RGB" &&
-      pd->GetScalars()->GetNumberOfComponents() == 3 && vtkIntArray::SafeDownCast(pd->GetArray("Steps")),
+      pd->GetScalars()->GetNumberOfComponents() == 3 &&
+      vtkIntArray::SafeDownCast(pd->GetArray("Steps")),
     "point arrays and types");
   vtkFieldData* fd = image->GetFieldData();
-  ok &= Check(fd->GetArray("MeanStepsPerPixel") && fd->GetArray("MeanStepsPerPixel")->GetComponent(0, 0) > 0 &&
-      fd->GetArray("Milliseconds") && fd->GetArray("Milliseconds")->GetComponent(0, 0) >= 0,
+  ok &= Check(fd->GetArray("MeanStepsPerPixel") &&
+      fd->GetArray("MeanStepsPerPixel")->GetComponent(0, 0) > 0 && fd->GetArray("Milliseconds") &&
+      fd->GetArray("Milliseconds")->GetComponent(0, 0) >= 0,
     "field data");
 
   vtkNew<vtkCSGReferenceRenderer> empty;

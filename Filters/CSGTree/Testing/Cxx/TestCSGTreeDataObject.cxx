@@ -22,7 +22,8 @@ int TestCSGTreeDataObject(int, char*[])
   double b[6];
   empty->GetBounds(b);
   ok &= Check(empty->IsEmpty() && empty->GetNumberOfPrimitives() == 0 &&
-      empty->GetNumberOfNodes() == 0 && empty->GetHeight() == -1 && !vtkMath::AreBoundsInitialized(b),
+      empty->GetNumberOfNodes() == 0 && empty->GetHeight() == -1 &&
+      !vtkMath::AreBoundsInitialized(b),
     "an empty tree");
 
   vtkSmartPointer<vtkCSGTree> tree = vtkCSGTreeTest::MakeTree(vtkCSGTreeTest::SmallScene());
@@ -47,7 +48,8 @@ int TestCSGTreeDataObject(int, char*[])
   vtkNew<vtkCSGTree> shallow;
   shallow->ShallowCopy(tree);
   ok &= Check(&shallow->GetScene() == &tree->GetScene(), "ShallowCopy shares the scene");
-  ok &= Check(shallow->GetFieldData()->GetArray("Marker") != nullptr, "ShallowCopy keeps field data");
+  ok &=
+    Check(shallow->GetFieldData()->GetArray("Marker") != nullptr, "ShallowCopy keeps field data");
 
   vtkNew<vtkCSGTree> deep;
   deep->DeepCopy(tree);
@@ -58,8 +60,8 @@ int TestCSGTreeDataObject(int, char*[])
   vtkDataArray* copiedMarker = deep->GetFieldData()->GetArray("Marker");
   ok &= Check(copiedMarker && copiedMarker != marker.Get() && copiedMarker->GetComponent(0, 0) == 7,
     "DeepCopy copies field data");
-  ok &= Check(tree->GetActualMemorySize() > 0 &&
-      deep->GetActualMemorySize() == tree->GetActualMemorySize(),
+  ok &= Check(
+    tree->GetActualMemorySize() > 0 && deep->GetActualMemorySize() == tree->GetActualMemorySize(),
     "memory size");
 
   std::ostringstream printed;

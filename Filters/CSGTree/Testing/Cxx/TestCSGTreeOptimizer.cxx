@@ -76,7 +76,8 @@ int TestCSGTreeOptimizer(int, char*[])
     after->Update();
     const int mismatches = InteriorMismatches(before->GetOutput(), after->GetOutput());
     ok &= Check(mismatches == 0,
-      "random tree " + std::to_string(trial) + ": " + std::to_string(mismatches) + " pixels differ");
+      "random tree " + std::to_string(trial) + ": " + std::to_string(mismatches) +
+        " pixels differ");
     vtkCSGTree* optimized = optimizer->GetOutput();
     ok &= Check(Figure(optimized, "NodesBefore") == tree->GetNumberOfNodes() &&
         Figure(optimized, "HeightBefore") == tree->GetHeight() &&
@@ -110,7 +111,8 @@ int TestCSGTreeOptimizer(int, char*[])
   vtkCSGTree* optimized = optimizer->GetOutput();
   ok &= Check(Figure(optimized, "HeightBefore") == 63 && Figure(optimized, "HeightAfter") < 16,
     "the chain's height: " + std::to_string(Figure(optimized, "HeightAfter")));
-  ok &= Check(InteriorMismatches(before->GetOutput(), after->GetOutput()) == 0, "the chain renders the same");
+  ok &= Check(
+    InteriorMismatches(before->GetOutput(), after->GetOutput()) == 0, "the chain renders the same");
   const double stepsBefore = Figure(before->GetOutput(), "MeanStepsPerPixel");
   const double stepsAfter = Figure(after->GetOutput(), "MeanStepsPerPixel");
   std::cout << "chain: " << stepsBefore << " -> " << stepsAfter << " steps per pixel\n";
@@ -121,7 +123,8 @@ int TestCSGTreeOptimizer(int, char*[])
   optimizer->SpatialOptimizationOff();
   optimizer->HeightMinimizationOff();
   optimizer->Update();
-  ok &= Check(optimizer->GetOutput()->GetHeight() == 63 && Figure(optimizer->GetOutput(), "Rotations") == 0,
+  ok &= Check(
+    optimizer->GetOutput()->GetHeight() == 63 && Figure(optimizer->GetOutput(), "Rotations") == 0,
     "all phases off");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

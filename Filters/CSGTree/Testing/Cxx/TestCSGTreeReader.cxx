@@ -44,7 +44,8 @@ int TestCSGTreeReader(int, char*[])
   reader->Update();
   vtkCSGTree* tree = reader->GetOutput();
   // The file's 4 nodes plus the inner node of the 3-child difference.
-  ok &= Check(tree->GetNumberOfPrimitives() == 3 && tree->GetNumberOfNodes() == 5 && tree->GetHeight() == 2,
+  ok &= Check(
+    tree->GetNumberOfPrimitives() == 3 && tree->GetNumberOfNodes() == 5 && tree->GetHeight() == 2,
     "the small JSON scene");
   double b[6];
   tree->GetBounds(b);
@@ -63,10 +64,11 @@ int TestCSGTreeReader(int, char*[])
   ok &= Check(again->GetOutput()->GetNumberOfNodes() == 5 && std::equal(b, b + 6, c),
     "the written file reads back");
 
-  WriteText("small.csg", "// from openscad -o small.csg\n"
-                         "difference() {\n  cube(size = [1, 1, 1], center = false);\n"
-                         "  multmatrix([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [0, 0, 0, 1]]) {\n"
-                         "    sphere($fn = 0, $fa = 12, $fs = 2, r = 0.5);\n  }\n}\n");
+  WriteText("small.csg",
+    "// from openscad -o small.csg\n"
+    "difference() {\n  cube(size = [1, 1, 1], center = false);\n"
+    "  multmatrix([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [0, 0, 0, 1]]) {\n"
+    "    sphere($fn = 0, $fa = 12, $fs = 2, r = 0.5);\n  }\n}\n");
   vtkNew<vtkCSGTreeReader> scad;
   scad->SetFileName("small.csg");
   scad->Update();

@@ -55,10 +55,13 @@ int TestCSGTreeSource(int, char*[])
     tree->GetBounds(a);
     same->GetOutput()->GetBounds(b);
     other->GetOutput()->GetBounds(d);
-    ok &= Check(std::equal(a, a + 6, b) && same->GetOutput()->GetNumberOfNodes() == tree->GetNumberOfNodes(),
+    ok &= Check(
+      std::equal(a, a + 6, b) && same->GetOutput()->GetNumberOfNodes() == tree->GetNumberOfNodes(),
       name + ": deterministic for a seed");
-    ok &= Check(!std::equal(a, a + 6, d) || other->GetOutput()->GetNumberOfNodes() != tree->GetNumberOfNodes() ||
-        other->GetOutput()->GetScene().Primitives.back().A.x != tree->GetScene().Primitives.back().A.x,
+    ok &= Check(!std::equal(a, a + 6, d) ||
+        other->GetOutput()->GetNumberOfNodes() != tree->GetNumberOfNodes() ||
+        other->GetOutput()->GetScene().Primitives.back().A.x !=
+          tree->GetScene().Primitives.back().A.x,
       name + ": another seed, another scene");
 
     vtkNew<vtkCSGTreeOptimizer> optimizer;

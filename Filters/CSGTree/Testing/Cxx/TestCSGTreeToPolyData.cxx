@@ -5,12 +5,12 @@
 // the reference renderer maps, by PrimitiveId and FaceId, to facets whose plane holds the
 // hit point; OpenSCAD's $fn/$fa/$fs reach each primitive's tessellation through the reader
 // and the optimizer; errors and abort.
+#include "vtkCSGMeshChecks.h"
 #include "vtkCSGReferenceRenderer.h"
 #include "vtkCSGTreeOptimizer.h"
 #include "vtkCSGTreeReader.h"
 #include "vtkCSGTreeTestUtilities.h"
 #include "vtkCSGTreeToPolyData.h"
-#include "vtkCSGMeshChecks.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -100,7 +100,8 @@ double BoxTreeVolume(const csg::Scene& s)
     {
       for (size_t k = 0; k + 1 < z.size(); ++k)
       {
-        const Vec3 centre(0.5 * (x[i] + x[i + 1]), 0.5 * (y[j] + y[j + 1]), 0.5 * (z[k] + z[k + 1]));
+        const Vec3 centre(
+          0.5 * (x[i] + x[i + 1]), 0.5 * (y[j] + y[j + 1]), 0.5 * (z[k] + z[k + 1]));
         if (s.Contains(s.Root, centre))
         {
           volume += (x[i + 1] - x[i]) * (y[j + 1] - y[j]) * (z[k + 1] - z[k]);
@@ -237,7 +238,8 @@ bool TestPickedPixels()
     plane.Normal = csg::Normalized(csg::Cross(p1 - p0, p2 - p0));
     plane.Offset = csg::Dot(plane.Normal, p0);
     mesh->GetCellBounds(c, plane.Bounds);
-    planes[{ static_cast<int>(meshPrimitive->GetTuple1(c)), static_cast<int>(meshFace->GetTuple1(c)) }]
+    planes[{ static_cast<int>(meshPrimitive->GetTuple1(c)),
+             static_cast<int>(meshFace->GetTuple1(c)) }]
       .push_back(plane);
   }
 
@@ -282,9 +284,9 @@ bool TestPickedPixels()
 /** $fn from an OpenSCAD file, kept by the optimizer; Resolution when turned off. */
 bool TestOpenSCADFacets()
 {
-  std::ofstream("facets.csg")
-    << "union() {\n  sphere($fn = 12, $fa = 12, $fs = 2, r = 1);\n"
-       "  multmatrix([[1, 0, 0, 3], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = 1);\n}\n";
+  std::ofstream("facets.csg") << "union() {\n  sphere($fn = 12, $fa = 12, $fs = 2, r = 1);\n"
+                                 "  multmatrix([[1, 0, 0, 3], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, "
+                                 "0, 1]]) cube(size = 1);\n}\n";
   // Disjoint spheres, each with its own controls: $fn = 12, $fn = 40, $fa = 6 with $fs = 0.5,
   // which OpenSCAD's rule makes ceil(min(360 / 6, 2 pi / 0.5)) = 13 fragments, and the
   // defaults on r = 1 scaled by 3: OpenSCAD sizes by the radius as written, max(5, 2 pi / 2).
@@ -315,8 +317,8 @@ bool TestOpenSCADFacets()
     }
     return n;
   };
-  ok &= Check(sphereVertices() == 72, "$fn = 12 gives 72 sphere vertices, not " +
-      std::to_string(sphereVertices()));
+  ok &= Check(sphereVertices() == 72,
+    "$fn = 12 gives 72 sphere vertices, not " + std::to_string(sphereVertices()));
   mesher->UseOpenSCADFacetsOff();
   mesher->SetResolution(16);
   mesher->Update();

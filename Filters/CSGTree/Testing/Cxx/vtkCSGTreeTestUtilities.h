@@ -22,8 +22,8 @@
 
 namespace vtkCSGTreeTest
 {
-using vtkCSGTesting::ErrorObserver;
 using vtkCSGTesting::Check;
+using vtkCSGTesting::ErrorObserver;
 
 /** The scene, finalized, as a data object. */
 inline vtkSmartPointer<vtkCSGTree> MakeTree(csg::Scene scene)
@@ -44,7 +44,8 @@ inline csg::Ray UnprojectedRay(vtkCamera* camera, int width, int height, int i, 
   double nearPoint[4] = { x, y, -1, 1 }, farPoint[4] = { x, y, 1, 1 };
   inverse->MultiplyPoint(nearPoint, nearPoint);
   inverse->MultiplyPoint(farPoint, farPoint);
-  const csg::Vec3 n = (1.0 / nearPoint[3]) * csg::Vec3(nearPoint), f = (1.0 / farPoint[3]) * csg::Vec3(farPoint);
+  const csg::Vec3 n = (1.0 / nearPoint[3]) * csg::Vec3(nearPoint),
+                  f = (1.0 / farPoint[3]) * csg::Vec3(farPoint);
   return { csg::Vec3(camera->GetPosition()), csg::Normalized(f - n) };
 }
 
@@ -52,11 +53,13 @@ inline csg::Ray UnprojectedRay(vtkCamera* camera, int width, int height, int i, 
 inline csg::Scene SmallScene()
 {
   csg::Scene s;
-  const int32_t cube = s.AddLeaf(s.AddPrimitive(csg::MakeBox(csg::Vec3(0, 0, 0), csg::Vec3(1, 1, 1))));
+  const int32_t cube =
+    s.AddLeaf(s.AddPrimitive(csg::MakeBox(csg::Vec3(0, 0, 0), csg::Vec3(1, 1, 1))));
   const int32_t ball = s.AddLeaf(s.AddPrimitive(csg::MakeSphere(csg::Vec3(1, 1, 1), 0.5)));
   const int32_t ring =
     s.AddLeaf(s.AddPrimitive(csg::MakeTorus(csg::Vec3(0.5, 0.5, 2), csg::Vec3(0, 0, 1), 0.6, 0.2)));
-  s.Root = s.AddOperation(csg::NodeType::Union, s.AddOperation(csg::NodeType::Difference, cube, ball), ring);
+  s.Root = s.AddOperation(
+    csg::NodeType::Union, s.AddOperation(csg::NodeType::Difference, cube, ball), ring);
   return s;
 }
 }

@@ -21,7 +21,8 @@ bool Contains(const std::string& text, const std::string& part)
 /** A camera with skew, unequal focal lengths and an off-centre principal point. */
 csg::Camera GeneralCamera()
 {
-  csg::Camera c = csg::MakeLookAtCamera({ 2.5, -1.2, 1.7 }, { 0.1, 0.2, -0.1 }, { 0, 0, 1 }, 1, 0, 0);
+  csg::Camera c =
+    csg::MakeLookAtCamera({ 2.5, -1.2, 1.7 }, { 0.1, 0.2, -0.1 }, { 0, 0, 1 }, 1, 0, 0);
   c.K = { 812.5, 1.5, 305.25, 0, 790.0, 247.75, 0, 0, 1 };
   c.Width = 640;
   c.Height = 480;
@@ -64,7 +65,8 @@ void TestRoundTrip()
   CSG_CHECK(!camera.Project(camera.Center() - camera.ViewDirection(), u, v), "behind projected");
 
   // Look-at: the target lands on the principal point, world up points up the image.
-  const csg::Camera look = csg::MakeLookAtCamera({ 0, -4, 1 }, { 0, 0, 1 }, { 0, 0, 1 }, 200, 101, 81);
+  const csg::Camera look =
+    csg::MakeLookAtCamera({ 0, -4, 1 }, { 0, 0, 1 }, { 0, 0, 1 }, 200, 101, 81);
   CSG_CHECK(look.Project({ 0, 0, 1 }, u, v) && u == 50 && v == 40, "look-at target at %g %g", u, v);
   CSG_CHECK(look.Project({ 0, 0, 1.5 }, u, v) && v < 40, "up is down the image (v = %g)", v);
   CSG_CHECK(look.Project({ 0.5, 0, 1 }, u, v) && u > 50, "+x is not right (u = %g)", u);
@@ -87,8 +89,8 @@ void TestFromProjection()
     double worst = 0;
     for (int i = 0; i < 9; ++i)
     {
-      worst = std::max({ worst, std::abs(back.K[i] - camera.K[i]) / 1000,
-        std::abs(back.R[i] - camera.R[i]) });
+      worst = std::max(
+        { worst, std::abs(back.K[i] - camera.K[i]) / 1000, std::abs(back.R[i] - camera.R[i]) });
     }
     for (int i = 0; i < 3; ++i)
     {
@@ -99,8 +101,8 @@ void TestFromProjection()
   std::array<double, 12> singular{ 1, 2, 3, 0, 2, 4, 6, 0, 0, 0, 1, 5 };
   csg::Camera back;
   std::string error;
-  CSG_CHECK(!csg::CameraFromProjectionMatrix(singular, back, &error) &&
-      Contains(error, "singular"), "singular P: '%s'", error.c_str());
+  CSG_CHECK(!csg::CameraFromProjectionMatrix(singular, back, &error) && Contains(error, "singular"),
+    "singular P: '%s'", error.c_str());
 }
 
 void TestJSON()
@@ -153,12 +155,13 @@ void TestJSON()
 void TestMiddlebury()
 {
   // The first line of Middlebury's dinoSR_par.txt and a second, synthetic view.
-  const std::string line1 = "dinoSR0001.png 3310.400000 0.000000 316.730000 0.000000 3325.500000 "
-                            "200.550000 0.000000 0.000000 1.000000 -0.14396457836077139000 "
-                            "0.96965263281337499000 0.19760617153779569000 -0.90366580603479685000 "
-                            "-0.04743335255026152200 -0.42560419233334673000 -0.40331536459778505000 "
-                            "-0.23984130575212276000 0.88306936201487163000 -0.010415508744 "
-                            "-0.0294278883669 0.673097816109";
+  const std::string line1 =
+    "dinoSR0001.png 3310.400000 0.000000 316.730000 0.000000 3325.500000 "
+    "200.550000 0.000000 0.000000 1.000000 -0.14396457836077139000 "
+    "0.96965263281337499000 0.19760617153779569000 -0.90366580603479685000 "
+    "-0.04743335255026152200 -0.42560419233334673000 -0.40331536459778505000 "
+    "-0.23984130575212276000 0.88306936201487163000 -0.010415508744 "
+    "-0.0294278883669 0.673097816109";
   const std::string line2 = "b.png 100 0 50 0 100 40 0 0 1 1 0 0 0 1 0 0 0 1 0.5 -0.25 3";
   const std::string path = "TestCamera_par.txt";
   {
@@ -196,13 +199,15 @@ void TestMiddlebury()
       "line 2: expected an image name and 21 numbers (K, R row-major, t), got 20" },
     { "1\nb.png 100 0 50 0 100 40 0 0 1 1 0 0 0 1 0 0 0 1 0.5 -0.25 3 4", "more than 21" },
     { "1\nb.png 100 0 50 0 100 40 0 0 1 1 0 0 0 1 0 0 0 1 0.5 -0.25 3x", "\"3x\" is not a finite" },
-    { "1\nb.png 100 0 50 0 100 40 0 0 1 1 0 0 0 1 0 0 1 0 0.5 -0.25 3", "line 2: R is not a rotation" },
+    { "1\nb.png 100 0 50 0 100 40 0 0 1 1 0 0 0 1 0 0 1 0 0.5 -0.25 3",
+      "line 2: R is not a rotation" },
     { "1\nb.png 100 0 50 5 100 40 0 0 1 1 0 0 0 1 0 0 0 1 0.5 -0.25 3", "line 2: K must be upper" },
   };
   for (const auto& b : bad)
   {
     std::string message;
-    CSG_CHECK(!csg::ReadMiddleburyCameras(b.Text, cameras, &message) && Contains(message, b.Message),
+    CSG_CHECK(
+      !csg::ReadMiddleburyCameras(b.Text, cameras, &message) && Contains(message, b.Message),
       "gave \"%s\", expected \"%s\"", message.c_str(), b.Message.c_str());
   }
   std::string message;

@@ -39,11 +39,12 @@ void TestRing()
   }
   const csg::SilhouetteRegion r = s.Regions[0];
   CSG_CHECK(r.Holes.size() == 1, "%zu holes", r.Holes.size());
-  const double outer = csg::SignedArea(r.Outer), hole = r.Holes.empty() ? 0 : csg::SignedArea(r.Holes[0]);
+  const double outer = csg::SignedArea(r.Outer),
+               hole = r.Holes.empty() ? 0 : csg::SignedArea(r.Holes[0]);
   // Polygons on the pixel squares' outline: the area is the pixel count, up to simplification.
   const double pixels = cv::countNonZero(Ring(60, 25));
-  CSG_CHECK(std::abs(outer + hole - pixels) < 0.01 * pixels, "area %g for %g pixels", outer + hole,
-    pixels);
+  CSG_CHECK(
+    std::abs(outer + hole - pixels) < 0.01 * pixels, "area %g for %g pixels", outer + hole, pixels);
   CSG_CHECK(std::abs(outer - Pi * 60 * 60) < 0.01 * outer, "outer area %g", outer);
   CSG_CHECK(std::abs(-hole - Pi * 25 * 25) < 0.03 * -hole, "hole area %g", hole);
   CSG_CHECK(outer > 0 && hole < 0, "orientation: outer %g, hole %g", outer, hole);
@@ -63,7 +64,8 @@ void TestRing()
     halfPixels = halfPixels && std::fmod(2 * p[0], 1.0) == 0 && std::fmod(2 * p[1], 1.0) == 0;
   }
   CSG_CHECK(halfPixels, "raw contour corners are not on the half-pixel grid");
-  const double rawArea = csg::SignedArea(s.Regions[0].Outer) + csg::SignedArea(s.Regions[0].Holes.at(0));
+  const double rawArea =
+    csg::SignedArea(s.Regions[0].Outer) + csg::SignedArea(s.Regions[0].Holes.at(0));
   const double corners = s.Regions[0].Outer.size() + s.Regions[0].Holes[0].size();
   CSG_CHECK(rawArea >= pixels && rawArea <= pixels + corners / 8, "raw area %g for %g pixels",
     rawArea, pixels);
@@ -74,17 +76,18 @@ void TestRing()
 void TestIslandAndSpeck()
 {
   cv::Mat image = Ring(60, 30);
-  cv::circle(image, { 100, 100 }, 10, 255, cv::FILLED); // island in the hole
+  cv::circle(image, { 100, 100 }, 10, 255, cv::FILLED);      // island in the hole
   cv::rectangle(image, { 5, 5 }, { 8, 8 }, 255, cv::FILLED); // 4x4 speck
   csg::SilhouetteOptions options;
   csg::Silhouette s;
   std::string error;
   CSG_CHECK(csg::ExtractSilhouette(image, options, s, &error), "%s", error.c_str());
   CSG_CHECK(s.Regions.size() == 3, "ring, island, speck: %zu regions", s.Regions.size());
-  CSG_CHECK(csg::SilhouetteContains(s, 100, 100) && !csg::SilhouetteContains(s, 100, 120),
-    "island / hole");
+  CSG_CHECK(
+    csg::SilhouetteContains(s, 100, 100) && !csg::SilhouetteContains(s, 100, 120), "island / hole");
   options.OpenSize = 7;
-  CSG_CHECK(csg::ExtractSilhouette(csg::SilhouetteMask(image, cv::Mat(), options), options, s, &error),
+  CSG_CHECK(
+    csg::ExtractSilhouette(csg::SilhouetteMask(image, cv::Mat(), options), options, s, &error),
     "%s", error.c_str());
   CSG_CHECK(s.Regions.size() == 2, "opening kept %zu regions", s.Regions.size());
   CSG_CHECK(!csg::SilhouetteContains(s, 6.5, 6.5), "speck survived the opening");
@@ -94,7 +97,8 @@ void TestIslandAndSpeck()
   cv::line(cracked, { 100, 100 }, { 199, 100 }, 0, 1);
   options = csg::SilhouetteOptions();
   options.CloseSize = 5;
-  CSG_CHECK(csg::ExtractSilhouette(csg::SilhouetteMask(cracked, cv::Mat(), options), options, s, &error),
+  CSG_CHECK(
+    csg::ExtractSilhouette(csg::SilhouetteMask(cracked, cv::Mat(), options), options, s, &error),
     "%s", error.c_str());
   CSG_CHECK(s.Regions.size() == 1 && s.Regions[0].Holes.size() == 1, "crack not closed");
 }
@@ -110,20 +114,21 @@ void TestThresholdAndBackground()
   options.Threshold = 100;
   options.Invert = true;
   cv::Mat mask = csg::SilhouetteMask(image, cv::Mat(), options);
-  CSG_CHECK(cv::countNonZero(mask) == 100 * 80, "inverted threshold: %d pixels", cv::countNonZero(mask));
+  CSG_CHECK(
+    cv::countNonZero(mask) == 100 * 80, "inverted threshold: %d pixels", cv::countNonZero(mask));
   options.Invert = false;
   options.Threshold = 60;
   mask = csg::SilhouetteMask(image, background, options);
-  CSG_CHECK(cv::countNonZero(mask) == 100 * 80, "background difference: %d pixels",
-    cv::countNonZero(mask));
+  CSG_CHECK(
+    cv::countNonZero(mask) == 100 * 80, "background difference: %d pixels", cv::countNonZero(mask));
 
   // Through files, as the pipeline reads them.
   cv::imwrite("TestSilhouette.image.png", image);
   cv::imwrite("TestSilhouette.background.png", background);
   csg::Silhouette s;
   std::string error;
-  CSG_CHECK(csg::ReadSilhouette("TestSilhouette.image.png", "TestSilhouette.background.png",
-              options, s, &error),
+  CSG_CHECK(csg::ReadSilhouette(
+              "TestSilhouette.image.png", "TestSilhouette.background.png", options, s, &error),
     "%s", error.c_str());
   CSG_CHECK(s.Regions.size() == 1 && s.Regions[0].Outer.size() == 4 &&
       csg::SignedArea(s.Regions[0].Outer) == 100.0 * 80.0,

@@ -33,7 +33,8 @@ double SilhouetteArea(const csg::Silhouette& s)
 }
 
 /** {C + d ray(u, v)}: the Jacobian is d^2 / (fx fy), so V = A (far^3 - near^3) / (3 fx fy). */
-double FrustumVolume(const csg::Camera& c, const csg::Silhouette& s, double nearDepth, double farDepth)
+double FrustumVolume(
+  const csg::Camera& c, const csg::Silhouette& s, double nearDepth, double farDepth)
 {
   return SilhouetteArea(s) * (std::pow(farDepth, 3) - std::pow(nearDepth, 3)) /
     (3 * std::abs(c.K[0] * c.K[4]));
@@ -51,9 +52,10 @@ void CheckCone(const char* what, const csg::Camera& camera, const csg::Silhouett
     (long long)t.UnmatchedEdges, (long long)t.RepeatedEdges);
   CSG_CHECK(t.EulerCharacteristic() == euler, "%s: Euler %lld, expected %lld", what,
     (long long)t.EulerCharacteristic(), (long long)euler);
-  const double volume = csg::MeshVolume(cone), expected = FrustumVolume(camera, s, nearDepth, farDepth);
-  CSG_CHECK(std::abs(volume - expected) <= 1e-9 * expected, "%s: volume %.12g, expected %.12g", what,
-    volume, expected);
+  const double volume = csg::MeshVolume(cone),
+               expected = FrustumVolume(camera, s, nearDepth, farDepth);
+  CSG_CHECK(std::abs(volume - expected) <= 1e-9 * expected, "%s: volume %.12g, expected %.12g",
+    what, volume, expected);
   if (!object)
   {
     return;
@@ -90,7 +92,8 @@ void TestSphereCones()
       "view %zu: %s", i, error.c_str());
     double nearDepth = 0, farDepth = 0;
     const double lo[3] = { -1, -1.2, -0.8 }, hi[3] = { 1.3, 1.1, 1.4 };
-    CSG_CHECK(csg::BoxDepthRange(cameras[i], lo, hi, nearDepth, farDepth, &error), "%s", error.c_str());
+    CSG_CHECK(
+      csg::BoxDepthRange(cameras[i], lo, hi, nearDepth, farDepth, &error), "%s", error.c_str());
     CSG_CHECK(nearDepth > 0.5 && farDepth < 5.5 && nearDepth < farDepth, "depths %g %g", nearDepth,
       farDepth);
     const std::string what = "sphere view " + std::to_string(i);
@@ -133,7 +136,8 @@ void TestRingCone()
     "empty: %s", error.c_str());
   double nearDepth = 0, farDepth = 0;
   const double lo[3] = { -1, -1, 6 }, hi[3] = { 1, 1, 7 };
-  CSG_CHECK(!csg::BoxDepthRange(camera, lo, hi, nearDepth, farDepth, &error), "box behind accepted");
+  CSG_CHECK(
+    !csg::BoxDepthRange(camera, lo, hi, nearDepth, farDepth, &error), "box behind accepted");
 }
 }
 

@@ -58,8 +58,10 @@ void TestRasterizer()
         mismatches += (mask.at<uint8_t>(v, u) != 0) != RayHits(sphere, cameras[i], u, v);
       }
     }
-    CSG_CHECK(mismatches == 0 && cv::countNonZero(mask) > 1000, "view %zu: %d pixels differ from "
-      "ray casting (%d set)", i, mismatches, cv::countNonZero(mask));
+    CSG_CHECK(mismatches == 0 && cv::countNonZero(mask) > 1000,
+      "view %zu: %d pixels differ from "
+      "ray casting (%d set)",
+      i, mismatches, cv::countNonZero(mask));
   }
   csg::Camera inside = cameras[0];
   cv::Mat mask;
@@ -96,10 +98,10 @@ void TestDatasetRoundTrip()
   CSG_CHECK(csg::WriteSyntheticViews(torus, cameras, folder.string(), &error), "%s", error.c_str());
 
   std::vector<csg::Camera> read;
-  CSG_CHECK(csg::ReadCameraFile((folder / "cameras.json").string(), read, &error), "%s",
-    error.c_str());
-  CSG_CHECK(read.size() == cameras.size() && read[5].Image == "view005.png" &&
-      read[5].R == cameras[5].R,
+  CSG_CHECK(
+    csg::ReadCameraFile((folder / "cameras.json").string(), read, &error), "%s", error.c_str());
+  CSG_CHECK(
+    read.size() == cameras.size() && read[5].Image == "view005.png" && read[5].R == cameras[5].R,
     "cameras.json");
   std::vector<csg::Silhouette> fromFiles(read.size()), inMemory(cameras.size());
   for (size_t i = 0; i < read.size(); ++i)
@@ -127,7 +129,8 @@ void TestDatasetRoundTrip()
   options.Boolean.NumberOfThreads = 2;
   const csg::VisualHullResult hull = csg::ComputeVisualHull(read, fromFiles, options);
   CSG_CHECK(hull.Ok, "%s", hull.ErrorMessage.c_str());
-  const auto t = csgtest::CheckTopology(hull.Hull.Points, hull.Hull.FacetOffsets, hull.Hull.FacetVertices);
+  const auto t =
+    csgtest::CheckTopology(hull.Hull.Points, hull.Hull.FacetOffsets, hull.Hull.FacetVertices);
   const double ratio = csg::MeshVolume(hull.Hull) / csg::MeshVolume(torus);
   std::printf("torus from files, N=12 + box: volume ratio %.4f, Euler %lld, %lld triangles, "
               "%.3f s\n",
@@ -179,8 +182,8 @@ void TestTorusKnot()
   // The polygonal cross-section has area (Sides / 2) sin(2 pi / Sides) rho^2.
   const double expected = 0.5 * Sides * std::sin(2 * Pi / Sides) * Tube * Tube * length;
   const double volume = csg::MeshVolume(knot);
-  CSG_CHECK(std::abs(volume / expected - 1) < 0.01, "knot volume %.5f, expected %.5f", volume,
-    expected);
+  CSG_CHECK(
+    std::abs(volume / expected - 1) < 0.01, "knot volume %.5f, expected %.5f", volume, expected);
 }
 
 int main()

@@ -48,9 +48,9 @@ csg::VisualHullResult Hull(const std::vector<csg::Camera>& cameras,
   options.NearDepth = 0.5 * Distance;
   options.FarDepth = 2 * Distance;
   options.Boolean.NumberOfThreads = 2;
-  const auto result = csg::ComputeVisualHull(
-    std::vector<csg::Camera>(cameras.begin(), cameras.begin() + count),
-    std::vector<csg::Silhouette>(silhouettes.begin(), silhouettes.begin() + count), options);
+  const auto result =
+    csg::ComputeVisualHull(std::vector<csg::Camera>(cameras.begin(), cameras.begin() + count),
+      std::vector<csg::Silhouette>(silhouettes.begin(), silhouettes.begin() + count), options);
   CSG_CHECK(result.Ok, "%zu views: %s", count, result.ErrorMessage.c_str());
   return result;
 }
@@ -62,7 +62,8 @@ int PointsOutside(const csg::Mesh& object, const csg::Mesh& hull, double toleran
   for (int64_t i = 0; i < object.GetNumberOfPoints(); ++i)
   {
     const csg::Vec3 p(&object.Points[3 * i]);
-    outside += csgtest::WindingNumber(hull, p) < 0.5 && csgtest::SurfaceDistance(hull, p) > tolerance;
+    outside +=
+      csgtest::WindingNumber(hull, p) < 0.5 && csgtest::SurfaceDistance(hull, p) > tolerance;
   }
   return outside;
 }
@@ -70,7 +71,8 @@ int PointsOutside(const csg::Mesh& object, const csg::Mesh& hull, double toleran
 void TestConvergence(const char* name, const csg::Mesh& object)
 {
   const std::vector<int> counts{ 4, 8, 16, 32 };
-  const auto cameras = csg::MakeSphereCameras(counts.back(), { 0, 0, 0 }, Distance, Focal, Size, Size);
+  const auto cameras =
+    csg::MakeSphereCameras(counts.back(), { 0, 0, 0 }, Distance, Focal, Size, Size);
   const auto silhouettes = Silhouettes(object, cameras);
   const double volume = csg::MeshVolume(object);
   // Silhouette outlines are within about half a pixel of the true one (pixel-centre sampling)
@@ -85,18 +87,21 @@ void TestConvergence(const char* name, const csg::Mesh& object)
     const csg::VisualHullResult result = Hull(cameras, silhouettes, count);
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const auto t = csgtest::CheckTopology(result.Hull.Points, result.Hull.FacetOffsets,
-      result.Hull.FacetVertices);
+    const auto t = csgtest::CheckTopology(
+      result.Hull.Points, result.Hull.FacetOffsets, result.Hull.FacetVertices);
     const double ratio = csg::MeshVolume(result.Hull) / volume;
     const int outside = PointsOutside(object, result.Hull, containment);
     std::printf("%s N=%2d: volume ratio %.5f, %lld cone facets -> %lld hull triangles, "
                 "%.3f s (cones %.3f s, boolean %.3f s), %d of %lld vertices outside by > %.4f\n",
       name, count, ratio, (long long)result.Statistics.ConeFacets,
       (long long)result.Hull.GetNumberOfFacets(), seconds, result.Statistics.ConeSeconds,
-      result.Statistics.BooleanSeconds, outside, (long long)object.GetNumberOfPoints(), containment);
-    CSG_CHECK(t.IsClosedManifold(), "%s N=%d: hull not a closed manifold (unmatched %lld, "
-      "pinched %lld, duplicates %lld)", name, count, (long long)t.UnmatchedEdges,
-      (long long)t.PinchedVertices, (long long)t.DuplicatePoints);
+      result.Statistics.BooleanSeconds, outside, (long long)object.GetNumberOfPoints(),
+      containment);
+    CSG_CHECK(t.IsClosedManifold(),
+      "%s N=%d: hull not a closed manifold (unmatched %lld, "
+      "pinched %lld, duplicates %lld)",
+      name, count, (long long)t.UnmatchedEdges, (long long)t.PinchedVertices,
+      (long long)t.DuplicatePoints);
     CSG_CHECK(t.EulerCharacteristic() == 2, "%s N=%d: Euler %lld", name, count,
       (long long)t.EulerCharacteristic());
     CSG_CHECK(result.Statistics.Boolean.Errors == 0, "%s N=%d: %lld boolean errors", name, count,
@@ -105,8 +110,8 @@ void TestConvergence(const char* name, const csg::Mesh& object)
     // Nested camera sets: the hull can only shrink (to rounding).
     CSG_CHECK(ratio <= previous * (1 + 1e-9), "%s N=%d: ratio %.6f grew from %.6f", name, count,
       ratio, previous);
-    CSG_CHECK(ratio >= 0.99, "%s N=%d: ratio %.5f, the hull lost part of the object", name, count,
-      ratio);
+    CSG_CHECK(
+      ratio >= 0.99, "%s N=%d: ratio %.5f, the hull lost part of the object", name, count, ratio);
     previous = ratio;
   }
   CSG_CHECK(previous <= 1.02, "%s: ratio %.5f at N=32, not converging", name, previous);
@@ -118,15 +123,14 @@ void TestTorusGenus()
   // (fewer views leave ghost components in the hull, as visual hulls do).
   const double center[3] = { 0, 0, 0 }, axis[3] = { 0, 0, 1 };
   const csg::Mesh torus = csg::MakeTorus(center, axis, 0.7, 0.25, 48, 16);
-  std::vector<csg::Camera> cameras{
-    csg::MakeLookAtCamera({ 0, 0, Distance }, { 0, 0, 0 }, { 0, 1, 0 }, Focal, Size, Size),
-    csg::MakeLookAtCamera({ 0, 0, -Distance }, { 0, 0, 0 }, { 0, 1, 0 }, Focal, Size, Size)
-  };
+  std::vector<csg::Camera> cameras{ csg::MakeLookAtCamera({ 0, 0, Distance }, { 0, 0, 0 },
+                                      { 0, 1, 0 }, Focal, Size, Size),
+    csg::MakeLookAtCamera({ 0, 0, -Distance }, { 0, 0, 0 }, { 0, 1, 0 }, Focal, Size, Size) };
   for (int i = 0; i < 8; ++i)
   {
     const double phi = 2 * Pi * i / 8, tilt = Pi / 6, z = (i % 2 ? -1 : 1) * std::cos(tilt);
-    const csg::Vec3 eye = Distance *
-      csg::Vec3(std::sin(tilt) * std::cos(phi), std::sin(tilt) * std::sin(phi), z);
+    const csg::Vec3 eye =
+      Distance * csg::Vec3(std::sin(tilt) * std::cos(phi), std::sin(tilt) * std::sin(phi), z);
     cameras.push_back(csg::MakeLookAtCamera(eye, { 0, 0, 0 }, { 0, 0, 1 }, Focal, Size, Size));
   }
   const auto silhouettes = Silhouettes(torus, cameras);
@@ -135,15 +139,16 @@ void TestTorusGenus()
     CSG_CHECK(s.Regions.size() == 1 && s.Regions[0].Holes.size() == 1, "the hole is not seen");
   }
   const csg::VisualHullResult result = Hull(cameras, silhouettes, cameras.size());
-  const auto t = csgtest::CheckTopology(result.Hull.Points, result.Hull.FacetOffsets,
-    result.Hull.FacetVertices);
+  const auto t =
+    csgtest::CheckTopology(result.Hull.Points, result.Hull.FacetOffsets, result.Hull.FacetVertices);
   const double ratio = csg::MeshVolume(result.Hull) / csg::MeshVolume(torus);
   std::printf("torus N=%zu: volume ratio %.4f, %lld triangles, Euler %lld, %d component(s), "
               "boolean %.3f s (topology %.3f, kd vertices %.3f, facets %.3f), %lld cone facets\n",
-    cameras.size(), ratio, (long long)result.Hull.GetNumberOfFacets(), (long long)t.EulerCharacteristic(),
-    csgtest::Components(result.Hull), result.Statistics.BooleanSeconds,
-    result.Statistics.Boolean.TopologySeconds, result.Statistics.Boolean.KdVerticesSeconds,
-    result.Statistics.Boolean.FacetsSeconds, (long long)result.Statistics.ConeFacets);
+    cameras.size(), ratio, (long long)result.Hull.GetNumberOfFacets(),
+    (long long)t.EulerCharacteristic(), csgtest::Components(result.Hull),
+    result.Statistics.BooleanSeconds, result.Statistics.Boolean.TopologySeconds,
+    result.Statistics.Boolean.KdVerticesSeconds, result.Statistics.Boolean.FacetsSeconds,
+    (long long)result.Statistics.ConeFacets);
   CSG_CHECK(t.IsClosedManifold(), "torus hull not a closed manifold");
   CSG_CHECK(t.EulerCharacteristic() == 0 && csgtest::Components(result.Hull) == 1,
     "torus hull: Euler %lld, %d components (genus 1 expected)", (long long)t.EulerCharacteristic(),

@@ -28,8 +28,9 @@ inline double WindingNumber(const csg::Mesh& mesh, const csg::Vec3& p)
     {
       const csg::Vec3 a = point(v[0]), b = point(v[k]), c = point(v[k + 1]);
       const double la = csg::Norm(a), lb = csg::Norm(b), lc = csg::Norm(c);
-      total += 2 * std::atan2(csg::Dot(a, csg::Cross(b, c)),
-                     la * lb * lc + csg::Dot(a, b) * lc + csg::Dot(b, c) * la + csg::Dot(c, a) * lb);
+      total += 2 *
+        std::atan2(csg::Dot(a, csg::Cross(b, c)),
+          la * lb * lc + csg::Dot(a, b) * lc + csg::Dot(b, c) * la + csg::Dot(c, a) * lb);
     }
   }
   return total / (4 * 3.14159265358979323846);
@@ -59,9 +60,10 @@ inline double SurfaceDistance(const csg::Mesh& mesh, const csg::Vec3& p)
       const bool inside = csg::Dot(csg::Cross(b - a, q - a), normal) >= 0 &&
         csg::Dot(csg::Cross(c - b, q - b), normal) >= 0 &&
         csg::Dot(csg::Cross(a - c, q - c), normal) >= 0;
-      best = std::min(best, inside ? std::abs(csg::Dot(p - a, normal))
-                                   : std::min({ SegmentDistance(p, a, b), SegmentDistance(p, b, c),
-                                       SegmentDistance(p, c, a) }));
+      best = std::min(best,
+        inside ? std::abs(csg::Dot(p - a, normal))
+               : std::min({ SegmentDistance(p, a, b), SegmentDistance(p, b, c),
+                   SegmentDistance(p, c, a) }));
     }
   }
   return best;
@@ -72,8 +74,7 @@ inline int Components(const csg::Mesh& mesh)
 {
   std::vector<int64_t> parent(mesh.GetNumberOfPoints());
   std::iota(parent.begin(), parent.end(), 0);
-  const auto find = [&](int64_t i)
-  {
+  const auto find = [&](int64_t i) {
     while (parent[i] != i)
     {
       i = parent[i] = parent[parent[i]];

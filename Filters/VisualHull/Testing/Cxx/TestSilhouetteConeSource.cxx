@@ -66,8 +66,8 @@ int TestSilhouetteConeSource(int, char*[])
   explicitCamera->SetNearDepth(Near);
   explicitCamera->SetFarDepth(Far);
   explicitCamera->Update();
-  ok &= Check(std::abs(Volume(explicitCamera->GetOutput()) / volume - 1) < 1e-12,
-    "K, R, t: another cone");
+  ok &= Check(
+    std::abs(Volume(explicitCamera->GetOutput()) / volume - 1) < 1e-12, "K, R, t: another cone");
 
   // A connected image (VTK rows bottom up) and a scaled 3x4 matrix.
   vtkNew<vtkPNGReader> reader;

@@ -15,7 +15,8 @@ namespace
 {
 using namespace vtkVisualHullTest;
 
-bool ExpectError(vtkPolyDataAlgorithm* algorithm, const std::string& mention, const std::string& what)
+bool ExpectError(
+  vtkPolyDataAlgorithm* algorithm, const std::string& mention, const std::string& what)
 {
   vtkNew<ErrorObserver> errors;
   algorithm->AddObserver(vtkCommand::ErrorEvent, errors);

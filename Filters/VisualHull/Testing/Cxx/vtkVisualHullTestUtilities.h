@@ -24,8 +24,8 @@
 
 namespace vtkVisualHullTest
 {
-using vtkCSGTesting::ErrorObserver;
 using vtkCSGTesting::Check;
+using vtkCSGTesting::ErrorObserver;
 
 constexpr double Distance = 3; // cameras from the origin; the unit sphere fills ~80% of 128 px
 constexpr double Focal = 145;

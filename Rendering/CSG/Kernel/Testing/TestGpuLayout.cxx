@@ -65,7 +65,8 @@ int main()
       const float* b = &g.Bounds[8 * i];
       for (int k = 0; k < 3; ++k)
       {
-        ok &= Check(Outward(b[k], s.Bounds[i].lo[k], false) && Outward(b[4 + k], s.Bounds[i].hi[k], true),
+        ok &= Check(
+          Outward(b[k], s.Bounds[i].lo[k], false) && Outward(b[4 + k], s.Bounds[i].hi[k], true),
           "bounds texels " + std::to_string(i) + ", rounded outward");
       }
     }
@@ -93,8 +94,8 @@ int main()
   const csg::GpuStackSizes sizes = csg::StackSizesForHeight(5);
   ok &= Check(sizes.Actions == 11 && sizes.Hits == 5 && sizes.Times == 5, "stacks for height 5");
   const csg::GpuStackSizes leaf = csg::StackSizesForHeight(0);
-  ok &= Check(
-    leaf.Actions == 3 && leaf.Hits == 1 && leaf.Times == 1, "a single leaf still gets slots");
+  ok &=
+    Check(leaf.Actions == 3 && leaf.Hits == 1 && leaf.Times == 1, "a single leaf still gets slots");
   const csg::GpuLayout empty = csg::FlattenForGpu(csg::Scene());
   ok &= Check(empty.Root == -1 && empty.Nodes.empty() && empty.Primitives.empty(), "empty scene");
 
@@ -108,8 +109,7 @@ int main()
     objects.push_back(&object);
     objectNodes += object.Nodes.size();
   }
-  const csg::TopLevelBVH bvh =
-    csg::BuildTopLevelBVH(csg::InstanceBounds(objects, sat.Instances));
+  const csg::TopLevelBVH bvh = csg::BuildTopLevelBVH(csg::InstanceBounds(objects, sat.Instances));
   const csg::GpuLayout g = csg::FlattenInstancesForGpu(objects, sat.Instances, bvh);
   const csg::Scene flat = sat.Flatten();
   ok &= Check(g.InstanceCount == 41 && g.BVHRoot == static_cast<int32_t>(objectNodes) &&

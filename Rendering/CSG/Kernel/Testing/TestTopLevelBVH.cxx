@@ -54,8 +54,8 @@ bool Hits(const csg::Box& b, const csg::Ray& ray)
   return t0 <= t1;
 }
 
-std::set<int32_t> Walk(const csg::TopLevelBVH& bvh, const std::vector<csg::Box>& boxes,
-  const csg::Ray& ray)
+std::set<int32_t> Walk(
+  const csg::TopLevelBVH& bvh, const std::vector<csg::Box>& boxes, const csg::Ray& ray)
 {
   std::set<int32_t> met;
   std::vector<int32_t> stack{ 0 };
@@ -145,7 +145,8 @@ int main()
     for (int r = 0; r < 200; ++r)
     {
       const csg::Vec3 origin = UniformPoint(rng, csg::Vec3(-6, -6, 8), csg::Vec3(6, 6, 8));
-      const csg::Vec3 direction = UniformPoint(rng, csg::Vec3(-0.3, -0.3, -1), csg::Vec3(0.3, 0.3, -1));
+      const csg::Vec3 direction =
+        UniformPoint(rng, csg::Vec3(-0.3, -0.3, -1), csg::Vec3(0.3, 0.3, -1));
       const csg::Ray ray{ origin, direction };
       std::set<int32_t> brute;
       for (int32_t i = 0; i < n; ++i)
@@ -207,8 +208,8 @@ int main()
   const double ms =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
     frames;
-  std::printf("10001 instances: bounds, BVH rebuild (%zu nodes) in %.2f ms per frame\n",
-    nodes / frames, ms);
+  std::printf(
+    "10001 instances: bounds, BVH rebuild (%zu nodes) in %.2f ms per frame\n", nodes / frames, ms);
   ok &= Check(bounded, "each rebuild's root bounds every moved instance");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

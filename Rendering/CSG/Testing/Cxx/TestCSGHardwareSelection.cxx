@@ -93,8 +93,8 @@ void Build(Scene& scene)
   reference->SetViewUp(camera->GetViewUp());
   reference->SetViewAngle(camera->GetViewAngle());
   reference->Update();
-  auto* ids = vtkIntArray::SafeDownCast(
-    reference->GetOutput()->GetPointData()->GetArray("PrimitiveId"));
+  auto* ids =
+    vtkIntArray::SafeDownCast(reference->GetOutput()->GetPointData()->GetArray("PrimitiveId"));
   scene.Reference.assign(ids->GetPointer(0), ids->GetPointer(0) + Width * Height);
 
   // The sphere's image: its centre and (about) its radius in pixels.
@@ -236,9 +236,9 @@ int TestCSGHardwareSelection(int, char*[])
   std::printf("rendered through the pass: %ld of %ld primitive pixels covered, %ld of %ld "
               "sphere, %ld of %ld empty\n",
     covered[2], total[2], covered[1], total[1], covered[0], total[0]);
-  ok &= vtkCSGRenderingTest::Check(
-    covered[2] == total[2] && covered[1] == total[1] && covered[0] == 0,
-    "the pass draws the CSG actor and the polygonal one, and nothing else");
+  ok &=
+    vtkCSGRenderingTest::Check(covered[2] == total[2] && covered[1] == total[1] && covered[0] == 0,
+      "the pass draws the CSG actor and the polygonal one, and nothing else");
   ok &= vtkCSGRenderingTest::Check(pass->GetNumberOfRenderedProps() >= 2, "props counted");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

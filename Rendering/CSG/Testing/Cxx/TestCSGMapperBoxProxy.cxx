@@ -23,8 +23,8 @@ csg::Scene MakeRoom()
   const int32_t ball = s.AddOperation(csg::NodeType::Difference,
     s.AddLeaf(s.AddPrimitive(csg::MakeSphere({ -1.2, 0.3, -1.5 }, 0.6))),
     s.AddLeaf(s.AddPrimitive(csg::MakeBox({ -2, 0.3, -2 }, { 0, 1, -1.2 }))));
-  s.Root = s.AddOperation(
-    csg::NodeType::Union, walls, s.AddOperation(csg::NodeType::Union, table, ball));
+  s.Root =
+    s.AddOperation(csg::NodeType::Union, walls, s.AddOperation(csg::NodeType::Union, table, ball));
   return s;
 }
 }

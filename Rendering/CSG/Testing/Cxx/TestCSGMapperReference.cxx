@@ -57,8 +57,8 @@ int TestCSGMapperReference(int, char*[])
   vtkNew<vtkCSGIdBuffer> ids;
   double worstEqual = 1, worstDepth = 0;
   long pixels = 0, equal = 0, faceMismatches = 0, hits = 0;
-  const csgtest::TreeShape shapes[3] = { csgtest::TreeShape::Random,
-    csgtest::TreeShape::LeftDeep, csgtest::TreeShape::RightDeep };
+  const csgtest::TreeShape shapes[3] = { csgtest::TreeShape::Random, csgtest::TreeShape::LeftDeep,
+    csgtest::TreeShape::RightDeep };
   for (int trial = 0; trial < 48; ++trial)
   {
     const int n = 1 + trial % 9;
@@ -88,12 +88,13 @@ int TestCSGMapperReference(int, char*[])
     auto* gpuFace = vtkIntArray::SafeDownCast(pd->GetArray("FaceId"));
     auto* gpuDepth = vtkFloatArray::SafeDownCast(pd->GetArray("Depth"));
     if (!Check(gpuPrimitive && gpuFace && gpuDepth &&
-          gpuPrimitive->GetNumberOfValues() == static_cast<vtkIdType>(ref.PrimitiveId.size()),
+            gpuPrimitive->GetNumberOfValues() == static_cast<vtkIdType>(ref.PrimitiveId.size()),
           "id buffer arrays of the viewport's size"))
     {
       return EXIT_FAILURE;
     }
-    long sceneEqual = 0, sceneHits = 0, pickPixel = -1, depthFailures = 0, interiorFaceMismatches = 0;
+    long sceneEqual = 0, sceneHits = 0, pickPixel = -1, depthFailures = 0,
+         interiorFaceMismatches = 0;
     for (size_t p = 0; p < ref.PrimitiveId.size(); ++p)
     {
       const int g = gpuPrimitive->GetValue(p);
@@ -129,8 +130,7 @@ int TestCSGMapperReference(int, char*[])
     worstEqual = std::min(worstEqual, fraction);
     ok &= Check(fraction >= 0.995,
       "trial " + std::to_string(trial) + ": PrimitiveId equal on " +
-        std::to_string(100 * fraction) +
-        "% of the pixels");
+        std::to_string(100 * fraction) + "% of the pixels");
     pixels += static_cast<long>(ref.PrimitiveId.size());
     equal += sceneEqual;
     hits += sceneHits;

@@ -60,8 +60,8 @@ int TestCSGMapperSatellites(int, char*[])
   }
   for (const csg::ObjectInstance& instance : scene.Instances)
   {
-    ok &= Check(window.Mapper->AddInstance(instance.Object, InstanceMatrix(instance)) >= 0,
-      "instance added");
+    ok &= Check(
+      window.Mapper->AddInstance(instance.Object, InstanceMatrix(instance)) >= 0, "instance added");
   }
   // Only the id buffer is compared: the window need not draw the tree (one program build
   // less on llvmpipe).

@@ -22,13 +22,13 @@ csg::Scene MakeShadowScene()
   const int32_t notched = s.AddOperation(csg::NodeType::Difference,
     s.AddLeaf(s.AddPrimitive(csg::MakeSphere({ 0, 0, 0 }, 0.6))),
     s.AddLeaf(s.AddPrimitive(csg::MakeBox({ 0.2, 0.2, -1 }, { 1, 1, 1 }))));
-  const int32_t post = s.AddLeaf(
-    s.AddPrimitive(csg::MakeCylinder({ -1.3, -1, -0.8 }, { -1.3, 0.4, -0.8 }, 0.15)));
-  const int32_t ring = s.AddLeaf(
-    s.AddPrimitive(csg::MakeTorus({ 1.3, -0.4, 0.9 }, { 0.3, 1, 0 }, 0.4, 0.12)));
-  s.Root = s.AddOperation(csg::NodeType::Union,
-    s.AddOperation(csg::NodeType::Union, floor, notched),
-    s.AddOperation(csg::NodeType::Union, post, ring));
+  const int32_t post =
+    s.AddLeaf(s.AddPrimitive(csg::MakeCylinder({ -1.3, -1, -0.8 }, { -1.3, 0.4, -0.8 }, 0.15)));
+  const int32_t ring =
+    s.AddLeaf(s.AddPrimitive(csg::MakeTorus({ 1.3, -0.4, 0.9 }, { 0.3, 1, 0 }, 0.4, 0.12)));
+  s.Root =
+    s.AddOperation(csg::NodeType::Union, s.AddOperation(csg::NodeType::Union, floor, notched),
+      s.AddOperation(csg::NodeType::Union, post, ring));
   return s;
 }
 
@@ -129,8 +129,8 @@ int TestCSGMapperShadows(int, char*[])
       wrong[b] += !SameColor(shadowed, b ? ambient : unshadowed, p);
     }
   }
-  std::printf("shadows: %ld lit pixels (%ld wrong), %ld blocked (%ld wrong)\n", counts[0],
-    wrong[0], counts[1], wrong[1]);
+  std::printf("shadows: %ld lit pixels (%ld wrong), %ld blocked (%ld wrong)\n", counts[0], wrong[0],
+    counts[1], wrong[1]);
   ok &= Check(counts[0] > 1000 && counts[1] > 300, "lit and shadowed pixels are checked");
   ok &= Check(wrong[0] == 0 && wrong[1] == 0, "shadows where the CPU finds the light blocked");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -150,10 +150,10 @@ inline ReferenceImage TraceReference(
 /** How the last capture of an id buffer agrees with the reference, pixel by pixel. */
 struct Agreement
 {
-  double Fraction = 0;    // of the pixels with the reference's PrimitiveId
-  long EqualHits = 0;     // pixels where both hit the same primitive
-  long DepthFailures = 0; // of those, depth off by more than 1e-4 relative
-  double WorstDepth = 0;  // worst relative depth error over the equal hits
+  double Fraction = 0;          // of the pixels with the reference's PrimitiveId
+  long EqualHits = 0;           // pixels where both hit the same primitive
+  long DepthFailures = 0;       // of those, depth off by more than 1e-4 relative
+  double WorstDepth = 0;        // worst relative depth error over the equal hits
   std::vector<int> PrimitiveId; // the capture's
 };
 
