@@ -263,6 +263,21 @@ void Validate(const Camera& camera, const std::string& where)
   }
 }
 
+// Image names are text: JSON, which the cameras are written to, holds UTF-8 only (nlohmann
+// checks it when it writes).
+bool IsUtf8(const std::string& text)
+{
+  try
+  {
+    static_cast<void>(json(text).dump());
+    return true;
+  }
+  catch (const json::type_error&)
+  {
+    return false;
+  }
+}
+
 bool Report(const FileError& e, std::string* error)
 {
   if (error)
@@ -400,6 +415,10 @@ bool ReadMiddleburyCameras(
       std::istringstream fields(line);
       Camera camera;
       fields >> camera.Image;
+      if (!IsUtf8(camera.Image))
+      {
+        throw FileError{ where(), "the image name is not UTF-8 text" };
+      }
       double values[21];
       int n = 0;
       for (std::string token; fields >> token; ++n)

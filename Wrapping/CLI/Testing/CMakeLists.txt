@@ -244,10 +244,14 @@ vtkcsg_add_cli_test(Views
 # Masks drawn by VTK off screen (the default; under Xvfb): the hull of their silhouettes must
 # contain the sphere (volume 4.15 as tessellated, less a pixel of outline simplification) and,
 # from 8 views, exceed it by under 11%, which a wrong camera mapping would not give.
-add_test(NAME CLI.ViewsOffscreen
-  COMMAND xvfb-run -a -s "-noreset -screen 0 640x480x24" $<TARGET_FILE:vtkcsg>
-    views sphere --count 8 --size 128x128 -o views-vtk
-  WORKING_DIRECTORY "${vtkcsg_cli_work}")
+if (XVFB_RUN)
+  add_test(NAME CLI.ViewsOffscreen
+    COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 640x480x24" $<TARGET_FILE:vtkcsg>
+      views sphere --count 8 --size 128x128 -o views-vtk
+    WORKING_DIRECTORY "${vtkcsg_cli_work}")
+else ()
+  vtkcsg_add_skipped_test(CLI.ViewsOffscreen "xvfb-run not found: OpenGL needs an X server of its own")
+endif ()
 set_tests_properties(CLI.ViewsOffscreen PROPERTIES FIXTURES_SETUP views-vtk LABELS gl)
 vtkcsg_add_cli_test(VisualHullOffscreenViews
   ARGS visualhull --images views-vtk --cameras views-vtk/cameras.json -o vtk-hull.stl

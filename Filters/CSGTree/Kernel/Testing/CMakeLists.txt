@@ -11,4 +11,10 @@ foreach (test_source IN LISTS csg_tree_kernel_tests)
   target_link_libraries(CSGTree${test_name} PRIVATE csgTreeKernel)
   add_test(NAME CSGTree.${test_name} COMMAND CSGTree${test_name})
 endforeach ()
+# The real exports of the shared data (or VTKCSG_DATA): a test of their own, skipped without them.
+target_compile_definitions(CSGTreeTestSceneOpenSCAD
+  PRIVATE CSG_TEST_SKIP_RETURN_CODE=${vtkcsg_skip_return_code})
+add_test(NAME CSGTree.TestSceneOpenSCADSharedData COMMAND CSGTreeTestSceneOpenSCAD shared-data)
+set_tests_properties(CSGTree.TestSceneOpenSCADSharedData
+  PROPERTIES SKIP_RETURN_CODE ${vtkcsg_skip_return_code})
 vtkcsg_label_tests(kernel)

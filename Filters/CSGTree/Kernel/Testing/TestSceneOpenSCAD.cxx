@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The OpenSCAD .csg importer: every supported construct with membership at known points,
 // OpenSCAD's empty-solid and modifier rules, colours and facet hints, errors with their
-// line and column for unsupported constructs and malformed syntax, a very deep file, and
-// the real exported trees of the shared data when present.
+// line and column for unsupported constructs and malformed syntax, a very deep file; with
+// the argument shared-data, the real exported trees of the shared data.
 #include "csgSceneOpenSCAD.h"
 #include "csgTestCheck.h"
 
@@ -397,7 +397,8 @@ void FindCSG(const std::string& dir, std::vector<std::string>& out)
   }
 }
 
-void TestSharedData()
+// Returns false when the shared data is absent.
+bool TestSharedData()
 {
   // VTKCSG_DATA, else ../shared/data beside the source tree, four folders above this one.
   const char* env = std::getenv("VTKCSG_DATA");
@@ -408,8 +409,8 @@ void TestSharedData()
   FindCSG(data + "/scad", files);
   if (files.empty())
   {
-    std::printf("shared data not found under %s: skipping the real .csg files\n", data.c_str());
-    return;
+    std::printf("shared data not found under %s: SKIPPED\n", data.c_str());
+    return false;
   }
   // Real exports either import or stop at a construct outside the primitive set; a
   // syntax error would mean the parser misreads OpenSCAD's export.
@@ -444,11 +445,18 @@ void TestSharedData()
     std::string error;
     CSG_CHECK(csg::ReadSceneOpenSCADFile(data + file, s, &error), "%s", error.c_str());
   }
+  return true;
 }
 }
 
-int main()
+// "shared-data": the real exports only, its own CTest, skipped (SKIP_RETURN_CODE) without them.
+int main(int argc, char* argv[])
 {
+  if (argc > 1 && std::string(argv[1]) == "shared-data")
+  {
+    return TestSharedData() ? csgtest::Finish("TestSceneOpenSCAD shared-data")
+                            : CSG_TEST_SKIP_RETURN_CODE;
+  }
   TestPrimitives();
   TestBooleans();
   TestTransforms();
@@ -457,6 +465,5 @@ int main()
   TestSyntax();
   TestErrors();
   TestDeepFile();
-  TestSharedData();
   return csgtest::Finish("TestSceneOpenSCAD");
 }

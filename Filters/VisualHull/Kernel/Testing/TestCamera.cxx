@@ -202,6 +202,9 @@ void TestMiddlebury()
     { "1\nb.png 100 0 50 0 100 40 0 0 1 1 0 0 0 1 0 0 1 0 0.5 -0.25 3",
       "line 2: R is not a rotation" },
     { "1\nb.png 100 0 50 5 100 40 0 0 1 1 0 0 0 1 0 0 0 1 0.5 -0.25 3", "line 2: K must be upper" },
+    // Found by the Cameras fuzz target: a Latin-1 name, which the JSON writer then threw on.
+    { "1\nb\xCF.png 100 0 50 0 100 40 0 0 1 1 0 0 0 1 0 0 0 1 0.5 -0.25 3",
+      "line 2: the image name is not UTF-8" },
   };
   for (const auto& b : bad)
   {

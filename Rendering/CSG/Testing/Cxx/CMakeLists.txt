@@ -44,7 +44,7 @@ foreach (test IN LISTS tests)
       COMMAND "${XVFB_RUN}" -a -s "-noreset -screen 0 1280x1024x24"
         $<TARGET_FILE:vtkCSGRenderingCSGCxxTests> ${test})
   else ()
-    add_test(NAME RenderingCSG.${test} COMMAND vtkCSGRenderingCSGCxxTests ${test})
+    vtkcsg_add_skipped_test(RenderingCSG.${test} "xvfb-run not found: OpenGL needs an X server")
   endif ()
 endforeach ()
 vtkcsg_label_tests(vtk gl)
