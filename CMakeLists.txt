@@ -25,7 +25,7 @@ endif ()
 # The project's own code builds without warnings; the sanitizer build (CI) makes them errors.
 # VTK's and the other packages' headers come in as system headers, outside these flags.
 option(VTKCSG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-add_compile_options(-Wall -Wextra $<$<BOOL:${VTKCSG_WARNINGS_AS_ERRORS}>:-Werror>)
+add_compile_options(-Wall -Wextra -Wshadow $<$<BOOL:${VTKCSG_WARNINGS_AS_ERRORS}>:-Werror>)
 
 find_package(VTK 9.1 REQUIRED
   COMPONENTS

@@ -294,14 +294,24 @@ std::string CheckPLYElements(const std::vector<PLYElement>& elements)
     {
       return "element '" + element.Name + "' has no properties"; // vtkPLY frees garbage
     }
-    int xyz = 0, indices = 0;
-    for (const PLYProperty& property : element.Properties)
+    int xyz = 0, indices = 0; // xyz: a bit for each of x, y and z
+    for (size_t p = 0; p < element.Properties.size(); ++p)
     {
-      xyz +=
-        !property.Count && (property.Name == "x" || property.Name == "y" || property.Name == "z");
+      const PLYProperty& property = element.Properties[p];
+      for (size_t other = 0; other < p; ++other)
+      {
+        if (element.Properties[other].Name == property.Name)
+        {
+          return "element '" + element.Name + "' declares property '" + property.Name + "' twice";
+        }
+      }
+      const bool coordinate = !property.Count && property.Name.size() == 1 &&
+        property.Name[0] >= 'x' && property.Name[0] <= 'z';
+      xyz |= coordinate ? 1 << (property.Name[0] - 'x') : 0;
       indices += property.IsFaceIndex;
     }
-    coordinates = coordinates || (element.Name == "vertex" && xyz == 3);
+    // vtkPLYReader 9.1 goes on reading after it closes a file without them.
+    coordinates = coordinates || (element.Name == "vertex" && xyz == 7);
     if (element.Name == "face" && indices != 1)
     {
       return "element 'face' needs one list 'vertex_indices' (or 'vertex_index')";

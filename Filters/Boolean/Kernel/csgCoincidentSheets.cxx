@@ -711,9 +711,9 @@ int64_t CloseTJunctions(OutputPolygons& p, double tolerance, double onEdge)
     {
       // A sliver without area has no ears: a fan keeps it closed, its triangles as flat as it
       // was (the topology pass absorbs flat triangles).
-      for (int32_t k = 1; k + 1 < static_cast<int32_t>(loop.size()); ++k)
+      for (int32_t fan = 1; fan + 1 < static_cast<int32_t>(loop.size()); ++fan)
       {
-        triangles.insert(triangles.end(), { 0, k, k + 1 });
+        triangles.insert(triangles.end(), { 0, fan, fan + 1 });
       }
     }
     for (size_t t = 0; t < triangles.size(); t += 3)

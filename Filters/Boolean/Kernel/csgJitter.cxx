@@ -54,10 +54,10 @@ Jitter MakeJitter(bool enabled, uint64_t seed, int numberOfMeshes, const Box& bo
   for (Vec3& t : jitter.Translations)
   {
     // One draw per statement (the order of a call's arguments is the compiler's): z, y, x.
-    const double z = scale * (2 * Uniform(engine) - 1);
-    const double y = scale * (2 * Uniform(engine) - 1);
-    const double x = scale * (2 * Uniform(engine) - 1);
-    t = Vec3(x, y, z);
+    const double dz = scale * (2 * Uniform(engine) - 1);
+    const double dy = scale * (2 * Uniform(engine) - 1);
+    const double dx = scale * (2 * Uniform(engine) - 1);
+    t = Vec3(dx, dy, dz);
   }
   return jitter;
 }

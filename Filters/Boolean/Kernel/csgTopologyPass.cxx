@@ -688,12 +688,12 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   if (first != degenerate.end())
   {
     const int32_t f = static_cast<int32_t>(first - degenerate.begin());
-    std::ostringstream error;
-    error << "input " << topology.FacetMesh[f] << " cell " << topology.FacetInputCell[f]
-          << " has no area on the inputs' common grid (step "
-          << std::ldexp(1.0, -topology.Grid.GetExponent())
-          << "), and no neighbour can take its corners in";
-    return error.str();
+    std::ostringstream message;
+    message << "input " << topology.FacetMesh[f] << " cell " << topology.FacetInputCell[f]
+            << " has no area on the inputs' common grid (step "
+            << std::ldexp(1.0, -topology.Grid.GetExponent())
+            << "), and no neighbour can take its corners in";
+    return message.str();
   }
 
   if (exact)

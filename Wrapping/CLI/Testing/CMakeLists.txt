@@ -297,7 +297,7 @@ vtkcsg_add_cli_test(ViewsNoCount ARGS views sphere --size 32x32 -o bad-views FAI
 # line without its newline, an element without properties, an OBJ texture index without
 # texture coordinates): each is
 # refused in one line naming it, and nothing is written.
-file(GLOB vtkcsg_reader_regressions "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/Regressions/*")
+file(GLOB vtkcsg_reader_regressions CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/Regressions/*")
 foreach (file IN LISTS vtkcsg_reader_regressions)
   get_filename_component(name "${file}" NAME_WE)
   vtkcsg_add_cli_test(Refuses.${name}

@@ -80,9 +80,9 @@ int CompareBuffers(
     sameFace += faceA->GetComponent(p, 0) == faceB->GetComponent(p, 0);
     if (id >= 0)
     {
-      const double reference = depthB->GetComponent(p, 0);
-      worstDepth =
-        std::max(worstDepth, std::fabs(depthA->GetComponent(p, 0) - reference) / reference);
+      const double referenceDepth = depthB->GetComponent(p, 0);
+      worstDepth = std::max(
+        worstDepth, std::fabs(depthA->GetComponent(p, 0) - referenceDepth) / referenceDepth);
       ++compared;
     }
   }
