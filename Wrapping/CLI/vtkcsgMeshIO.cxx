@@ -15,10 +15,12 @@
 #include "vtkOBJWriter.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkSTLWriter.h"
+#include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -255,6 +257,21 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, MessageWindow* me
   else if (extension == "obj")
   {
     mesh = ReadWith<vtkOBJReader>(path, messages);
+    // vtkOBJReader gives every corner that has a normal or texture coordinate a point of its
+    // own, so a closed mesh would read as open: corners of one position are welded back
+    // (tolerance 0: only identical coordinates).
+    if (mesh->GetPointData()->GetNormals() || mesh->GetPointData()->GetTCoords())
+    {
+      vtkNew<vtkStaticCleanPolyData> weld;
+      weld->SetInputData(mesh);
+      weld->ToleranceIsAbsoluteOn();
+      weld->SetAbsoluteTolerance(0.0);
+      weld->ConvertPolysToLinesOff();
+      weld->ConvertLinesToPointsOff();
+      weld->ConvertStripsToPolysOff();
+      weld->Update();
+      mesh = weld->GetOutput();
+    }
   }
   else if (extension == "vtp")
   {

@@ -87,6 +87,18 @@ vtkcsg_add_cli_test(OpenInput ARGS boolean -e 0 -o bad.off open.off FAIL "not cl
 vtkcsg_add_cli_test(Tetrahedron
   ARGS boolean -e 0 -o tetrahedron.ply --stats tetrahedron.json tetrahedron.off
   STATS tetrahedron.json VOLUME 0.16666666 0.16666667)
+# OBJ corners with normals (v//vn) and texture coordinates (v/vt), which vtkOBJReader gives
+# points of their own: still one closed tetrahedron.
+file(WRITE "${vtkcsg_cli_work}/tetrahedron-normals.obj"
+  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\nvn 1 1 1\n"
+  "f 1//1 3//1 2//1\nf 1//2 2//2 4//2\nf 1//3 4//3 3//3\nf 2//4 3//4 4//4\n")
+file(WRITE "${vtkcsg_cli_work}/tetrahedron-texture.obj"
+  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\n"
+  "f 1/1 3/3 2/2\nf 1/1 2/2 4/3\nf 1/1 4/3 3/2\nf 2/1 3/2 4/3\n")
+vtkcsg_add_cli_test(TetrahedronObjCorners
+  ARGS boolean -e "0 & 1" -o tetrahedron-obj.ply --stats tetrahedron-obj.json
+    tetrahedron-normals.obj tetrahedron-texture.obj
+  STATS tetrahedron-obj.json VOLUME 0.16666666 0.16666667)
 vtkcsg_add_cli_test(SphereSphere
   ARGS boolean --case sphere-sphere --threads 2 -o sphere-sphere.off --stats sphere-sphere.json
   STATS sphere-sphere.json SETUP sphere-sphere)
