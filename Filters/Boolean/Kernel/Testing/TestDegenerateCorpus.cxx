@@ -5,7 +5,7 @@
 // message, no polygons) or closed with the volume of CGAL's corefinement (exact predicates
 // and constructions) within 1e-6, where CGAL takes the pair (closed, not self-intersecting).
 // Reports SKIPPED (CTest: SKIP_RETURN_CODE) when the data is absent. Prints how many come
-// back whole.
+// back whole, each refusal's message, and why CGAL gives no reference where it does not.
 #include "csgNaryBoolean.h"
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
@@ -66,9 +66,9 @@ csg::Mesh ToMesh(const Polygons& polygons)
   return mesh;
 }
 
-/** The pair in CGAL, triangulated the kernel's way (bent quads from corner 0), when CGAL's
- * corefinement accepts it. */
-bool ToSurfaceMesh(const Polygons& polygons, SurfaceMesh& mesh)
+/** The mesh in CGAL, triangulated the kernel's way (bent quads from corner 0); what keeps
+ * CGAL's corefinement from taking it, empty when nothing does. */
+std::string ToSurfaceMesh(const Polygons& polygons, SurfaceMesh& mesh)
 {
   std::vector<std::vector<std::size_t>> triangles;
   for (const auto& face : polygons.Faces)
@@ -80,10 +80,12 @@ bool ToSurfaceMesh(const Polygons& polygons, SurfaceMesh& mesh)
   }
   if (!PMP::is_polygon_soup_a_polygon_mesh(triangles))
   {
-    return false;
+    return "not a polygon mesh";
   }
   PMP::polygon_soup_to_polygon_mesh(polygons.Points, triangles, mesh);
-  return CGAL::is_closed(mesh) && !PMP::does_self_intersect(mesh);
+  return !CGAL::is_closed(mesh)      ? "not closed"
+    : PMP::does_self_intersect(mesh) ? "self-intersecting"
+                                     : std::string();
 }
 }
 
@@ -115,7 +117,13 @@ int main()
     CSG_CHECK(ReadOBJ(data + pair[0] + ".obj", a) && ReadOBJ(data + pair[1] + ".obj", b),
       "%s: read", pair[0]);
     SurfaceMesh ca, cb;
-    const bool reference = ToSurfaceMesh(a, ca) && ToSurfaceMesh(b, cb);
+    const std::string whyA = ToSurfaceMesh(a, ca), whyB = ToSurfaceMesh(b, cb);
+    const bool reference = whyA.empty() && whyB.empty();
+    if (!reference)
+    {
+      std::printf("%-28s no CGAL reference: %s\n", pair[0],
+        (whyA.empty() ? pair[1] + (": " + whyB) : pair[0] + (": " + whyA)).c_str());
+    }
     const std::vector<csg::Mesh> inputs = { ToMesh(a), ToMesh(b) };
     for (const auto& op : operations)
     {
@@ -142,6 +150,8 @@ int main()
           ++refused[exact];
           CSG_CHECK(!r.ErrorMessage.empty() && r.GetNumberOfPolygons() == 0 && r.Points.empty(),
             "%s %s %s: refused without a message or with polygons", pair[0], op[1], mode);
+          std::printf(
+            "%-28s %-12s %-6s refused: %s\n", pair[0], op[1], mode, r.ErrorMessage.c_str());
           continue;
         }
         ++whole[exact];
