@@ -345,13 +345,13 @@ bool ReadSceneJSONFile(const std::string& path, Scene& scene, std::string* error
 std::string WriteSceneJSON(const Scene& scene)
 {
   // Insertion order, so that "type" leads each primitive.
-  using json = nlohmann::ordered_json;
-  const auto vec = [](const Vec3& v) { return json::array({ v.x, v.y, v.z }); };
+  using OrderedJson = nlohmann::ordered_json;
+  const auto vec = [](const Vec3& v) { return OrderedJson::array({ v.x, v.y, v.z }); };
   std::string out = "{\"format\": \"vtkcsg-scene\", \"version\": 1,\n\"primitives\": [";
   for (size_t i = 0; i < scene.Primitives.size(); ++i)
   {
     const Primitive& p = scene.Primitives[i];
-    json v = json::object();
+    OrderedJson v = OrderedJson::object();
     v["type"] = PrimitiveTypeName(p.Type);
     switch (p.Type)
     {
@@ -387,7 +387,7 @@ std::string WriteSceneJSON(const Scene& scene)
     }
     if (p.HasTransform)
     {
-      json m = json::array();
+      OrderedJson m = OrderedJson::array();
       for (int k = 0; k < 12; ++k)
       {
         m.push_back(p.Transform[k]);
@@ -400,7 +400,7 @@ std::string WriteSceneJSON(const Scene& scene)
     }
     if (p.HasColor)
     {
-      v["color"] = json::array({ p.Color[0], p.Color[1], p.Color[2], p.Color[3] });
+      v["color"] = OrderedJson::array({ p.Color[0], p.Color[1], p.Color[2], p.Color[3] });
     }
     out += (i ? ",\n " : "\n ") + v.dump();
   }
@@ -408,9 +408,10 @@ std::string WriteSceneJSON(const Scene& scene)
   for (size_t i = 0; i < scene.Nodes.size(); ++i)
   {
     const Node& node = scene.Nodes[i];
-    const json v = node.Type == NodeType::Primitive
-      ? json{ { "prim", node.Primitive } }
-      : json{ { "op", OperationName(node.Type) }, { "children", { node.Left, node.Right } } };
+    const OrderedJson v = node.Type == NodeType::Primitive
+      ? OrderedJson{ { "prim", node.Primitive } }
+      : OrderedJson{ { "op", OperationName(node.Type) },
+          { "children", { node.Left, node.Right } } };
     out += (i ? ",\n " : "\n ") + v.dump();
   }
   out += "],\n\"root\": " + std::to_string(scene.Root) + "}\n";
