@@ -601,6 +601,7 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   });
   topology.Exact = exact;
   transform = MakeJitter(jitter && !exact, seed, n, inputBounds);
+  const std::vector<Box> worldBounds = bounds; // for the message of an input the grid flattens
   topology.Points.resize(topology.OriginalPoints.size());
   tbb::parallel_for(0, n, [&](int m) {
     bounds[m] = Box();
@@ -688,10 +689,16 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   if (first != degenerate.end())
   {
     const int32_t f = static_cast<int32_t>(first - degenerate.begin());
+    const int m = topology.FacetMesh[f];
+    const auto span = [](const Box& b) {
+      return std::max({ b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z });
+    };
+    // The grid's step follows the joint box: an input far smaller than another can vanish.
     std::ostringstream message;
-    message << "input " << topology.FacetMesh[f] << " cell " << topology.FacetInputCell[f]
+    message << "input " << m << " cell " << topology.FacetInputCell[f]
             << " has no area on the inputs' common grid (step "
-            << std::ldexp(1.0, -topology.Grid.GetExponent())
+            << std::ldexp(1.0, -topology.Grid.GetExponent()) << ", for a joint span of "
+            << span(inputBounds) << "; input " << m << " spans " << span(worldBounds[m])
             << "), and no neighbour can take its corners in";
     return message.str();
   }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The topology pass: non-convex input polygons are triangulated, convex ones kept, and every
-// kind of bad input is refused with a message naming the input, never a crash.
+// kind of bad input is refused with a message naming the input, never a crash (an input the
+// common grid flattens, next to one 10^30 times larger, among them).
 #include "csgGeometry.h"
 #include "csgNaryBoolean.h"
 #include "csgPaperCases.h"
@@ -113,6 +114,9 @@ int main()
   csg::Mesh missing = box;
   missing.FacetVertices[0] = 99;
   ExpectRefused("missing point", { missing }, "0", "missing point");
+  // A box 10^30 times larger: the common grid's step flattens the L, and the message says why.
+  const double hugeLo[3] = { -1e30, -1e30, -1e30 }, hugeHi[3] = { 1e30, 1e30, 1e30 };
+  ExpectRefused("spans apart", { l, csg::MakeBox(hugeLo, hugeHi) }, "0 | 1", "input 0 spans 2");
   csg::ParseError error;
   const auto one = csg::BooleanFunction::Parse("0", 1, &error);
   const csg::NaryBooleanResult none = csg::ComputeNaryBoolean({}, *one, csg::NaryBooleanOptions());
