@@ -9,6 +9,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCleanPolyData.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -20,7 +21,6 @@
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkSTLWriter.h"
-#include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -259,13 +259,12 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, MessageWindow* me
     mesh = ReadWith<vtkOBJReader>(path, messages);
     // vtkOBJReader gives every corner that has a normal or texture coordinate a point of its
     // own, so a closed mesh would read as open: corners of one position are welded back
-    // (tolerance 0: only identical coordinates).
+    // (tolerance 0: vtkMergePoints, identical coordinates only).
     if (mesh->GetPointData()->GetNormals() || mesh->GetPointData()->GetTCoords())
     {
-      vtkNew<vtkStaticCleanPolyData> weld;
+      vtkNew<vtkCleanPolyData> weld;
       weld->SetInputData(mesh);
-      weld->ToleranceIsAbsoluteOn();
-      weld->SetAbsoluteTolerance(0.0);
+      weld->SetTolerance(0.0);
       weld->ConvertPolysToLinesOff();
       weld->ConvertLinesToPointsOff();
       weld->ConvertStripsToPolysOff();
