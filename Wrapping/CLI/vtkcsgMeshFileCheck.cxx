@@ -82,6 +82,64 @@ uint64_t VertexCount(const std::vector<PLYElement>& elements)
   return 0;
 }
 
+/** The words of a PLY line as vtkPLY's get_words splits them: at spaces, tabs and carriage
+ * returns only, so other white space (a form feed) is part of a word. */
+class PLYWords
+{
+public:
+  explicit PLYWords(const std::string& line)
+  {
+    size_t begin = 0;
+    for (size_t k = 0; k <= line.size(); ++k)
+    {
+      if (k == line.size() || line[k] == ' ' || line[k] == '\t' || line[k] == '\r')
+      {
+        if (k > begin)
+        {
+          this->Words.push_back(line.substr(begin, k - begin));
+        }
+        begin = k + 1;
+      }
+    }
+  }
+
+  /** The next word, as an input stream gives it: once none is left, false from then on. */
+  PLYWords& operator>>(std::string& word)
+  {
+    this->Good = this->Good && this->Next < this->Words.size();
+    if (this->Good)
+    {
+      word = this->Words[this->Next++];
+    }
+    return *this;
+  }
+  explicit operator bool() const { return this->Good; }
+
+private:
+  std::vector<std::string> Words;
+  size_t Next = 0;
+  bool Good = true;
+};
+
+/** A word of the file for a message: control characters written as \xNN. */
+std::string Printable(const std::string& word)
+{
+  std::string out;
+  for (const unsigned char c : word)
+  {
+    if (c < 0x20 || c == 0x7f)
+    {
+      const char* digits = "0123456789abcdef";
+      out += std::string("\\x") + digits[c >> 4] + digits[c & 15];
+    }
+    else
+    {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 std::string RowName(const PLYElement& element, uint64_t row)
 {
   return "element '" + element.Name + "' row " + std::to_string(row);
@@ -248,7 +306,7 @@ std::string CheckAsciiBody(std::istream& in, const std::vector<PLYElement>& elem
       {
         return RowName(element, row) + ": " + problem;
       }
-      std::istringstream words(line);
+      PLYWords words(line);
       for (const PLYProperty& property : element.Properties)
       {
         double length = 1, value;
@@ -335,7 +393,7 @@ std::string CheckPLYHeader(std::istream& in, PLYFormat& format, std::vector<PLYE
     {
       return "header line " + std::to_string(number) + ": " + problem;
     }
-    std::istringstream words(line);
+    PLYWords words(line);
     keyword.clear();
     words >> keyword;
     const std::string where = "header line " + std::to_string(number) + ": ";
@@ -369,7 +427,7 @@ std::string CheckPLYHeader(std::istream& in, PLYFormat& format, std::vector<PLYE
                                               : PLYFormat::Ascii;
       if (!formatSeen || (format == PLYFormat::Ascii && name != "ascii"))
       {
-        return where + "unknown format '" + name + " " + version + "'";
+        return where + "unknown format '" + Printable(name + " " + version) + "'";
       }
     }
     else if (keyword == "element")
@@ -399,13 +457,14 @@ std::string CheckPLYHeader(std::istream& in, PLYFormat& format, std::vector<PLYE
         property.Count = FindPLYType(count);
         if (!property.Count || property.Count->Float)
         {
-          return where + "a list's length must have an integer type, not '" + count + "'";
+          return where + "a list's length must have an integer type, not '" + Printable(count) +
+            "'";
         }
       }
       property.Type = FindPLYType(type);
       if (!property.Type || !(words >> property.Name))
       {
-        return where + "unknown property type '" + type + "'";
+        return where + "unknown property type '" + Printable(type) + "'";
       }
       property.IsFaceIndex = property.Count && elements.back().Name == "face" &&
         (property.Name == "vertex_indices" || property.Name == "vertex_index");
@@ -417,7 +476,7 @@ std::string CheckPLYHeader(std::istream& in, PLYFormat& format, std::vector<PLYE
     }
     else
     {
-      return where + "unknown keyword '" + keyword + "'";
+      return where + "unknown keyword '" + Printable(keyword) + "'";
     }
   }
   return "the header has no end_header line";
