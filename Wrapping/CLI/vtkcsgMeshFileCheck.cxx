@@ -337,10 +337,25 @@ std::string CheckAsciiBody(std::istream& in, const std::vector<PLYElement>& elem
 // there is a face element, its index list (it crashes without).
 std::string CheckPLYElements(const std::vector<PLYElement>& elements)
 {
-  bool coordinates = false;
+  bool coordinates = false, vertexSeen = false;
+  std::string unread; // the first element that is neither 'vertex' nor 'face'
   for (size_t e = 0; e < elements.size(); ++e)
   {
     const PLYElement& element = elements[e];
+    const bool read = element.Name == "vertex" || element.Name == "face";
+    // vtkPLYReader reads vertex and face rows only, in the file's order, without skipping
+    // other elements' rows; and it builds faces on the points read so far.
+    if (read && !unread.empty())
+    {
+      return "element '" + unread + "' comes before '" + element.Name +
+        "' (only 'vertex' and 'face' may)";
+    }
+    if (element.Name == "face" && !vertexSeen)
+    {
+      return "element 'face' comes before 'vertex'";
+    }
+    vertexSeen = vertexSeen || element.Name == "vertex";
+    unread = read || !unread.empty() ? unread : element.Name;
     for (size_t other = 0; other < e; ++other)
     {
       if (elements[other].Name == element.Name)
