@@ -2,18 +2,22 @@
 # Runs the libFuzzer targets of the sanitizer build (Scripts/build-sanitizers.sh) for as long
 # as asked, each on its own corpus (build-asan/Testing/Fuzz/Corpus/<name>, seeded from
 # Testing/Data/Fuzz/<name>); a crash leaves crash-* beside the corpus and stops that target.
-#   Scripts/fuzz.sh [--seconds S | --runs N] [NAME...]   (names: Expression Boolean SceneJSON
-#                                                        OpenSCAD Cameras MeshFile; default all)
+#   Scripts/fuzz.sh [--seconds S | --runs N] [-flag=value...] [NAME...]
+# names: Expression Boolean SceneJSON OpenSCAD Cameras MeshFile (default all); -flag=value goes
+# to libFuzzer as it is, e.g. -entropic=0, whose scheduling costs the Boolean target more than
+# half its time (its many rare features), or -fork=2.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${root}/build-asan"
 limit=(-max_total_time=60)
 names=()
+flags=()
 while (($#)); do
   case "$1" in
     --seconds) limit=("-max_total_time=$2"); shift 2 ;;
     --runs) limit=("-runs=$2"); shift 2 ;;
+    -*=*) flags+=("$1"); shift ;;
     *) names+=("$1"); shift ;;
   esac
 done
@@ -29,7 +33,7 @@ for name in "${names[@]}"; do
   corpus="${build}/Testing/Fuzz/Corpus/${name}"
   mkdir -p "${corpus}"
   echo "== ${name}"
-  (cd "${build}/Testing/Fuzz" && "${target}" "${limit[@]}" -max_len=4096 -print_final_stats=1 \
+  (cd "${build}/Testing/Fuzz" && "${target}" "${limit[@]}" ${flags[@]+"${flags[@]}"} -max_len=4096 -print_final_stats=1 \
     "${corpus}" "${root}/Testing/Data/Fuzz/${name}" 2>&1 |
     grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY|property violated)" ) ||
     status=1

@@ -3,6 +3,7 @@
 
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -333,6 +334,14 @@ std::string CheckAsciiBody(std::istream& in, const std::vector<PLYElement>& elem
   return std::string();
 }
 
+// Whether an item before items[i] has its name.
+template <typename Named>
+bool NamedBefore(const std::vector<Named>& items, size_t i)
+{
+  return std::any_of(items.begin(), items.begin() + i,
+    [&](const Named& other) { return other.Name == items[i].Name; });
+}
+
 // What vtkPLYReader needs of the elements: a vertex element with x, y and z, and, where
 // there is a face element, its index list (it crashes without).
 std::string CheckPLYElements(const std::vector<PLYElement>& elements)
@@ -355,13 +364,13 @@ std::string CheckPLYElements(const std::vector<PLYElement>& elements)
       return "element 'face' comes before 'vertex'";
     }
     vertexSeen = vertexSeen || element.Name == "vertex";
-    unread = read || !unread.empty() ? unread : element.Name;
-    for (size_t other = 0; other < e; ++other)
+    if (!read && unread.empty())
     {
-      if (elements[other].Name == element.Name)
-      {
-        return "element '" + element.Name + "' is declared twice";
-      }
+      unread = element.Name;
+    }
+    if (NamedBefore(elements, e))
+    {
+      return "element '" + element.Name + "' is declared twice";
     }
     if (element.Properties.empty())
     {
@@ -371,12 +380,9 @@ std::string CheckPLYElements(const std::vector<PLYElement>& elements)
     for (size_t p = 0; p < element.Properties.size(); ++p)
     {
       const PLYProperty& property = element.Properties[p];
-      for (size_t other = 0; other < p; ++other)
+      if (NamedBefore(element.Properties, p))
       {
-        if (element.Properties[other].Name == property.Name)
-        {
-          return "element '" + element.Name + "' declares property '" + property.Name + "' twice";
-        }
+        return "element '" + element.Name + "' declares property '" + property.Name + "' twice";
       }
       const bool coordinate = !property.Count && property.Name.size() == 1 &&
         property.Name[0] >= 'x' && property.Name[0] <= 'z';
