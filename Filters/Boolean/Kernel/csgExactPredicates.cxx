@@ -374,7 +374,8 @@ void Prepare(ImplicitPoint& x)
 {
   Approx h[4];
   Homogeneous(
-    x, h, [](const IntPlane& p, int j) { return Rounded(p.Rounded[j]); }, Exact);
+    x, h, [](const IntPlane& p, int j) { return Rounded(p.Rounded[j]); },
+    [](int64_t v) { return Exact(v); }); // a lambda, not a function pointer: inlined
   x.Rounding = 0;
   for (int i = 0; i < 4; ++i)
   {
@@ -449,6 +450,51 @@ Vec3 ApproximatePosition(const ImplicitPoint& x)
   }
 }
 
+bool CertainlyOutside(const ImplicitPoint& x, const Box& box)
+{
+  const double w = x.H[3], ew = x.Magnitude[3] * (2.0 * x.Rounding * 0x1p-53);
+  if (!x.Prepared || !(std::fabs(w) > 2 * ew))
+  {
+    return false;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    // As in ApproximatePosition, and the division's own rounding.
+    const double position = x.H[i] / w;
+    const double error =
+      (x.Magnitude[i] * (2.0 * x.Rounding * 0x1p-53) + std::fabs(position) * ew) /
+        (std::fabs(w) - ew) +
+      std::fabs(position) * 0x1p-52;
+    if (position + error < box.lo[i] || position - error > box.hi[i])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+int PerturbedAxisEdgeSide(const GridPoint& a, const GridPoint& b, int axis, int mesh,
+  const ImplicitPoint& x, const Vec3& approximate)
+{
+  // The plane's value is t2 (x1 - a1) - t1 (x2 - a2), t = b - a exact in doubles; the
+  // approximate position moves it by at most (|t1| + |t2|) / 8, the doubles by 3 roundings of
+  // the magnitudes (Higham's gamma_3, widened).
+  const int k1 = (axis + 1) % 3, k2 = (axis + 2) % 3;
+  const double t1 = static_cast<double>(b.x[k1] - a.x[k1]),
+               t2 = static_cast<double>(b.x[k2] - a.x[k2]);
+  const double u1 = t2 * (approximate[k1] - static_cast<double>(a.x[k1])),
+               u2 = t1 * (approximate[k2] - static_cast<double>(a.x[k2]));
+  const double value = u1 - u2;
+  const double bound =
+    (std::fabs(t1) + std::fabs(t2)) * (0.125 + 0x1p-50) + (std::fabs(u1) + std::fabs(u2)) * 0x1p-50;
+  if (value > bound || value < -bound)
+  {
+    ++counts.Filtered;
+    return value > 0 ? 1 : -1;
+  }
+  return PerturbedSide(AxisEdgePlane(a, b, axis, mesh), x);
+}
+
 Vec3 RoundedPosition(const ImplicitPoint& x)
 {
   if (x.Order <= 1)
@@ -457,21 +503,43 @@ Vec3 RoundedPosition(const ImplicitPoint& x)
       static_cast<double>(x.P.x[0]), static_cast<double>(x.P.x[1]), static_cast<double>(x.P.x[2]));
   }
   const double scale = std::ldexp(1.0, PositionFractionBits);
-  Vec3 rounded;
-  bool decided = x.Prepared;
-  const double w = x.H[3], ew = x.Magnitude[3] * (2.0 * x.Rounding * 0x1p-53);
+  // The filter, in a frame whose origin o is the grid point nearest the vertex: the planes'
+  // offsets there are exact in 128 bits and small, so the coordinates relative to o, within
+  // a step, come out to well under 2^-PositionFractionBits, which at o's magnitude (up to
+  // 2^GridBits) no double could resolve.
+  const Vec3 approximate = ApproximatePosition(x);
+  ImplicitPoint local = x;
+  GridPoint o;
+  bool decided = true;
+  for (int i = 0; i < 3; ++i)
+  {
+    decided = decided && std::fabs(approximate[i]) < 0x1p41;
+    o.x[i] = decided ? std::llround(approximate[i]) : 0;
+    local.P.x[i] -= o.x[i];
+    local.Q.x[i] -= o.x[i];
+  }
+  Approx filtered[4];
+  Homogeneous(
+    local, filtered,
+    [&](const IntPlane& p, int j) {
+      return Rounded(j < 3 ? p.Rounded[j] : IntPlane::ToDouble(p.Eval(o)));
+    },
+    [](int64_t v) { return Exact(v); });
+  const double w = filtered[3].v, ew = filtered[3].m * (2.0 * filtered[3].k * 0x1p-53);
   decided = decided && std::fabs(w) > 2 * ew;
+  Vec3 rounded;
   for (int i = 0; i < 3 && decided; ++i)
   {
     // The scaled coordinate and its error bound: certain when no half-way point lies within.
-    const double value = x.H[i] / w * scale;
+    const double value = filtered[i].v / w * scale;
     const double error = scale *
-        (x.Magnitude[i] * (2.0 * x.Rounding * 0x1p-53) + std::fabs(x.H[i] / w) * ew) /
+        (filtered[i].m * (2.0 * filtered[i].k * 0x1p-53) + std::fabs(filtered[i].v / w) * ew) /
         (std::fabs(w) - ew) +
       std::fabs(value) * 0x1p-50; // the division's and the scaling's own rounding, widely
     const double nearest = std::nearbyint(value);
     decided = std::fabs(std::fabs(value - nearest) - 0.5) > error;
-    rounded[i] = nearest / scale;
+    // Both terms are integers below 2^53: the sum is exact.
+    rounded[i] = (static_cast<double>(o.x[i]) * scale + nearest) / scale;
   }
   if (decided)
   {

@@ -93,6 +93,18 @@ int PerturbedSide(const IntPlane& plane, const ImplicitPoint& x);
 /** Its position in grid steps, within an eighth of a step (for filters). */
 Vec3 ApproximatePosition(const ImplicitPoint& x);
 
+/** Whether its filtered coordinates put it certainly outside the closed `box` (grid steps),
+ * without the exact fallback that ApproximatePosition may need. */
+bool CertainlyOutside(const ImplicitPoint& x, const Box& box);
+
+/**
+ * The perturbed side of a vertex at `approximate` (ApproximatePosition) with respect to
+ * AxisEdgePlane(a, b, axis, mesh): from the approximate position where that settles it,
+ * else with the plane built.
+ */
+int PerturbedAxisEdgeSide(const GridPoint& a, const GridPoint& b, int axis, int mesh,
+  const ImplicitPoint& x, const Vec3& approximate);
+
 /** Output positions are multiples of 2^-PositionFractionBits grid steps: below 2^52 for
  * grid coordinates below 2^40, so exact in doubles. */
 constexpr int PositionFractionBits = 12;

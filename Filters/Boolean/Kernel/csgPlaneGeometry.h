@@ -8,6 +8,7 @@
 
 #include "csgGeometry.h"
 
+#include <cmath>
 #include <cstdint>
 
 namespace csg
@@ -69,9 +70,16 @@ struct IntPlane
   {
     for (int i = 0; i < 3; ++i)
     {
-      this->Rounded[i] = static_cast<double>(this->n[i]);
+      this->Rounded[i] = ToDouble(this->n[i]);
     }
-    this->Rounded[3] = static_cast<double>(this->d);
+    this->Rounded[3] = ToDouble(this->d);
+  }
+  /** Rounded to the nearest double, as static_cast does, one instruction when v fits 64 bits
+   * (most edge planes' coefficients) instead of libgcc's 128-bit conversion. */
+  static double ToDouble(Int128 v)
+  {
+    const auto low = static_cast<int64_t>(v);
+    return low == v ? static_cast<double>(low) : static_cast<double>(v);
   }
   Int128 Eval(const GridPoint& p) const
   {
@@ -109,11 +117,22 @@ int Sign(const T& v)
   return (v > 0) - (v < 0);
 }
 
-/** The side of `p` with respect to `plane`: 1 positive, -1 negative, 0 on it; exact in
- * 128 bits. */
+/** The side of `p` with respect to `plane`: 1 positive, -1 negative, 0 on it; decided in
+ * doubles where their error bound allows, else exactly in 128 bits. */
 inline int Side(const IntPlane& plane, const GridPoint& p)
 {
-  return Sign(plane.Eval(p));
+  // Each term is a coefficient rounded once times an exact coordinate, rounded; three sums
+  // follow: at most 5 roundings on any path, so |value - exact| < 2 * 5 * 2^-53 * magnitude
+  // (the bound of csgExactPredicates.cxx's Approx).
+  double value = plane.Rounded[3], magnitude = std::fabs(value);
+  for (int i = 0; i < 3; ++i)
+  {
+    const double term = plane.Rounded[i] * static_cast<double>(p.x[i]);
+    value += term;
+    magnitude += std::fabs(term);
+  }
+  const double bound = magnitude * (10 * 0x1p-53);
+  return value > bound ? 1 : value < -bound ? -1 : Sign(plane.Eval(p));
 }
 
 /**

@@ -34,14 +34,17 @@ bool InsideConvexFacet(const Topology& t, int32_t f, const Vec3& x)
   return true;
 }
 
-/** Exact mode: is the vertex strictly inside convex facet f (it lies on f's plane)? */
-bool InsideFacetExact(const Topology& t, int32_t f, const ImplicitPoint& x)
+/** Exact mode: is the vertex (at `approximate`) strictly inside convex facet f (it lies on
+ * f's plane)? The sides of its EdgePlanes. */
+bool InsideFacetExact(const Topology& t, int32_t f, const ImplicitPoint& x, const Vec3& approximate)
 {
+  const IntPlane& facet = t.IntPlanes[f];
+  const int axis = DominantAxis(facet);
+  const bool up = facet.n[axis] > 0;
   for (int32_t s = t.Begin(f); s < t.End(f); ++s)
   {
-    const IntPlane edge =
-      EdgePlane(t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.SlotEnd(f, s)], t.IntPlanes[f]);
-    if (PerturbedSide(edge, x) >= 0)
+    const GridPoint &a = t.GridPoints[t.FacetPoints[s]], &b = t.GridPoints[t.SlotEnd(f, s)];
+    if (PerturbedAxisEdgeSide(up ? a : b, up ? b : a, axis, facet.Mesh, x, approximate) >= 0)
     {
       return false;
     }
@@ -605,24 +608,9 @@ void CsgVertices(
         const bool forward = from < b;
         const int32_t lo = forward ? from : b, hi = forward ? b : from;
         const double sLo = forward ? sFrom : sb, sHi = forward ? sb : sFrom;
-        // The cheap tests first: most crossings of f2's plane are outside the cell. f3 is of
-        // f1's input: if in the cell, among the facets just below f1.
-        ImplicitPoint exact;
-        Vec3 x;
-        if (t.Exact)
-        {
-          exact = ExactVertex(t, OutputVertex{ Vec3(), 2, f1, slot, f2 });
-          x = ApproximatePosition(exact);
-        }
-        else
-        {
-          x = t.Points[lo] + (sLo / (sLo - sHi)) * (t.Points[hi] - t.Points[lo]);
-        }
+        // The cheap tests first. The edge is taken from the lower of its facets that cross
+        // f2 in the cell; f3 is of f1's input: if in the cell, among the facets just below f1.
         const int32_t f3 = t.FacetNeighbors[slot];
-        if (t.Exact ? !OwnsExact(cell, exact, x) : !cell.Owns(x))
-        {
-          continue;
-        }
         if (f3 < f1)
         {
           const auto below = facets.begin() + crossing.RunBegin(j);
@@ -633,7 +621,31 @@ void CsgVertices(
             continue;
           }
         }
-        if (t.Exact ? !InsideFacetExact(t, f2, exact)
+        // Most crossings of f2's plane are outside the cell: in exact mode, the crossing's
+        // bounds (the edge's, f2's and the cell's) reject most before it is computed.
+        ImplicitPoint exact;
+        Vec3 x;
+        if (t.Exact)
+        {
+          Box bounds;
+          bounds.Add(t.Points[lo]);
+          bounds.Add(t.Points[hi]);
+          if (bounds.Intersection(t.FacetBounds[f2]).Intersection(cell.Region).Empty())
+          {
+            continue;
+          }
+          exact = ExactVertex(t, OutputVertex{ Vec3(), 2, f1, slot, f2 });
+          x = ApproximatePosition(exact);
+        }
+        else
+        {
+          x = t.Points[lo] + (sLo / (sLo - sHi)) * (t.Points[hi] - t.Points[lo]);
+        }
+        if (t.Exact ? !OwnsExact(cell, exact, x) : !cell.Owns(x))
+        {
+          continue;
+        }
+        if (t.Exact ? !InsideFacetExact(t, f2, exact, x)
                     : !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
         {
           continue;
@@ -660,14 +672,24 @@ void CsgVertices(
         Vec3 x;
         if (t.Exact)
         {
-          if (!MeetInPoint(t.IntPlanes[fa], t.IntPlanes[fb], t.IntPlanes[fc]))
+          // The vertex would be in the three facets' bounds and the cell's.
+          if (t.FacetBounds[fa]
+                .Intersection(t.FacetBounds[fb])
+                .Intersection(t.FacetBounds[fc])
+                .Intersection(cell.Region)
+                .Empty() ||
+            !MeetInPoint(t.IntPlanes[fa], t.IntPlanes[fb], t.IntPlanes[fc]))
           {
             return;
           }
           const ImplicitPoint exact = ExactVertex(t, OutputVertex{ Vec3(), 3, fa, fb, fc });
+          if (CertainlyOutside(exact, cell.Region))
+          {
+            return;
+          }
           x = ApproximatePosition(exact);
-          if (OwnsExact(cell, exact, x) && InsideFacetExact(t, fa, exact) &&
-            InsideFacetExact(t, fb, exact) && InsideFacetExact(t, fc, exact))
+          if (OwnsExact(cell, exact, x) && InsideFacetExact(t, fa, exact, x) &&
+            InsideFacetExact(t, fb, exact, x) && InsideFacetExact(t, fc, exact, x))
           {
             classifier.Order3(x, fa, fb, fc, &exact);
           }

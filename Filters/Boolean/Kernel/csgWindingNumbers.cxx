@@ -10,22 +10,6 @@
 
 namespace csg
 {
-namespace
-{
-/** The vertical plane through p -> q (containing +z), facing right of the edge seen from
- * above; a facet facing up contains, in projection, what is left of all its edges. */
-IntPlane VerticalPlane(const GridPoint& p, const GridPoint& q, int mesh)
-{
-  IntPlane plane;
-  plane.n[0] = static_cast<Int128>(q.x[1]) - p.x[1];
-  plane.n[1] = static_cast<Int128>(p.x[0]) - q.x[0];
-  plane.d = -(plane.n[0] * p.x[0] + plane.n[1] * p.x[1]);
-  plane.Mesh = mesh;
-  plane.Round();
-  return plane;
-}
-}
-
 void WindingNumbers::Build(const Topology& t)
 {
   this->PerMesh.assign(t.NumberOfMeshes, Bins());
@@ -118,11 +102,12 @@ int WindingNumbers::At(
     const IntPlane& plane = t.IntPlanes[f];
     const int up = Sign(plane.n[2]);
     bool inside = true;
+    // The vertical plane through each edge faces right of it seen from above (AxisEdgePlane
+    // along z); a facet facing up contains, in projection, what is left of all its edges.
     for (int32_t s = t.Begin(f); s < t.End(f) && inside; ++s)
     {
-      const IntPlane edge =
-        VerticalPlane(t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.SlotEnd(f, s)], mesh);
-      inside = PerturbedSide(edge, x) == -up;
+      inside = PerturbedAxisEdgeSide(t.GridPoints[t.FacetPoints[s]], t.GridPoints[t.SlotEnd(f, s)],
+                 2, mesh, x, approximate) == -up;
     }
     if (inside && PerturbedSide(plane, x) == -up)
     {

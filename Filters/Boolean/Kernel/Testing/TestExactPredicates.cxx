@@ -307,6 +307,134 @@ void CheckEdgePlanes(Random& random, int64_t range, int cases)
   }
 }
 
+/** floor(v 2^PositionFractionBits + 1/2): the rounding RoundedPosition promises. */
+mpz_class RoundedSteps(const Q& v)
+{
+  Q scaled = v;
+  mpq_mul_2exp(scaled.get_mpq_t(), scaled.get_mpq_t(), csg::PositionFractionBits);
+  scaled += Q(1, 2);
+  mpz_class floor;
+  mpz_fdiv_q(floor.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  return floor;
+}
+
+/** The positions of an implicit point against its rational one `exact`: the rounding, the
+ * approximation, the box rejection and the filtered edge-plane sides. */
+void CheckPosition(Random& random, const csg::ImplicitPoint& x, const QPoint& exact, int64_t range,
+  const char* what, int n)
+{
+  const csg::Vec3 rounded = csg::RoundedPosition(x), approximate = csg::ApproximatePosition(x);
+  for (int i = 0; i < 3; ++i)
+  {
+    const mpz_class steps(std::ldexp(rounded[i], csg::PositionFractionBits));
+    CSG_CHECK(steps == RoundedSteps(exact.x[i]), "%s rounded, case %d axis %d", what, n, i);
+    CSG_CHECK(abs(Q(approximate[i]) - exact.x[i]) < Q(1, 8), "%s approximate, case %d", what, n);
+  }
+  // A box around the rounded position, moved a little off it along one axis.
+  csg::Box box;
+  const int axis = n % 3;
+  const double offset = static_cast<double>(random.Next(4)) / 2;
+  for (int i = 0; i < 3; ++i)
+  {
+    box.lo[i] = std::floor(rounded[i]) + (i == axis ? offset : -1);
+    box.hi[i] = box.lo[i] + 1 + (i == axis ? 0 : 1);
+  }
+  if (csg::CertainlyOutside(x, box))
+  {
+    bool outside = false;
+    for (int i = 0; i < 3; ++i)
+    {
+      outside = outside || exact.x[i] < Q(box.lo[i]) || exact.x[i] > Q(box.hi[i]);
+    }
+    CSG_CHECK(outside, "%s certainly outside, case %d", what, n);
+  }
+  // Edges far away, near and through the grid point nearest the vertex.
+  GridPoint nearest;
+  for (int i = 0; i < 3; ++i)
+  {
+    nearest.x[i] = std::llround(rounded[i]);
+  }
+  for (int kind = 0; kind < 3; ++kind)
+  {
+    GridPoint a = kind == 0 ? random.Point(range) : nearest, b = random.Point(range);
+    if (kind == 1)
+    {
+      a.x[(axis + 1) % 3] += random.Next(1);
+    }
+    const int edgeAxis = static_cast<int>(random.Next(1) + 1);
+    const csg::IntPlane plane = csg::AxisEdgePlane(a, b, edgeAxis, 3);
+    if (!plane.Degenerate())
+    {
+      CSG_CHECK(csg::PerturbedAxisEdgeSide(a, b, edgeAxis, 3, x, approximate) ==
+          csg::PerturbedSide(plane, x),
+        "%s axis-edge side %d, case %d", what, kind, n);
+    }
+  }
+}
+
+/** Order-2 and order-3 vertices at random, and crossings exactly half-way between two
+ * output positions (where only the exact rounding decides). */
+void CheckPositions(Random& random, int64_t range, int cases)
+{
+  for (int n = 0; n < cases; ++n)
+  {
+    const Facet e = random.MakeFacet(range, 1), a = random.MakeFacet(range, 0),
+                b = random.MakeFacet(range, 1), c = random.MakeFacet(range, 2);
+    const GridPoint s = random.Point(range), t = random.Point(range);
+    if (!e.plane.Degenerate() && csg::Sign(e.plane.Eval(s)) * csg::Sign(e.plane.Eval(t)) < 0)
+    {
+      csg::ImplicitPoint x;
+      x.Order = 2;
+      x.Mesh = 0;
+      x.P = s;
+      x.Q = t;
+      x.Planes[0] = &e.plane;
+      csg::Prepare(x);
+      CheckPosition(random, x, Crossing(Lift(s, 0, false), Lift(t, 0, false), Through(e, false)),
+        range, "order 2", n);
+    }
+    if (!a.plane.Degenerate() && !b.plane.Degenerate() && !c.plane.Degenerate() &&
+      csg::MeetInPoint(a.plane, b.plane, c.plane))
+    {
+      csg::ImplicitPoint x;
+      x.Order = 3;
+      x.Planes[0] = &a.plane;
+      x.Planes[1] = &b.plane;
+      x.Planes[2] = &c.plane;
+      csg::Prepare(x);
+      const QPoint exact = Meet(Through(a, false), Through(b, false), Through(c, false));
+      bool inRange = true;
+      for (const Q& coordinate : exact.x)
+      {
+        inRange = inRange && abs(coordinate) < Q(static_cast<long>(range));
+      }
+      if (inRange) // positions are rounded for vertices within the inputs' box only
+      {
+        CheckPosition(random, x, exact, range, "order 3", n);
+      }
+    }
+  }
+  // The planes 8192 x + y -+ 1 = 0 (through (0, +-1, 0)) meet the x axis at +-2^-13, half-way
+  // between two output positions: rounded half up, to 2^-12 and 0.
+  for (int sign : { 1, -1 })
+  {
+    const Facet half{ GridPoint{ { 0, sign, 0 } }, GridPoint{ { 0, sign, 1 } },
+      GridPoint{ { 1, sign - 8192, 0 } }, 1, {} };
+    const IntPlane plane = csg::PlaneThrough(half.a, half.b, half.c, 1);
+    csg::ImplicitPoint x;
+    x.Order = 2;
+    x.Mesh = 0;
+    x.P = GridPoint{ { -1, 0, 0 } };
+    x.Q = GridPoint{ { 1, 0, 0 } };
+    x.Planes[0] = &plane;
+    csg::Prepare(x);
+    const csg::Vec3 rounded = csg::RoundedPosition(x);
+    CSG_CHECK(rounded[0] == (sign > 0 ? std::ldexp(1.0, -csg::PositionFractionBits) : 0.0) &&
+        rounded[1] == 0 && rounded[2] == 0,
+      "half-way crossing %d rounded to %g", sign, rounded[0]);
+  }
+}
+
 void CheckGrid()
 {
   csg::Box box;
@@ -412,6 +540,8 @@ int main()
   CheckDegenerate(random, 3, 1000);
   CheckEdgePlanes(random, int64_t(1) << (csg::GridBits - 1), 1000);
   CheckEdgePlanes(random, 2, 1000);
+  CheckPositions(random, int64_t(1) << (csg::GridBits - 1), 2000);
+  CheckPositions(random, 3, 2000);
   CheckGrid();
   CheckPolygons();
   const csg::PredicateCounts& counts = csg::ThreadPredicateCounts();
