@@ -12,9 +12,11 @@
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 namespace csg
@@ -260,6 +262,82 @@ void RepairCollapses(OutputPolygons& output, double diagonal, double weldToleran
   DropExcessSlivers(output, tinyArea);
 }
 
+/**
+ * Exact mode: a polygon and the reverse of it over the same points bound nothing and are
+ * removed, both. They arise where the perturbation separates two vertices that are one output
+ * point: an edge of one input through an edge of another crosses both facets along it, and
+ * both facets then have the same infinitesimal sliver at that point, facing opposite ways.
+ * Returns the number of polygons removed.
+ */
+int64_t CancelOppositePolygons(OutputPolygons& polygons)
+{
+  const size_t count = polygons.Facet.size();
+  // Each polygon's corners from its smallest id on, forwards and backwards.
+  std::vector<int64_t> forward(polygons.Ids.size()), backward(polygons.Ids.size());
+  for (size_t k = 0; k < count; ++k)
+  {
+    const int64_t begin = polygons.Offsets[k], size = polygons.Offsets[k + 1] - begin;
+    const int64_t* ids = &polygons.Ids[begin];
+    const int64_t first = std::min_element(ids, ids + size) - ids;
+    for (int64_t c = 0; c < size; ++c)
+    {
+      forward[begin + c] = ids[(first + c) % size];
+      backward[begin + c] = ids[(first - c + size) % size];
+    }
+  }
+  auto corners = [&](const std::vector<int64_t>& cycles, size_t k) {
+    return std::make_pair(
+      cycles.begin() + polygons.Offsets[k], cycles.begin() + polygons.Offsets[k + 1]);
+  };
+  auto less = [&](
+                const std::vector<int64_t>& a, size_t i, const std::vector<int64_t>& b, size_t j) {
+    const auto x = corners(a, i), y = corners(b, j);
+    return x.second - x.first != y.second - y.first
+      ? x.second - x.first < y.second - y.first
+      : std::lexicographical_compare(x.first, x.second, y.first, y.second);
+  };
+  std::vector<size_t> order(count);
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return less(forward, a, forward, b) || (!less(forward, b, forward, a) && a < b);
+  });
+  std::vector<uint8_t> removed(count, 0);
+  int64_t cancelled = 0;
+  for (size_t k = 0; k < count; ++k)
+  {
+    if (removed[k])
+    {
+      continue;
+    }
+    // The first polygon not removed whose forward cycle is k's backward one.
+    auto at = std::lower_bound(order.begin(), order.end(), k,
+      [&](size_t a, size_t key) { return less(forward, a, backward, key); });
+    for (; at != order.end() && !less(backward, k, forward, *at); ++at)
+    {
+      if (!removed[*at] && *at != k)
+      {
+        removed[*at] = removed[k] = 1;
+        cancelled += 2;
+        break;
+      }
+    }
+  }
+  if (cancelled > 0)
+  {
+    OutputPolygons kept;
+    kept.Points = std::move(polygons.Points);
+    for (size_t k = 0; k < count; ++k)
+    {
+      if (!removed[k])
+      {
+        kept.AddFrom(polygons, k);
+      }
+    }
+    polygons = std::move(kept);
+  }
+  return cancelled;
+}
+
 /** Points that only dropped polygons used. */
 void DropUnusedPoints(NaryBooleanResult& result)
 {
@@ -381,6 +459,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   // ones.
   stats.CollapsedVertices = topology.Exact ? 0 : WeldPolygons(output, weldTolerance);
   const bool cancelled = CancelCoincidentSheets(topology, output);
+  const int64_t opposite = topology.Exact ? CancelOppositePolygons(output) : 0;
   if (cancelled)
   {
     // The overlay's new points may fall on points of polygons outside the shared planes.
@@ -401,7 +480,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
     result.InputIndex.push_back(topology.FacetMesh[facet]);
     result.InputCellId.push_back(topology.FacetInputCell[facet]);
   }
-  if (stats.CollapsedVertices > 0 || cancelled)
+  if (stats.CollapsedVertices > 0 || cancelled || opposite > 0)
   {
     DropUnusedPoints(result);
   }
