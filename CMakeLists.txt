@@ -40,6 +40,7 @@ find_package(VTK 9.1 REQUIRED
     IOImage
     IOPLY
     IOXML
+    IOXMLParser
     RenderingCore
     RenderingOpenGL2
     glew)

@@ -6,11 +6,12 @@ find_package(MPI REQUIRED COMPONENTS C GLOBAL)
 
 # Mesh files in and out, checked before VTK's readers trust them, and the messages: also
 # linked by the mesh-file fuzz target (Testing/Fuzz).
-add_library(vtkcsgFiles STATIC vtkcsgMeshFileCheck.cxx vtkcsgMeshIO.cxx vtkcsgMessages.cxx)
+add_library(vtkcsgFiles STATIC
+  vtkcsgMeshFileCheck.cxx vtkcsgVTPFileCheck.cxx vtkcsgMeshIO.cxx vtkcsgMessages.cxx)
 target_include_directories(vtkcsgFiles PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vtkcsgFiles
   PUBLIC csgKernel VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML)
+  PRIVATE VTK::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML VTK::IOXMLParser)
 
 add_executable(vtkcsg
   vtkcsg.cxx

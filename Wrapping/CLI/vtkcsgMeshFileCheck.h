@@ -27,6 +27,12 @@ std::string CheckOBJFile(const std::string& path);
  * for binary must hold the triangles its header counts.
  */
 std::string CheckSTLFile(const std::string& path);
+
+/**
+ * What is wrong with the VTP file at `path`, or an empty string: every DataArray's
+ * NumberOfComponents a small count (vtkXMLPolyDataReader loops over what it declares).
+ */
+std::string CheckVTPFile(const std::string& path);
 }
 
 #endif

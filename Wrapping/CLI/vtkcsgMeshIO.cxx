@@ -237,10 +237,11 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, MessageWindow* me
   }
   const std::string extension = Extension(path);
   vtkSmartPointer<vtkPolyData> mesh;
-  // VTK 9.1's PLY, binary STL and OBJ readers trust the counts and indices they read.
+  // VTK 9.1's PLY, binary STL, OBJ and XML readers trust the counts and indices they read.
   const std::string problem = extension == "ply" ? CheckPLYFile(path)
     : extension == "stl"                         ? CheckSTLFile(path)
     : extension == "obj"                         ? CheckOBJFile(path)
+    : extension == "vtp"                         ? CheckVTPFile(path)
                                                  : std::string();
   if (!problem.empty())
   {

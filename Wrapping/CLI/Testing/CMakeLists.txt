@@ -304,10 +304,10 @@ vtkcsg_add_cli_test(ViewsUnknownShape
   ARGS views cube --count 4 --size 32x32 -o bad-views FAIL "not a built-in shape")
 vtkcsg_add_cli_test(ViewsNoCount ARGS views sphere --size 32x32 -o bad-views FAIL "--count N")
 
-# Files that crashed or hung VTK 9.1's readers or the OFF reader (found by Fuzz.MutateInputs:
-# forged counts, truncated bodies, a face element without its index list, NUL bytes, a last
-# line without its newline, an element without properties, an OBJ texture index without
-# texture coordinates): each is
+# Files that crashed or hung VTK 9.1's readers or the OFF reader (found by Fuzz.MutateInputs
+# and the MeshFile fuzz target: forged counts, truncated bodies, a face element without its
+# index list, NUL bytes, a last line without its newline, an element without properties, an
+# OBJ texture index without texture coordinates, a VTP array of billions of components): each is
 # refused in one line naming it, and nothing is written.
 file(GLOB vtkcsg_reader_regressions CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/Regressions/*")
 foreach (file IN LISTS vtkcsg_reader_regressions)
