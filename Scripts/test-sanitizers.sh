@@ -13,5 +13,5 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=${root}/Te
 # kernels, a million primitives, ...), tens of minutes each under the sanitizers; the smaller
 # tests and the fuzz targets run the same code.
 heavy='TestDegenerateCorpus|TestNaryBooleanIdentities|TestTreeOptimizer|TestSceneJSON|TestLeafSize'
-ctest --test-dir "${root}/build-asan" --output-on-failure -j2 -L 'kernel|vtk|fuzz' -LE 'gl|python' \
+ctest --test-dir "${root}/build-asan" --output-on-failure -j2 -L 'kernel|vtk|fuzz' -LE 'gl|python|peers' \
   -E "${heavy}" --no-tests=error

@@ -49,7 +49,8 @@ std::string CheckElement(vtkXMLDataElement* element)
       const char* name = element->GetAttribute("Name");
       return "DataArray" + (name ? " '" + std::string(name) + "'" : std::string()) +
         " declares NumberOfComponents=\"" + std::string(components).substr(0, 24) +
-        (std::string(components).size() > 24 ? "..." : "") + "\" (a count from 1 to " + std::to_string(MaxComponents) + " is expected)";
+        (std::string(components).size() > 24 ? "..." : "") + "\" (a count from 1 to " +
+        std::to_string(MaxComponents) + " is expected)";
     }
   }
   for (int k = 0; k < element->GetNumberOfNestedElements(); ++k)

@@ -293,6 +293,20 @@ if (EXISTS "${dino}/dinoSR_par.txt")
 else ()
   vtkcsg_add_skipped_test(CLI.VisualHullDinoSparseRing "no dinoSparseRing under ${dino}")
 endif ()
+# Manifold's regression pairs, exact, against manifold3d (doubles) where CGAL has no reference:
+# with the peers' environment (Testing/Benchmarks/setup_peers.sh) and the shared data.
+set(peers_python "${PROJECT_SOURCE_DIR}/build/peers-venv/bin/python")
+set(shared_data "${PROJECT_SOURCE_DIR}/../shared/data")
+if (EXISTS "${peers_python}" AND EXISTS "${shared_data}/meshes/manifold-test-models")
+  add_test(NAME CLI.ManifoldPairsAgainstManifold3d
+    COMMAND "${peers_python}" "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/manifold_reference.py"
+      "$<TARGET_FILE:vtkcsg>" "${shared_data}" "${vtkcsg_cli_work}/manifold-pairs")
+  set_tests_properties(CLI.ManifoldPairsAgainstManifold3d PROPERTIES
+    LABELS peers SKIP_RETURN_CODE 125 TIMEOUT 900)
+else ()
+  vtkcsg_add_skipped_test(CLI.ManifoldPairsAgainstManifold3d
+    "no ${peers_python} (Testing/Benchmarks/setup_peers.sh) or no shared data")
+endif ()
 vtkcsg_add_cli_test(VisualHullNoDepths
   ARGS visualhull --images views-knot --cameras views-knot/cameras.json -o bad.stl FAIL "--near")
 vtkcsg_add_cli_test(VisualHullMissingCameras
