@@ -10,6 +10,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCleanPolyData.h"
+#include "vtkDataCompressor.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -323,7 +324,11 @@ void WriteMesh(vtkPolyData* mesh, const std::string& path, MessageWindow* messag
   }
   else if (extension == "vtp")
   {
+    // zlib at its fastest level: a third of the default level's time for a file 2 % larger
+    // (T2's result: 64 against 193 ms, 3.00 against 2.94 MB), read by any VTK reader.
     vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetCompressorTypeToZLib();
+    writer->GetCompressor()->SetCompressionLevel(1);
     WriteWith(mesh, path, messages, writer.Get());
   }
   else if (extension == "off")
