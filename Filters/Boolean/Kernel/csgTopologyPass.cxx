@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <numeric>
 #include <sstream>
+#include <tuple>
 
 namespace csg
 {
@@ -262,10 +264,73 @@ struct MeshFacets
   std::vector<int64_t> InputCells;
 };
 
+/**
+ * Points of one input that the snap puts on one grid point become one point, so that no edge
+ * is left without length: a boolean's result has vertices closer than the next boolean's
+ * grid step where its inputs nearly met (its positions are rounded finer than its own grid).
+ * A facet reduced to two corners goes: it bounded nothing, and its neighbours across the two
+ * edges left now share them. Writes the facets to `out` with their input cell ids in `cells`;
+ * false (nothing written) when no two points coincide.
+ */
+bool WeldOnGrid(const Mesh& mesh, const GridPoint* grid, Mesh& out, std::vector<int64_t>& cells)
+{
+  const int64_t count = mesh.GetNumberOfPoints();
+  auto key = [&](int64_t p) { return std::make_tuple(grid[p].x[0], grid[p].x[1], grid[p].x[2]); };
+  std::vector<int64_t> order(count), first(count);
+  std::iota(order.begin(), order.end(), int64_t(0));
+  std::sort(order.begin(), order.end(),
+    [&](int64_t a, int64_t b) { return key(a) != key(b) ? key(a) < key(b) : a < b; });
+  // Points the input itself puts at one position (shells touching there) stay apart: only
+  // the snap's coincidences are merged.
+  auto position = [&](int64_t p) {
+    return std::make_tuple(mesh.Points[3 * p], mesh.Points[3 * p + 1], mesh.Points[3 * p + 2]);
+  };
+  bool coincide = false;
+  for (int64_t k = 0; k < count; ++k)
+  {
+    const bool same = k > 0 && key(order[k]) == key(order[k - 1]) &&
+      position(order[k]) != position(first[order[k - 1]]);
+    first[order[k]] = same ? first[order[k - 1]] : order[k];
+    coincide = coincide || same;
+  }
+  if (!coincide)
+  {
+    return false;
+  }
+  out = Mesh();
+  out.Points = mesh.Points;
+  std::vector<int64_t> loop;
+  for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
+  {
+    loop.clear();
+    for (int64_t k = mesh.FacetOffsets[f]; k < mesh.FacetOffsets[f + 1]; ++k)
+    {
+      const int64_t id = mesh.FacetVertices[k];
+      const int64_t welded = id >= 0 && id < count ? first[id] : id; // bad ids stay, refused
+      if (loop.empty() || loop.back() != welded)
+      {
+        loop.push_back(welded);
+      }
+    }
+    while (loop.size() > 1 && loop.front() == loop.back())
+    {
+      loop.pop_back();
+    }
+    const bool collapsed = loop.size() < 3 && mesh.FacetOffsets[f + 1] - mesh.FacetOffsets[f] >= 3;
+    if (!collapsed)
+    {
+      out.AddFacet(loop.begin(), loop.end());
+      cells.push_back(f);
+    }
+  }
+  return true;
+}
+
 /** Facets of input `m`, triangulating those that are not planar and convex on the grid; an
  * error message for the first bad one, in facet order. */
-std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const GridPoint* grid,
-  int32_t firstPoint, Tessellator& tessellator, MeshFacets& out)
+std::string CollectFacets(const Mesh& mesh, const std::vector<int64_t>& cells, int m,
+  const Vec3* points, const GridPoint* grid, int32_t firstPoint, Tessellator& tessellator,
+  MeshFacets& out)
 {
   std::ostringstream error;
   const std::vector<FacetStatus> status = ClassifyFacets(mesh, grid);
@@ -276,9 +341,10 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
   for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
   {
     const int64_t begin = mesh.FacetOffsets[f], count = mesh.FacetOffsets[f + 1] - begin;
+    const int64_t cell = cells.empty() ? f : cells[f]; // the input's cell id
     if (status[f] == FacetStatus::TooFewPoints)
     {
-      error << "input " << m << " cell " << f << " has fewer than 3 points";
+      error << "input " << m << " cell " << cell << " has fewer than 3 points";
       return error.str();
     }
     if (status[f] == FacetStatus::MissingPoint)
@@ -286,7 +352,7 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
       const auto corners = mesh.FacetVertices.begin() + begin;
       const int64_t id =
         *std::find_if(corners, corners + count, [&](int64_t i) { return !ValidPoint(mesh, i); });
-      error << "input " << m << " cell " << f << " refers to missing point " << id;
+      error << "input " << m << " cell " << cell << " refers to missing point " << id;
       return error.str();
     }
     auto addFacet = [&](const int32_t* ids, int32_t size) {
@@ -295,7 +361,7 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
         out.Points.push_back(firstPoint + ids[k]);
       }
       out.Offsets.push_back(static_cast<int32_t>(out.Points.size()));
-      out.InputCells.push_back(f);
+      out.InputCells.push_back(cell);
     };
     loopPoints.assign(
       mesh.FacetVertices.begin() + begin, mesh.FacetVertices.begin() + begin + count);
@@ -322,7 +388,7 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
     const Plane plane = FacetPlane(points, loopPoints.data(), static_cast<int32_t>(count));
     if (Dot(plane.n, plane.n) < 0.5)
     {
-      error << "input " << m << " cell " << f << " is a self-intersecting polygon (no net area)";
+      error << "input " << m << " cell " << cell << " is a self-intersecting polygon (no net area)";
       return error.str();
     }
     triangles.clear();
@@ -330,7 +396,7 @@ std::string CollectFacets(const Mesh& mesh, int m, const Vec3* points, const Gri
       triangles.size() != 3 * static_cast<size_t>(count - 2) ||
       !CoversPolygon(points, loopPoints, triangles, plane.n))
     {
-      error << "input " << m << " cell " << f << " is a self-intersecting polygon";
+      error << "input " << m << " cell " << cell << " is a self-intersecting polygon";
       return error.str();
     }
     for (size_t t = 0; t < triangles.size(); t += 3)
@@ -526,6 +592,22 @@ void ExactPlanes(Topology& t)
     });
 }
 
+/** Why input m (or one of its cells, `what`) is refused: the joint box's grid flattens it (the
+ * step follows the joint box, so an input far smaller than another can vanish). */
+std::string Flattened(const Topology& t, int m, const std::string& what, const Box& joint,
+  const std::vector<Box>& inputs, const std::string& more)
+{
+  const auto span = [](const Box& b) {
+    return std::max({ b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z });
+  };
+  std::ostringstream message;
+  message << "input " << m << (what.empty() ? "" : " " + what)
+          << " has no area on the inputs' common grid (step "
+          << std::ldexp(1.0, -t.Grid.GetExponent()) << ", for a joint span of " << span(joint)
+          << "; input " << m << " spans " << span(inputs[m]) << ")" << more;
+  return message.str();
+}
+
 /** The first error in input order, or an empty string. */
 std::string FirstError(const std::vector<std::string>& errors)
 {
@@ -622,14 +704,29 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   // Facets, then concatenated in input order.
   std::vector<MeshFacets> facetsOf(n);
   tbb::enumerable_thread_specific<Tessellator> tessellators;
+  std::vector<int64_t> collapsed(n, 0); // facets the weld took away, per input
   tbb::parallel_for(0, n, [&](int m) {
-    errors[m] = CollectFacets(inputs[m], m, topology.OriginalPoints.data() + pointBegin[m],
-      topology.GridPoints.data() + pointBegin[m], pointBegin[m], tessellators.local(), facetsOf[m]);
+    const GridPoint* grid = topology.GridPoints.data() + pointBegin[m];
+    Mesh welded;
+    std::vector<int64_t> cells;
+    const bool weld = WeldOnGrid(inputs[m], grid, welded, cells);
+    collapsed[m] = weld ? inputs[m].GetNumberOfFacets() - welded.GetNumberOfFacets() : 0;
+    errors[m] = CollectFacets(weld ? welded : inputs[m], cells, m,
+      topology.OriginalPoints.data() + pointBegin[m], grid, pointBegin[m], tessellators.local(),
+      facetsOf[m]);
   });
   error = FirstError(errors);
   if (!error.empty())
   {
     return error;
+  }
+  for (int m = 0; m < n; ++m)
+  {
+    // Fewer than a tetrahedron's: the snap merged the input's points away.
+    if (collapsed[m] > 0 && facetsOf[m].InputCells.size() < 4)
+    {
+      return Flattened(topology, m, "", inputBounds, worldBounds, "");
+    }
   }
   std::vector<size_t> facetBegin(n + 1, 0), cornerBegin(n + 1, 0);
   for (int m = 0; m < n; ++m)
@@ -689,18 +786,9 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
   if (first != degenerate.end())
   {
     const int32_t f = static_cast<int32_t>(first - degenerate.begin());
-    const int m = topology.FacetMesh[f];
-    const auto span = [](const Box& b) {
-      return std::max({ b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z });
-    };
-    // The grid's step follows the joint box: an input far smaller than another can vanish.
-    std::ostringstream message;
-    message << "input " << m << " cell " << topology.FacetInputCell[f]
-            << " has no area on the inputs' common grid (step "
-            << std::ldexp(1.0, -topology.Grid.GetExponent()) << ", for a joint span of "
-            << span(inputBounds) << "; input " << m << " spans " << span(worldBounds[m])
-            << "), and no neighbour can take its corners in";
-    return message.str();
+    return Flattened(topology, topology.FacetMesh[f],
+      "cell " + std::to_string(topology.FacetInputCell[f]), inputBounds, worldBounds,
+      ", and no neighbour can take its corners in");
   }
 
   if (exact)

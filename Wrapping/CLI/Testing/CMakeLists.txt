@@ -109,6 +109,12 @@ vtkcsg_add_cli_test(SphereSpherePolygonsSTL
 vtkcsg_add_cli_test(SphereSphereExact
   ARGS boolean --case sphere-sphere --exact -o sphere-sphere-exact.vtp --stats exact.json
   STATS exact.json VOLUME 1.99051448 1.99051449 STDOUT "exact_fallbacks +[0-9]+ of [0-9]+ predicates")
+# An exact result as an exact input: the City scene's first tower (cylinder | cone), which
+# has edges of 7.6e-13, under the next grid's step; the snap merges their ends.
+vtkcsg_add_cli_test(ExactResultReadBack
+  ARGS boolean -e 0 --exact -o exact-tower.vtp --stats exact-tower.json
+    "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off"
+  STATS exact-tower.json VOLUME 1236.6285521 1236.6285522)
 # The result read back (OFF) is itself a valid closed input.
 vtkcsg_add_cli_test(ReadBack
   ARGS boolean -e 0 --no-jitter -o read-back.vtp --stats read-back.json sphere-sphere.off

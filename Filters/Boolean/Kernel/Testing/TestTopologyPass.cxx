@@ -9,9 +9,11 @@
 #include "csgTestTopology.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -42,6 +44,53 @@ csg::NaryBooleanResult Run(const std::vector<csg::Mesh>& inputs, const char* exp
   csg::ParseError error;
   auto f = csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
   return csg::ComputeNaryBoolean(inputs, *f, csg::NaryBooleanOptions());
+}
+
+/**
+ * The unit cube in triangles with edge c -> d split at q, 2^-60 from c: closer than the grid's
+ * step, as a boolean's result keeps vertices where its inputs nearly met.
+ */
+csg::Mesh CubeWithSubStepEdge()
+{
+  const double lo[3] = { 0, 0, 0 }, hi[3] = { 1, 1, 1 };
+  const csg::Mesh box = csg::MakeBox(lo, hi);
+  csg::Mesh m;
+  m.Points = box.Points;
+  // Triangles of the box's quads, split along the diagonal from their first corner.
+  std::vector<std::array<int64_t, 3>> triangles;
+  for (int64_t f = 0; f < box.GetNumberOfFacets(); ++f)
+  {
+    const int64_t* v = &box.FacetVertices[box.FacetOffsets[f]];
+    for (int64_t k = 1; k + 1 < box.FacetOffsets[f + 1] - box.FacetOffsets[f]; ++k)
+    {
+      triangles.push_back({ v[0], v[k], v[k + 1] });
+    }
+  }
+  // The first triangle's edge from its corner 0 to corner 1, and q on it.
+  const int64_t c = triangles[0][0], d = triangles[0][1];
+  const double t = std::ldexp(1.0, -60);
+  const int64_t q = m.AddPoint(m.Points[3 * c] + t * (m.Points[3 * d] - m.Points[3 * c]),
+    m.Points[3 * c + 1] + t * (m.Points[3 * d + 1] - m.Points[3 * c + 1]),
+    m.Points[3 * c + 2] + t * (m.Points[3 * d + 2] - m.Points[3 * c + 2]));
+  for (const auto& tri : triangles)
+  {
+    bool split = false;
+    for (int k = 0; k < 3 && !split; ++k)
+    {
+      const int64_t a = tri[k], b = tri[(k + 1) % 3], x = tri[(k + 2) % 3];
+      if ((a == c && b == d) || (a == d && b == c))
+      {
+        m.AddFacet({ a, q, x });
+        m.AddFacet({ q, b, x });
+        split = true;
+      }
+    }
+    if (!split)
+    {
+      m.AddFacet({ tri[0], tri[1], tri[2] });
+    }
+  }
+  return m;
 }
 
 void ExpectRefused(const std::string& name, const std::vector<csg::Mesh>& inputs,
@@ -78,6 +127,27 @@ int main()
     CSG_CHECK(std::abs(v - c.Volume) < 1e-12, "L %s: volume %.15g, expected %.15g", c.Expression, v,
       c.Volume);
     CSG_CHECK(t.IsClosedManifold(), "L %s: closed 2-manifold", c.Expression);
+  }
+  // Points the snap puts on one grid point are one point: the cube with an edge shorter than
+  // the step alone, and against a box, exactly.
+  const csg::Mesh cube = CubeWithSubStepEdge();
+  const double half[3] = { 0.5, 0.5, 0.5 }, far[3] = { 1.5, 1.5, 1.5 };
+  const csg::Mesh corner = csg::MakeBox(half, far);
+  const struct
+  {
+    const char* Expression;
+    double Volume;
+  } welds[] = { { "0", 1 }, { "0 | 1", 1.875 }, { "0 - 1", 0.875 } };
+  for (const auto& c : welds)
+  {
+    csg::ParseError error;
+    auto f = csg::BooleanFunction::Parse(c.Expression, 2, &error);
+    csg::NaryBooleanOptions exact;
+    exact.Exact = true;
+    const csg::NaryBooleanResult r = csg::ComputeNaryBoolean({ cube, corner }, *f, exact);
+    const double v = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
+    CSG_CHECK(r.Ok && std::abs(v - c.Volume) < 1e-12, "sub-step edge, %s: volume %.15g (%s)",
+      c.Expression, v, r.ErrorMessage.c_str());
   }
   // Facets come back as whole input cells: the L's caps keep their cell ids after triangulation.
   const csg::NaryBooleanResult alone = Run({ l }, "0");
