@@ -72,8 +72,8 @@ public:
 
   ///@{
   /**
-   * Random translation of each input and a global rotation against degenerate
-   * configurations, reverted exactly on output (default on), and its seed
+   * With Exact off: random translation of each input and a global rotation against
+   * degenerate configurations, reverted on output (default on), and its seed
    * (default 0).
    */
   vtkSetMacro(Jitter, bool);
@@ -85,9 +85,9 @@ public:
 
   ///@{
   /**
-   * Exact predicates on the inputs snapped to one grid, with symbolic perturbation
-   * instead of the jitter (default off while the exact kernel replaces the
-   * floating-point one).
+   * Exact predicates on the inputs snapped to one grid, degenerate configurations
+   * decided by symbolic perturbation (default on). Off: the floating-point kernel,
+   * with Jitter and Seed.
    */
   vtkSetMacro(Exact, bool);
   vtkGetMacro(Exact, bool);

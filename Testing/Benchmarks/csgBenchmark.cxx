@@ -2,7 +2,10 @@
 // The QuickCSG paper's benchmark cases (§8.1, §8.2) timed against CGAL's corefinement and
 // manifold3d in the same run. A program, not a test:
 //
-//   csgBenchmark [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [CASE...]
+//   csgBenchmark [--float [--seed S]] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold]
+//                [CASE...]
+//
+// vtkcsg's kernel is the exact one unless --float asks for the floating-point one (jittered).
 //
 // CGAL evaluates n-ary cases as binary corefinements (as manifold3d's peer script does); a
 // budget per case (60 s by default) stops it between two booleans, its time then a lower bound.
@@ -58,7 +61,7 @@ struct Options
   bool Cgal = true;
   bool Manifold = true;
   double CgalBudget = 60; // seconds per case; CGAL's time is a lower bound beyond
-  bool Exact = false;     // the exact kernel instead of the jitter
+  bool Exact = true;      // false (--float): the floating-point kernel, jittered
 };
 
 struct Case
@@ -679,9 +682,9 @@ int main(int argc, char* argv[])
     {
       options.Manifold = false;
     }
-    else if (arg == "--exact")
+    else if (arg == "--exact" || arg == "--float")
     {
-      options.Exact = true;
+      options.Exact = arg == "--exact";
     }
     else if (arg == "--cgal-budget" && i + 1 < argc)
     {
@@ -694,7 +697,7 @@ int main(int argc, char* argv[])
     else if (arg.rfind("--", 0) == 0)
     {
       std::fprintf(stderr,
-        "usage: %s [--seed S] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] [--exact] "
+        "usage: %s [--float [--seed S]] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] "
         "[CASE...]\n",
         argv[0]);
       return 2;
@@ -719,7 +722,7 @@ int main(int argc, char* argv[])
   std::string flags = " --seed " + std::to_string(options.Seed);
   flags += options.Cgal ? " --cgal-budget " + std::to_string(options.CgalBudget) : " --no-cgal";
   flags += options.Manifold ? "" : " --no-manifold";
-  flags += options.Exact ? " --exact" : "";
+  flags += options.Exact ? " --exact" : " --float";
   std::map<std::string, Figures> figures;
   for (const std::string& name : names)
   {

@@ -40,7 +40,8 @@ struct BooleanArguments
   int Threads = 0;
   vtkTypeUInt64 Seed = 0;
   bool Jitter = true;
-  bool Exact = false;
+  bool JitterChosen = false; // --seed or --no-jitter given
+  bool Exact = true;
   int LeafSize = 20;
   bool Polygons = false;
 };
@@ -67,9 +68,12 @@ void PrintUsage(std::ostream& os)
      << cases
      << "\n"
         "  --threads N            worker threads (default 0: all)\n"
-        "  --seed S               seed of the jitter (default 0)\n"
-        "  --no-jitter            no random translation and rotation against degeneracies\n"
-        "  --exact                exact predicates with symbolic perturbation (no jitter)\n"
+        "  --exact                exact predicates, degeneracies decided by symbolic\n"
+        "                         perturbation (the default)\n"
+        "  --float                the floating-point kernel, which jitters the inputs\n"
+        "                         against degeneracies and is not exact\n"
+        "  --seed S               with --float: seed of the jitter (default 0)\n"
+        "  --no-jitter            with --float: no random translation and rotation\n"
         "  --leaf-size N          facets per brute-force KD leaf (default 20)\n"
         "  --polygons             keep convex output facets as polygons (STL gets triangles)\n"
         "  --stats FILE.json      write the figures as JSON\n"
@@ -98,13 +102,19 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
       .AddOption({ "--seed" },
         [&](const std::string& o, const std::string& v) {
           args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
+          args.JitterChosen = true;
         })
       .AddOption({ "--leaf-size" },
         [&](const std::string& o, const std::string& v) {
           args.LeafSize = static_cast<int>(ParseInteger(o, v, 1));
         })
-      .AddFlag({ "--no-jitter" }, [&] { args.Jitter = false; })
+      .AddFlag({ "--no-jitter" },
+        [&] {
+          args.Jitter = false;
+          args.JitterChosen = true;
+        })
       .AddFlag({ "--exact" }, [&] { args.Exact = true; })
+      .AddFlag({ "--float" }, [&] { args.Exact = false; })
       .AddFlag({ "--polygons" }, [&] { args.Polygons = true; })
       .OnWord([&](const std::string& word) { args.Inputs.push_back(word); })
       .Parse(argc, argv);
@@ -113,6 +123,11 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
     return false;
   }
 
+  if (args.Exact && args.JitterChosen)
+  {
+    throw UsageError(
+      "--seed and --no-jitter set the jitter of the floating-point kernel: add --float");
+  }
   if (args.Case.empty() == args.Inputs.empty())
   {
     throw UsageError("give either input files or --case NAME (see vtkcsg boolean --help)");

@@ -93,12 +93,21 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Worker threads (0: all hardware threads); the output does not depend on it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Exact" command="SetExact" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Exact predicates on the inputs snapped to one common grid, degenerate configurations
+          (touching and coincident faces, identical inputs) decided by symbolic perturbation.
+          Off: the floating-point kernel, with Jitter.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Jitter" command="SetJitter" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Random translation of each input and a global rotation against degenerate
-          configurations (seed 0), reverted exactly on output.
+          With Exact off: random translation of each input and a global rotation against
+          degenerate configurations (seed 0), reverted on output.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LeafSize" command="SetLeafSize" number_of_elements="1"

@@ -17,12 +17,12 @@ namespace csg
 struct NaryBooleanOptions
 {
   int NumberOfThreads = 0; // 0: all hardware threads
-  bool Jitter = true;      // random per-mesh translation + global rotation, reverted on output
-  /** Exact predicates on the snapped grid with symbolic perturbation instead of the jitter
-   * (which is then off): the exact kernel, while it replaces the floating-point one. */
-  bool Exact = false;
-  uint64_t Seed = 0;           // seed of the jitter
-  int LeafSize = 20;           // F_max: brute-force CSGVERTICES at or below this many facets
+  /** Exact predicates on the inputs snapped to one grid, degeneracies decided by symbolic
+   * perturbation (the default). False: the floating-point kernel, with the jitter below. */
+  bool Exact = true;
+  bool Jitter = true; // floating-point kernel: random per-mesh translation + global rotation
+  uint64_t Seed = 0;  // seed of the jitter
+  int LeafSize = 20;  // F_max: brute-force CSGVERTICES at or below this many facets
   int ParallelThreshold = 80;  // cells with fewer facets are explored sequentially
   bool OutputTriangles = true; // false keeps convex output facets as polygons
   /** Called with a fraction in [0, 1]; returning false aborts (the result is then empty). */

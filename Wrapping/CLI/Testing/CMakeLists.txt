@@ -77,6 +77,7 @@ vtkcsg_add_cli_test(Help ARGS --help)
 vtkcsg_add_cli_test(BooleanHelp ARGS boolean --help)
 vtkcsg_add_cli_test(UnknownOption ARGS boolean --case t1 --frobnicate FAIL "unknown option")
 vtkcsg_add_cli_test(UnknownCase ARGS boolean --case t0 FAIL "unknown case")
+vtkcsg_add_cli_test(SeedWithoutFloat ARGS boolean --case sphere-sphere --seed 3 FAIL "add --float")
 vtkcsg_add_cli_test(BadExpression
   ARGS boolean --case sphere-sphere -e "0 |" -o bad.stl FAIL "column")
 vtkcsg_add_cli_test(ExpressionNamesMissingInput
@@ -105,10 +106,14 @@ vtkcsg_add_cli_test(SphereSphere
 vtkcsg_add_cli_test(SphereSpherePolygonsSTL
   ARGS boolean --case sphere-sphere --polygons -o sphere-sphere.stl --stats polygons.json
   STATS polygons.json)
-# The exact predicates: the same volume as the jitter's, and the filter's figures printed.
+# The exact predicates (the default) and the floating-point kernel: the same volume, the
+# filter's figures printed.
 vtkcsg_add_cli_test(SphereSphereExact
   ARGS boolean --case sphere-sphere --exact -o sphere-sphere-exact.vtp --stats exact.json
   STATS exact.json VOLUME 1.99051448 1.99051449 STDOUT "exact_fallbacks +[0-9]+ of [0-9]+ predicates")
+vtkcsg_add_cli_test(SphereSphereFloat
+  ARGS boolean --case sphere-sphere --float --seed 3 -o sphere-sphere-float.vtp --stats float.json
+  STATS float.json VOLUME 1.99051448 1.99051449)
 # An exact result as an exact input: the City scene's first tower (cylinder | cone), which
 # has edges of 7.6e-13, under the next grid's step; the snap merges their ends.
 vtkcsg_add_cli_test(ExactResultReadBack
@@ -117,7 +122,7 @@ vtkcsg_add_cli_test(ExactResultReadBack
   STATS exact-tower.json VOLUME 1236.6285521 1236.6285522)
 # The result read back (OFF) is itself a valid closed input.
 vtkcsg_add_cli_test(ReadBack
-  ARGS boolean -e 0 --no-jitter -o read-back.vtp --stats read-back.json sphere-sphere.off
+  ARGS boolean -e 0 -o read-back.vtp --stats read-back.json sphere-sphere.off
   STATS read-back.json REQUIRES sphere-sphere)
 
 # CSG scenes: a box minus a sphere, and the same as an OpenSCAD export.
