@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev
   libopencv-dev
   libopenvdb-dev libboost-iostreams-dev  # Debian's FindOpenVDB.cmake also asks for Boost.Iostreams
+  libpcl-dev                           # point clouds: PCD I/O (vtkcsg crop)
   python3-numpy
   xvfb xauth
   libegl-dev libopengl-dev libx11-dev  # csgEglBenchmark (headless EGL), vtkcsg's display check

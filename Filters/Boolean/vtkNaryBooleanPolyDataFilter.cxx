@@ -31,128 +31,8 @@ vtkStandardNewMacro(vtkNaryBooleanPolyDataFilter);
 
 namespace
 {
-// The VTK cell id of each kernel facet, left empty where facet f is cell f
-// (triangle strips become several facets).
-using FacetCells = std::vector<vtkIdType>;
-
-bool CopyPoints(vtkPolyData* input, csg::Mesh& mesh, std::ostream& why)
-{
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  mesh.Points.resize(3 * static_cast<size_t>(numberOfPoints));
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
-  {
-    double* p = mesh.Points.data() + 3 * i;
-    input->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      why << "point " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ", "
-          << p[2] << ")";
-      return false;
-    }
-  }
-  return true;
-}
-
-bool CopyFacets(vtkPolyData* input, csg::Mesh& mesh, FacetCells& facetCells, std::ostream& why)
-{
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  const vtkIdType numberOfPolys = input->GetNumberOfPolys();
-  const bool hasStrips = input->GetNumberOfStrips() > 0;
-  mesh.FacetOffsets.reserve(numberOfPolys + 1);
-  mesh.FacetVertices.reserve(input->GetPolys()->GetNumberOfConnectivityIds());
-
-  auto validIds = [&](vtkIdType cellId, vtkIdType npts, const vtkIdType* pts) {
-    if (npts < 3)
-    {
-      why << "cell " << cellId << " has " << npts << " points; polygons need at least 3";
-      return false;
-    }
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      if (pts[k] < 0 || pts[k] >= numberOfPoints)
-      {
-        why << "cell " << cellId << " refers to point " << pts[k] << " of " << numberOfPoints;
-        return false;
-      }
-    }
-    return true;
-  };
-
-  vtkIdType npts;
-  const vtkIdType* pts;
-  auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    polys->GetCurrentCell(npts, pts);
-    const vtkIdType cellId = polys->GetCurrentCellId();
-    if (!validIds(cellId, npts, pts))
-    {
-      return false;
-    }
-    mesh.AddFacet(pts, pts + npts);
-    if (hasStrips)
-    {
-      facetCells.push_back(cellId);
-    }
-  }
-
-  // Strip triangle k is (k, k+1, k+2) with every other one reversed to keep the
-  // strip's orientation; the repeated-point triangles strips use to turn are dropped.
-  auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    strips->GetCurrentCell(npts, pts);
-    const vtkIdType cellId = numberOfPolys + strips->GetCurrentCellId();
-    if (!validIds(cellId, npts, pts))
-    {
-      return false;
-    }
-    for (vtkIdType k = 0; k + 2 < npts; ++k)
-    {
-      const vtkIdType a = pts[k], b = pts[k + 1], c = pts[k + 2];
-      if (a == b || b == c || a == c)
-      {
-        continue;
-      }
-      if (k % 2 == 0)
-      {
-        mesh.AddFacet({ a, b, c });
-      }
-      else
-      {
-        mesh.AddFacet({ b, a, c });
-      }
-      facetCells.push_back(cellId);
-    }
-  }
-  return true;
-}
-
-// Fills `mesh` from `input`, or says in `why` what makes it unusable.
-bool ConvertInput(vtkPolyData* input, csg::Mesh& mesh, FacetCells& facetCells, std::ostream& why)
-{
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    why << "is empty";
-    return false;
-  }
-  if (input->GetNumberOfVerts() > 0 || input->GetNumberOfLines() > 0)
-  {
-    why << "has " << input->GetNumberOfVerts() << " vertex and " << input->GetNumberOfLines()
-        << " line cells; only polygons and triangle strips bound a solid";
-    return false;
-  }
-  std::ostringstream detail;
-  if (!CopyPoints(input, mesh, detail) || !CopyFacets(input, mesh, facetCells, detail))
-  {
-    why << "is invalid: " << detail.str();
-    return false;
-  }
-  return true; // closedness and orientation: the kernel's topology pass checks them
-}
-
-void ConvertResult(const csg::NaryBooleanResult& result, const std::vector<FacetCells>& facetCells,
-  vtkPolyData* output)
+void ConvertResult(const csg::NaryBooleanResult& result,
+  const std::vector<vtkCSGDataConversion::FacetCells>& facetCells, vtkPolyData* output)
 {
   vtkCSGDataConversion::SetPolygons(
     result.Points, result.PolygonOffsets, result.PolygonVertices, output);
@@ -160,7 +40,7 @@ void ConvertResult(const csg::NaryBooleanResult& result, const std::vector<Facet
   std::vector<vtkIdType> inputCellIds(result.InputCellId.size());
   for (size_t c = 0; c < inputCellIds.size(); ++c)
   {
-    const FacetCells& cells = facetCells[result.InputIndex[c]];
+    const vtkCSGDataConversion::FacetCells& cells = facetCells[result.InputIndex[c]];
     const int64_t facet = result.InputCellId[c];
     inputCellIds[c] = cells.empty() ? facet : cells[facet];
   }
@@ -266,11 +146,12 @@ int vtkNaryBooleanPolyDataFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
 
   std::vector<csg::Mesh> meshes(numberOfInputs);
-  std::vector<FacetCells> facetCells(numberOfInputs);
+  std::vector<vtkCSGDataConversion::FacetCells> facetCells(numberOfInputs);
   for (int i = 0; i < numberOfInputs; ++i)
   {
     std::ostringstream why;
-    if (!ConvertInput(vtkPolyData::GetData(inputVector[0], i), meshes[i], facetCells[i], why))
+    if (!vtkCSGDataConversion::MeshFromPolyData(
+          vtkPolyData::GetData(inputVector[0], i), meshes[i], facetCells[i], why))
     {
       vtkErrorMacro("Input " << i << " " << why.str() << ".");
       return 1;

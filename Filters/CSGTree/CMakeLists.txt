@@ -1,4 +1,5 @@
 set(classes
+  vtkCSGPointClassifier
   vtkCSGReferenceRenderer
   vtkCSGTree
   vtkCSGTreeAlgorithm

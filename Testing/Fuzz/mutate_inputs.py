@@ -2,7 +2,8 @@
 """Mutation fuzzing of vtkcsg from outside: malformed files and expressions must be refused.
 
 Writes small valid seeds (a cube in every mesh format the CLI reads, ascii and binary
-where both exist, a scene in both scene formats, a camera file), mutates them (truncation,
+where both exist, a scene in both scene formats, a camera file, a point cloud in the three
+kinds of PCD that crop reads against the cube), mutates them (truncation,
 flipped and stray bytes, forged counts, repeated chunks) and runs the CLI on each mutant.
 Every run must end in one of two ways: exit status 0 with the output written, or exit
 status 1 with one error line on stderr and no output. A signal, a hang, another status,
@@ -120,7 +121,29 @@ def scene_openscad():
             b"    sphere($fn = 16, $fa = 12, $fs = 2, r = 1.2);\n  }\n}\n")
 
 
+def cloud_pcd(data):
+    """The cube's corners, inside and on the cube, with an rgb field, as PCL writes them."""
+    points = [(0.25 + 0.5 * x, 0.25 + 0.5 * y, 0.25 + 0.5 * z, 0x10203 * (i + 1))
+              for i, (x, y, z) in enumerate(CUBE_POINTS)]
+    header = ("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\n"
+              "SIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH %d\nHEIGHT 1\n"
+              "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA %s\n"
+              % (len(points), len(points), data)).encode()
+    if data == "ascii":
+        return header + "".join("%g %g %g %d\n" % p for p in points).encode()
+    if data == "binary":
+        return header + b"".join(struct.pack("<3fI", *p) for p in points)
+    # Field by field, then LZF with literal runs only (a control byte below 32: run length - 1).
+    raw = b"".join(struct.pack("<f" if k < 3 else "<I", p[k]) for k in range(4) for p in points)
+    runs = [raw[i:i + 32] for i in range(0, len(raw), 32)]
+    packed = b"".join(bytes([len(run) - 1]) + run for run in runs)
+    return header + struct.pack("<II", len(packed), len(raw)) + packed
+
+
 SEEDS = {
+    "cloud-ascii.pcd": cloud_pcd("ascii"),
+    "cloud-binary.pcd": cloud_pcd("binary"),
+    "cloud-compressed.pcd": cloud_pcd("binary_compressed"),
     "cube-ascii.ply": ply_ascii(),
     "cube-le.ply": ply_binary("<"),
     "cube-be.ply": ply_binary(">"),
@@ -205,7 +228,14 @@ def command(vtkcsg, name, path, output, cube):
         return visual_hull(vtkcsg, workdir, path, output)
     if name.endswith((".csg", ".csg.json")):
         return [vtkcsg, "mesh", path, "-o", output, "--resolution", "8"]
+    if name.startswith("cloud"):
+        return [vtkcsg, "crop", cube, "--points", path, "-o", cloud_output(output)]
     return [vtkcsg, "boolean", "-e", "0 - 1", "-o", output, path, cube]
+
+
+def cloud_output(output):
+    """Where crop writes: a cloud beside the meshes' output."""
+    return os.path.splitext(output)[0] + ".pcd"
 
 
 def visual_hull(vtkcsg, images, cameras, output):
@@ -261,8 +291,9 @@ def main():
     failures, outcomes = [], {"accepted": 0, "refused": 0}
     names = sorted(SEEDS)
     for case in range(args.cases):
-        if os.path.exists(output):
-            os.remove(output)
+        for written in (output, cloud_output(output)):
+            if os.path.exists(written):
+                os.remove(written)
         if case % 10 == 9 and case >= len(names):
             name = "expression"
             expression = expression_mutant(rng)
@@ -278,7 +309,7 @@ def main():
         try:
             run = subprocess.run(argv, stdin=subprocess.DEVNULL, capture_output=True,
                                  timeout=HANG_SECONDS, env=env)
-            problem = judge(run, output)
+            problem = judge(run, cloud_output(output) if name.startswith("cloud") else output)
             if case < len(names) and run.returncode != 0:
                 problem = "the valid seed was refused: " + run.stderr.decode(errors="replace")
         except subprocess.TimeoutExpired:

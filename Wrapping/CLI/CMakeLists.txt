@@ -4,18 +4,29 @@ find_package(nlohmann_json 3 REQUIRED)
 # MPI::MPI_C must be visible where the top level imported VTK: hence GLOBAL.
 find_package(MPI REQUIRED COMPONENTS C GLOBAL)
 
-# Mesh files in and out, checked before VTK's readers trust them, and the messages: also
-# linked by the mesh-file fuzz target (Testing/Fuzz).
+# Mesh and point cloud files in and out, checked before VTK's and PCL's readers trust them,
+# and the messages: also linked by the file fuzz targets (Testing/Fuzz).
+# PCL's headers and its common and io libraries only: its full config looks for every
+# optional dependency of every component.
+find_path(PCL_INCLUDE_DIR pcl/io/pcd_io.h PATH_SUFFIXES pcl-1.13 REQUIRED)
+find_library(PCL_COMMON_LIBRARY pcl_common REQUIRED)
+find_library(PCL_IO_LIBRARY pcl_io REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
 add_library(vtkcsgFiles STATIC
-  vtkcsgMeshFileCheck.cxx vtkcsgVTPFileCheck.cxx vtkcsgMeshIO.cxx vtkcsgMessages.cxx)
+  vtkcsgCloudIO.cxx vtkcsgMeshFileCheck.cxx vtkcsgMeshIO.cxx vtkcsgMessages.cxx
+  vtkcsgPCDFileCheck.cxx vtkcsgVTPFileCheck.cxx)
 target_include_directories(vtkcsgFiles PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(vtkcsgFiles SYSTEM PRIVATE "${PCL_INCLUDE_DIR}")
 target_link_libraries(vtkcsgFiles
   PUBLIC csgKernel VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML VTK::IOXMLParser)
+  PRIVATE VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOXMLParser
+    "${PCL_IO_LIBRARY}" "${PCL_COMMON_LIBRARY}" Eigen3::Eigen Boost::headers)
 
 add_executable(vtkcsg
   vtkcsg.cxx
   vtkcsgBoolean.cxx
+  vtkcsgCrop.cxx
   vtkcsgGLScene.cxx
   vtkcsgMesh.cxx
   vtkcsgOffscreenMasks.cxx

@@ -23,6 +23,7 @@ const Command Commands[] = {
   { "visualhull", "visual hull of calibrated silhouette images", vtkcsg::RunVisualHull },
   { "views", "write synthetic silhouettes and cameras of a mesh", vtkcsg::RunViews },
   { "mesh", "the exact boundary mesh of a CSG scene", vtkcsg::RunMesh },
+  { "crop", "the points of a cloud inside a CSG scene or a closed mesh", vtkcsg::RunCrop },
 };
 
 void PrintUsage(std::ostream& os)

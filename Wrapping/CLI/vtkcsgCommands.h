@@ -51,6 +51,9 @@ int RunViews(int argc, char* argv[]);
 
 /** `vtkcsg mesh ...`: the exact boundary mesh of a scene file. */
 int RunMesh(int argc, char* argv[]);
+
+/** `vtkcsg crop ...`: the points of a cloud inside a scene's solid or a closed mesh. */
+int RunCrop(int argc, char* argv[]);
 }
 
 #endif

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Structure checks of mesh files that VTK 9.1's readers trust: run before the reader.
+// Structure checks of the mesh and point cloud files whose readers (VTK 9.1's, PCL's) trust
+// them: run before the reader.
 #ifndef vtkcsgMeshFileCheck_h
 #define vtkcsgMeshFileCheck_h
 
@@ -33,6 +34,15 @@ std::string CheckSTLFile(const std::string& path);
  * NumberOfComponents a small count (vtkXMLPolyDataReader loops over what it declares).
  */
 std::string CheckVTPFile(const std::string& path);
+
+/**
+ * What is wrong with the PCD file at `path`, or an empty string: the header's lines in the
+ * format's order with values that agree (a size, type and count per field, WIDTH x HEIGHT
+ * = POINTS, float fields x, y and z), and a body that holds the points it counts: every
+ * ascii row with its values as numbers, the binary bytes, or a compressed block within the
+ * file that unpacks to exactly the points' bytes.
+ */
+std::string CheckPCDFile(const std::string& path);
 }
 
 #endif

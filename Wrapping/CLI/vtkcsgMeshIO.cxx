@@ -2,6 +2,7 @@
 #include "vtkcsgMeshIO.h"
 
 #include "vtkcsgCommands.h"
+#include "vtkcsgFileUtilities.h"
 #include "vtkcsgMeshFileCheck.h"
 #include "vtkcsgMessages.h"
 
@@ -38,24 +39,6 @@ namespace vtkcsg
 {
 namespace
 {
-std::string Extension(const std::string& path)
-{
-  const size_t dot = path.rfind('.');
-  if (dot == std::string::npos || path.find('/', dot) != std::string::npos)
-  {
-    return std::string();
-  }
-  std::string extension = path.substr(dot + 1);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-[[noreturn]] void Fail(const std::string& path, const std::string& why)
-{
-  throw Error("'" + path + "': " + why);
-}
-
 // OFF (Object File Format, as Geomview and CGAL write it): "OFF", then
 // "#points #faces #edges", the points, and one "n i0 ... i(n-1)" line per face.
 // VTK 9.1 has no class for it. Comments start with '#'; colours after a face are ignored.
@@ -198,29 +181,6 @@ void WriteOFF(vtkPolyData* mesh, const std::string& path)
   }
 }
 
-template <class Reader>
-vtkSmartPointer<vtkPolyData> ReadWith(const std::string& path, MessageWindow* messages)
-{
-  vtkNew<Reader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  messages->ThrowIfError("'" + path + "'");
-  vtkSmartPointer<vtkPolyData> mesh = reader->GetOutput();
-  return mesh;
-}
-
-template <class Writer>
-void WriteWith(vtkPolyData* mesh, const std::string& path, MessageWindow* messages, Writer* writer)
-{
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(mesh);
-  const int written = writer->Write();
-  messages->ThrowIfError("'" + path + "'");
-  if (!written)
-  {
-    Fail(path, "write failed");
-  }
-}
 }
 
 bool IsMeshFileName(const std::string& path)

@@ -4,20 +4,17 @@
 #include "csgCoincidentSheets.h"
 #include "csgFacetAssembly.h"
 #include "csgKdExploration.h"
+#include "csgProgress.h"
 #include "csgResultCheck.h"
 #include "csgTopologyPass.h"
 #include "csgWeld.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <numeric>
-#include <thread>
 
 namespace csg
 {
@@ -509,56 +506,24 @@ NaryBooleanResult ComputeNaryBoolean(
   const std::vector<Mesh>& inputs, const BooleanFunction& f, const NaryBooleanOptions& options)
 {
   NaryBooleanResult result;
-  const int threads =
-    options.NumberOfThreads > 0 ? options.NumberOfThreads : tbb::this_task_arena::max_concurrency();
+  const int threads = WorkerThreads(options.NumberOfThreads);
   result.Statistics.Threads = threads;
-  tbb::task_arena arena(threads);
-  std::atomic<int64_t> processed{ 0 };
-  std::atomic<bool> abort{ false };
-  auto work = [&] {
-    arena.execute([&] { Compute(inputs, f, options, processed, abort, result); });
-  };
-  if (!options.Progress)
-  {
-    work();
-    return result;
-  }
-  // Progress is reported from the caller's thread only, so VTK observers never run on workers.
   int64_t facets = 0;
   for (const Mesh& m : inputs)
   {
     facets += m.GetNumberOfFacets();
   }
-  // The caller wakes every 20 ms to report, or at once when the work ends: a small boolean
-  // costs no more through a progress observer than without one.
-  std::mutex mutex;
-  std::condition_variable finished;
-  bool done = false;
-  std::thread worker([&] {
-    work();
-    std::lock_guard<std::mutex> lock(mutex);
-    done = true;
-    finished.notify_one();
-  });
-  for (std::unique_lock<std::mutex> lock(mutex);
-       !finished.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; });)
-  {
-    lock.unlock();
-    const double fraction = facets > 0 ? std::min(0.99, 0.9 * processed.load() / facets) : 0.0;
-    if (!options.Progress(fraction))
-    {
-      abort = true;
-    }
-    lock.lock();
-  }
-  worker.join();
-  if (abort)
+  std::atomic<int64_t> processed{ 0 };
+  std::atomic<bool> abort{ false };
+  const bool finished = RunWithProgress(
+    threads, options.Progress, abort,
+    [&] { return facets > 0 ? std::min(0.99, 0.9 * processed.load() / facets) : 0.0; },
+    [&] { Compute(inputs, f, options, processed, abort, result); });
+  if (!finished)
   {
     result = NaryBooleanResult();
     result.ErrorMessage = "aborted";
-    return result;
   }
-  options.Progress(1.0);
   return result;
 }
 }

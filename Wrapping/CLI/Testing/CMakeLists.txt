@@ -344,3 +344,32 @@ endforeach ()
 
 # vtk for all; the ones that draw with OpenGL carry gl too (set above).
 vtkcsg_label_tests(vtk)
+# Point cloud files and the classifier against pcl::CropBox; a real depth frame when the
+# shared data is there.
+find_library(PCL_FILTERS_LIBRARY pcl_filters REQUIRED)
+add_executable(TestCloudFiles TestCloudFiles.cxx)
+target_include_directories(TestCloudFiles SYSTEM PRIVATE "${PCL_INCLUDE_DIR}")
+target_include_directories(TestCloudFiles PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_link_libraries(TestCloudFiles PRIVATE vtkcsgFiles vtkCSG::FiltersCSGTree csgTreeKernel
+  "${PCL_FILTERS_LIBRARY}" "${PCL_IO_LIBRARY}" "${PCL_COMMON_LIBRARY}" Eigen3::Eigen Boost::headers)
+add_test(NAME CLI.CloudFilesAgainstPCLCropBox
+  COMMAND TestCloudFiles "${shared_data}/pointclouds/pcl/office1.pcd"
+  WORKING_DIRECTORY "${vtkcsg_cli_work}")
+set(crop_keys points_in points_out points_skipped time_s)
+vtkcsg_add_cli_test(CropByScene
+  ARGS crop "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/SceneJSON/difference.csg.json"
+    --points "${vtkcsg_cli_work}/made-binary.pcd" -o cropped.xyz --stats cropped.json
+  STATS cropped.json KEYS ${crop_keys} FILES cropped.xyz REQUIRES CloudFiles)
+vtkcsg_add_cli_test(CropByMesh
+  ARGS crop "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off" --points made-compressed.pcd
+    -o cropped-mesh.pcd --outside --stats cropped-mesh.json
+  STATS cropped-mesh.json KEYS ${crop_keys} FILES cropped-mesh.pcd REQUIRES CloudFiles)
+vtkcsg_add_cli_test(CropForgedPCD
+  ARGS crop "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off" --points forged-points.pcd
+    -o never.pcd FAIL "forged-points.pcd" REQUIRES CloudFiles)
+vtkcsg_add_cli_test(CropOpenMesh
+  ARGS crop open.off --points made-ascii.pcd
+    -o never.pcd FAIL "not closed" REQUIRES CloudFiles)
+vtkcsg_add_cli_test(CropNoPoints
+  ARGS crop "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off" -o never.pcd FAIL "--points")
+set_tests_properties(CLI.CloudFilesAgainstPCLCropBox PROPERTIES FIXTURES_SETUP CloudFiles)

@@ -1,7 +1,9 @@
 # One driver for the module's tests, as VTK's modules do; none compares images.
 # RenderingCore only for vtkCamera and vtkRenderer::ResetCamera, the conventions checked;
-# FiltersCore for the volumes of meshes.
+# FiltersCore for the volumes of meshes; FiltersModeling and FiltersSources for the point
+# classifier's reference (vtkSelectEnclosedPoints) and solids.
 set(tests
+  TestCSGPointClassifier
   TestCSGReferenceRenderer
   TestCSGTreeDataObject
   TestCSGTreeOptimizer
@@ -29,6 +31,8 @@ target_link_libraries(vtkCSGFiltersCSGTreeCxxTests
     VTK::CommonDataModel
     VTK::CommonMath
     VTK::FiltersCore
+    VTK::FiltersModeling
+    VTK::FiltersSources
     VTK::RenderingCore)
 
 foreach (test IN LISTS tests)

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Point clouds through vtkcsg's cloud I/O and vtkCSGPointClassifier against PCL's own
+// pcl::CropBox: the same points in the same order with the same colours, for clouds written
+// by PCL in ascii, binary and binary_compressed (NaN points among them) and, when the shared
+// data is there, a real depth frame; forged PCD files refused with one message naming them.
+#include "vtkcsgCloudIO.h"
+#include "vtkcsgCommands.h"
+#include "vtkcsgMessages.h"
+
+#include "vtkCSGPointClassifier.h"
+#include "vtkCSGTree.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include "csgScene.h"
+#include "csgTestRandom.h"
+
+#include <pcl/filters/crop_box.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <random>
+
+namespace
+{
+int failures = 0;
+
+void Check(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << std::endl;
+    ++failures;
+  }
+}
+
+const Eigen::Vector4f BoxMin(-0.6f, -0.5f, 0.5f, 1.0f), BoxMax(0.7f, 0.8f, 2.5f, 1.0f);
+
+vtkSmartPointer<vtkCSGTree> BoxTree()
+{
+  csg::Scene scene;
+  scene.AddLeaf(scene.AddPrimitive(csg::MakeBox(
+    csg::Vec3(BoxMin[0], BoxMin[1], BoxMin[2]), csg::Vec3(BoxMax[0], BoxMax[1], BoxMax[2]))));
+  scene.Root = 0;
+  scene.Finalize();
+  auto tree = vtkSmartPointer<vtkCSGTree>::New();
+  tree->SetScene(std::move(scene));
+  return tree;
+}
+
+/** Crops `path` through vtkcsg into `out` and compares with pcl::CropBox on PCL's reading. */
+void CompareWithCropBox(
+  const std::string& path, const std::string& out, vtkcsg::MessageWindow* messages)
+{
+  vtkSmartPointer<vtkPolyData> cloud = vtkcsg::ReadCloud(path, messages);
+  vtkNew<vtkCSGPointClassifier> classifier;
+  classifier->SetInputData(cloud);
+  classifier->SetSolidData(BoxTree());
+  classifier->Update();
+  vtkPolyData* kept = classifier->GetOutput();
+  kept->GetFieldData()->AddArray(cloud->GetFieldData()->GetAbstractArray("PCDData"));
+  vtkcsg::WriteCloud(kept, out, messages);
+
+  pcl::PointCloud<pcl::PointXYZRGB>::Ptr source(new pcl::PointCloud<pcl::PointXYZRGB>);
+  pcl::PointCloud<pcl::PointXYZRGB> expected, written;
+  pcl::io::loadPCDFile(path, *source);
+  pcl::io::loadPCDFile(out, written);
+  pcl::CropBox<pcl::PointXYZRGB> crop;
+  crop.setMin(BoxMin);
+  crop.setMax(BoxMax);
+  crop.setInputCloud(source);
+  crop.filter(expected);
+  bool same = expected.size() == written.size() && !expected.empty();
+  for (size_t i = 0; same && i < expected.size(); ++i)
+  {
+    const pcl::PointXYZRGB &a = expected[i], &b = written[i];
+    same = a.x == b.x && a.y == b.y && a.z == b.z && a.rgba == b.rgba;
+  }
+  std::cout << path << ": " << written.size() << " of " << source->size() << " points kept\n";
+  Check(same,
+    path + ": " + std::to_string(written.size()) + " points kept, pcl::CropBox keeps " +
+      std::to_string(expected.size()) + " (the same points and colours, in order)");
+}
+
+/** A file with `text` is refused, the message naming it and containing `why`. */
+void Refused(const std::string& name, const std::string& text, const std::string& why,
+  vtkcsg::MessageWindow* messages)
+{
+  std::ofstream(name, std::ios::binary) << text;
+  try
+  {
+    vtkcsg::ReadCloud(name, messages);
+    Check(false, name + " was read");
+  }
+  catch (const vtkcsg::Error& error)
+  {
+    const std::string message = error.what();
+    Check(message.find(name) != std::string::npos && message.find(why) != std::string::npos,
+      name + ": " + message + " (expected '" + why + "')");
+  }
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkcsg::MessageWindow* messages = vtkcsg::MessageWindow::Install();
+  // A cloud written by PCL in its three DATA kinds, with NaN points.
+  pcl::PointCloud<pcl::PointXYZRGB> made;
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 5000; ++i)
+  {
+    pcl::PointXYZRGB p;
+    p.x = static_cast<float>(csgtest::Uniform(rng, -1, 1));
+    p.y = i % 97 == 0 ? std::numeric_limits<float>::quiet_NaN()
+                      : static_cast<float>(csgtest::Uniform(rng, -1, 1));
+    p.z = static_cast<float>(csgtest::Uniform(rng, 0, 3));
+    p.rgba = static_cast<uint32_t>(rng());
+    made.push_back(p);
+  }
+  made.is_dense = false;
+  pcl::io::savePCDFileASCII("made-ascii.pcd", made);
+  pcl::io::savePCDFileBinary("made-binary.pcd", made);
+  pcl::io::savePCDFileBinaryCompressed("made-compressed.pcd", made);
+  for (const char* kind : { "ascii", "binary", "compressed" })
+  {
+    CompareWithCropBox(
+      std::string("made-") + kind + ".pcd", std::string("kept-") + kind + ".pcd", messages);
+  }
+  // A real depth frame (rgb, 640 x 480, NaN where no depth), when the shared data is there.
+  if (argc > 1 && std::ifstream(argv[1]))
+  {
+    CompareWithCropBox(argv[1], "kept-frame.pcd", messages);
+  }
+  else
+  {
+    std::cout << "no depth frame given or found: only PCL-written clouds checked" << std::endl;
+  }
+
+  const std::string header = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  Refused("forged-points.pcd",
+    header + "WIDTH 99999999\nHEIGHT 1\nPOINTS 99999999\nDATA binary\n" + std::string(24, '\0'),
+    "binary body holds 24 bytes", messages);
+  Refused("forged-size.pcd", header + "WIDTH 2\nHEIGHT 1\nPOINTS 3\nDATA ascii\n", "WIDTH x HEIGHT",
+    messages);
+  std::string compressed = header + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA binary_compressed\n";
+  const uint32_t sizes[2] = { 1000000, 24 };
+  compressed.append(reinterpret_cast<const char*>(sizes), sizeof sizes);
+  Refused("forged-compressed.pcd", compressed + "abc", "compressed block claims", messages);
+  Refused("no-z.pcd",
+    "FIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2\n",
+    "no field 'z'", messages);
+  Refused("bad-number.pcd", header + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 two 3\n",
+    "not a number", messages);
+  Refused("short-ascii.pcd", header + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n",
+    "holds 1 of the 2 points", messages);
+  Refused("bad-size.pcd",
+    "FIELDS x y z\nSIZE 4 3 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n"
+    "DATA ascii\n1 2 3\n",
+    "SIZE of field 'y'", messages);
+  Refused(
+    "no-data.pcd", header + "WIDTH 1\nHEIGHT 1\nPOINTS 1\n", "before its DATA line", messages);
+  Refused("order.pcd", "SIZE 4 4 4\nFIELDS x y z\n", "where FIELDS belongs", messages);
+  Refused("empty.xyz", "", "no points read", messages);
+  std::printf("TestCloudFiles: %d failed\n", failures);
+  return failures == 0 ? 0 : 1;
+}
