@@ -3,9 +3,9 @@
 # as asked, each on its own corpus (build-asan/Testing/Fuzz/Corpus/<name>, seeded from
 # Testing/Data/Fuzz/<name>); a crash leaves crash-* beside the corpus and stops that target.
 #   Scripts/fuzz.sh [--seconds S | --runs N] [-flag=value...] [NAME...]
-# names: Expression Boolean SceneJSON OpenSCAD Cameras MeshFile (default all); -flag=value goes
-# to libFuzzer as it is, e.g. -entropic=0, whose scheduling costs the Boolean target more than
-# half its time (its many rare features), or -fork=2.
+# names: Expression Boolean SceneJSON OpenSCAD Cameras MeshFile CloudFile (default all);
+# -flag=value goes to libFuzzer as it is, e.g. -entropic=0, whose scheduling costs the Boolean
+# target more than half its time (its many rare features), or -fork=2.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,7 +21,7 @@ while (($#)); do
     *) names+=("$1"); shift ;;
   esac
 done
-((${#names[@]})) || names=(Expression Boolean SceneJSON OpenSCAD Cameras MeshFile)
+((${#names[@]})) || names=(Expression Boolean SceneJSON OpenSCAD Cameras MeshFile CloudFile)
 
 # As in Scripts/test-sanitizers.sh: any UBSan report is fatal, third-party ones suppressed.
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=${root}/Testing/Sanitizers/ubsan.supp"

@@ -41,3 +41,17 @@ elseif (BUILD_TESTING)
   vtkcsg_add_skipped_test(Benchmarks.RayTracingSmoke "xvfb-run not found: GLX needs an X server")
 endif ()
 vtkcsg_label_tests(gl)
+
+# Point clouds cropped by CSG solids against pcl::CropBox and pcl::CropHull (a program too).
+find_path(PCL_INCLUDE_DIR pcl/io/pcd_io.h PATH_SUFFIXES pcl-1.13 REQUIRED)
+find_library(PCL_FILTERS_LIBRARY pcl_filters REQUIRED)
+find_library(PCL_IO_LIBRARY pcl_io REQUIRED)
+find_library(PCL_COMMON_LIBRARY pcl_common REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_executable(csgCropBenchmark csgCropBenchmark.cxx)
+target_include_directories(csgCropBenchmark SYSTEM PRIVATE "${PCL_INCLUDE_DIR}")
+target_include_directories(csgCropBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_link_libraries(csgCropBenchmark PRIVATE csgTreeKernel "${PCL_FILTERS_LIBRARY}"
+  "${PCL_IO_LIBRARY}" "${PCL_COMMON_LIBRARY}" Eigen3::Eigen)
+target_compile_definitions(csgCropBenchmark PRIVATE VTKCSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VTKCSG_BINARY_DIR="${PROJECT_BINARY_DIR}")

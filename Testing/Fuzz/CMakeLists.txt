@@ -28,7 +28,8 @@ set(fuzz_libraries_SceneJSON csgTreeKernel)
 set(fuzz_libraries_OpenSCAD csgTreeKernel)
 set(fuzz_libraries_Cameras csgVisualHullKernel)
 set(fuzz_libraries_MeshFile vtkcsgFiles vtkCSG::FiltersBoolean)
-foreach (name IN ITEMS Expression Boolean SceneJSON OpenSCAD Cameras MeshFile)
+set(fuzz_libraries_CloudFile vtkcsgFiles vtkCSG::FiltersCSGTree csgTreeKernel)
+foreach (name IN ITEMS Expression Boolean SceneJSON OpenSCAD Cameras MeshFile CloudFile)
   add_executable(csgFuzz${name} csgFuzz${name}.cxx)
   target_compile_options(csgFuzz${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(csgFuzz${name} PRIVATE -fsanitize=fuzzer)
@@ -45,5 +46,5 @@ endforeach ()
 target_include_directories(csgFuzzBoolean PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Boolean/Kernel/Testing")
 # VTK's XML readers leak on some malformed files: suppressed by the reader's name, which needs
 # full stacks (Testing/Sanitizers/lsan.supp).
-set_tests_properties(Fuzz.MeshFile PROPERTIES ENVIRONMENT
+set_tests_properties(Fuzz.MeshFile Fuzz.CloudFile PROPERTIES ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/Testing/Sanitizers/lsan.supp:fast_unwind_on_malloc=0")

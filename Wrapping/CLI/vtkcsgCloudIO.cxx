@@ -10,6 +10,9 @@
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkOutputWindow.h"
+#include "vtkPLYReader.h"
+#include "vtkPLYWriter.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -256,7 +259,16 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
     }
   }
   vtkDataArray* kind = cloud->GetFieldData()->GetArray("PCDData");
-  const int how = kind ? static_cast<int>(kind->GetComponent(0, 0)) : 2;
+  int how = kind ? static_cast<int>(kind->GetComponent(0, 0)) : 2;
+  if (how == 1 &&
+    ReadsAsPCDHeaderLine(std::string(pcd.data.begin(),
+      pcd.data.begin() + static_cast<std::ptrdiff_t>(std::min<size_t>(pcd.data.size(), 4096)))))
+  {
+    vtkGenericWarningMacro(
+      "'" << path << "': the first points' bytes would read as a PCD header line: written "
+          << "binary_compressed instead of binary");
+    how = 2;
+  }
   pcl::PCDWriter writer;
   const int written = how == 0 ? writer.writeASCII(path, pcd)
     : how == 1                 ? writer.writeBinary(path, pcd)
@@ -271,7 +283,7 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
 bool IsCloudFileName(const std::string& path)
 {
   const std::string extension = Extension(path);
-  return extension == "pcd" || extension == "vtp" || extension == "xyz";
+  return extension == "pcd" || extension == "ply" || extension == "vtp" || extension == "xyz";
 }
 
 vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path, MessageWindow* messages)
@@ -286,14 +298,15 @@ vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path, MessageWindow* m
   {
     cloud = ReadPCD(path);
   }
-  else if (extension == "vtp")
+  else if (extension == "ply" || extension == "vtp")
   {
-    const std::string problem = CheckVTPFile(path);
+    const std::string problem = extension == "ply" ? CheckPLYFile(path) : CheckVTPFile(path);
     if (!problem.empty())
     {
       Fail(path, problem);
     }
-    cloud = ReadWith<vtkXMLPolyDataReader>(path, messages);
+    cloud = extension == "ply" ? ReadWith<vtkPLYReader>(path, messages)
+                               : ReadWith<vtkXMLPolyDataReader>(path, messages);
   }
   else if (extension == "xyz")
   {
@@ -301,7 +314,7 @@ vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path, MessageWindow* m
   }
   else
   {
-    Fail(path, "unknown point cloud extension (use .pcd .vtp or .xyz)");
+    Fail(path, "unknown point cloud extension (use .pcd .ply .vtp or .xyz)");
   }
   if (!cloud || cloud->GetNumberOfPoints() == 0)
   {
@@ -316,6 +329,15 @@ void WriteCloud(vtkPolyData* cloud, const std::string& path, MessageWindow* mess
   if (extension == "pcd")
   {
     WritePCD(cloud, path);
+  }
+  else if (extension == "ply")
+  {
+    // vtkPLYReader's colours (RGB) and normals come back; other arrays do not fit PLY's
+    // writer.
+    vtkNew<vtkPLYWriter> writer;
+    writer->SetFileTypeToBinary();
+    writer->SetArrayName("RGB");
+    WriteWith(cloud, path, messages, writer.Get());
   }
   else if (extension == "vtp")
   {
@@ -334,7 +356,7 @@ void WriteCloud(vtkPolyData* cloud, const std::string& path, MessageWindow* mess
   }
   else
   {
-    Fail(path, "unknown point cloud extension (use .pcd .vtp or .xyz)");
+    Fail(path, "unknown point cloud extension (use .pcd .ply .vtp or .xyz)");
   }
 }
 }

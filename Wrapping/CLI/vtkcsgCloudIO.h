@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Point clouds in and out of files, chosen by extension: .pcd through PCL (ascii, binary and
-// binary_compressed, every field kept as a point data array of its type and count), .vtp
-// (every array), .xyz (one "x y z" line per point).
+// binary_compressed, every field kept as a point data array of its type and count), .ply
+// (through VTK: coordinates, normals, colours), .vtp (every array), .xyz (one "x y z" line
+// per point).
 #ifndef vtkcsgCloudIO_h
 #define vtkcsgCloudIO_h
 

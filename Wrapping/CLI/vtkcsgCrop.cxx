@@ -36,7 +36,8 @@ void PrintUsage(std::ostream& os)
         "OpenSCAD .csg; its primitives decide, the tree pruned per block of points) or a\n"
         "closed mesh (.ply .stl .obj .vtp .off; its exact winding number decides). Points\n"
         "with a NaN coordinate are skipped. Clouds are .pcd (ascii, binary or\n"
-        "binary_compressed, every field kept; written back as read), .vtp or .xyz.\n"
+        "binary_compressed, every field kept; written back as read), .ply (coordinates,\n"
+        "normals and colours), .vtp or .xyz.\n"
         "\n"
         "  --points IN             the cloud\n"
         "  -o, --output OUT        the points kept\n"
@@ -81,7 +82,8 @@ bool ParseArguments(int argc, char* argv[], CropArguments& args)
   {
     if (!IsCloudFileName(*cloud))
     {
-      throw UsageError("'" + *cloud + "': unknown point cloud extension (use .pcd .vtp or .xyz)");
+      throw UsageError(
+        "'" + *cloud + "': unknown point cloud extension (use .pcd .ply .vtp or .xyz)");
     }
   }
   return true;
@@ -131,6 +133,7 @@ int RunCrop(int argc, char* argv[])
     kept->GetFieldData()->AddArray(kind);
   }
   WriteCloud(kept, args.Output, messages);
+  messages->ThrowIfError("'" + args.Output + "'"); // and prints the writer's warnings
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
 
   nlohmann::json stats;

@@ -43,6 +43,10 @@ std::string CheckVTPFile(const std::string& path);
  * file that unpacks to exactly the points' bytes.
  */
 std::string CheckPCDFile(const std::string& path);
+
+/** Whether PCL's reader would take a line at the start of `bytes`, a PCD's binary body, for
+ * one more header line (its header loop goes on after DATA). */
+bool ReadsAsPCDHeaderLine(const std::string& bytes);
 }
 
 #endif

@@ -3,6 +3,7 @@
 // before it looks at the body, and trusts the compressed block's sizes.
 #include "vtkcsgMeshFileCheck.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -195,6 +196,32 @@ std::string CheckAsciiBody(std::istream& in, const Header& h)
 }
 }
 
+bool ReadsAsPCDHeaderLine(const std::string& bytes)
+{
+  // PCL's header loop goes on after DATA: past empty lines, comments and VERSION, it acts on
+  // a line whose first word starts with another keyword (PCL compares prefixes).
+  for (size_t begin = 0; begin < bytes.size();)
+  {
+    const size_t end = std::min(bytes.find('\n', begin), bytes.size());
+    const size_t first = bytes.find_first_not_of(" \t\r\v\f", begin);
+    begin = end + 1;
+    if (first >= end || bytes[first] == '#' || bytes.compare(first, 7, "VERSION") == 0)
+    {
+      continue;
+    }
+    for (const char* keyword : { "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT",
+           "VIEWPOINT", "POINTS", "DATA" })
+    {
+      if (bytes.compare(first, std::strlen(keyword), keyword) == 0)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  return false;
+}
+
 std::string CheckPCDFile(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -272,6 +299,17 @@ std::string CheckPCDFile(const std::string& path)
   if (h.Data == "ascii")
   {
     return CheckAsciiBody(in, h);
+  }
+  if (h.Data != "ascii")
+  {
+    std::string start(static_cast<size_t>(std::min<uint64_t>(left, MaximumHeaderLine)), '\0');
+    in.read(&start[0], static_cast<std::streamsize>(start.size()));
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(body));
+    if (ReadsAsPCDHeaderLine(start))
+    {
+      return "its binary body begins like a header line, which PCL would read as one";
+    }
   }
   if (h.Data == "binary")
   {

@@ -1,14 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The VTP check of vtkcsgMeshFileCheck.h: the XML parsed by VTK's own parser (expat), its
-// DataArray declarations checked before vtkXMLPolyDataReader acts on them.
+// DataArray declarations and the headers of their compressed data checked before
+// vtkXMLPolyDataReader acts on them.
 #include "vtkcsgMeshFileCheck.h"
 
+#include "vtkBase64Utilities.h"
+#include "vtkByteSwap.h"
 #include "vtkNew.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <string>
 
 namespace vtkcsg
@@ -38,10 +43,122 @@ bool Count(const char* text, uint64_t& value)
   return true;
 }
 
-std::string CheckElement(vtkXMLDataElement* element)
+/** Where a file's binary data lies and how its blocks are headed. */
+struct Layout
+{
+  std::string Path;
+  uint64_t FileSize = 0;
+  int64_t Appended = -1; // the appended data's first byte, -1 without any
+  bool Base64Appended = false;
+  bool Compressed = false;
+  bool BigEndian = false;
+  uint64_t Word = 4; // header_type UInt32 or UInt64
+};
+
+/** The first header word of a block at `text` (base64 when `base64`), of `available` bytes. */
+bool FirstWord(
+  const Layout& layout, const unsigned char* text, size_t available, bool base64, uint64_t& word)
+{
+  unsigned char bytes[9] = { 0 };
+  if (base64)
+  {
+    const size_t encoded = 4 * ((layout.Word + 2) / 3);
+    if (available < encoded ||
+      vtkBase64Utilities::DecodeSafely(text, encoded, bytes, sizeof bytes) < layout.Word)
+    {
+      return false;
+    }
+  }
+  else if (available < layout.Word)
+  {
+    return false;
+  }
+  else
+  {
+    std::memcpy(bytes, text, layout.Word);
+  }
+  if (layout.Word == 4)
+  {
+    uint32_t w;
+    std::memcpy(&w, bytes, 4);
+    layout.BigEndian ? vtkByteSwap::Swap4BE(&w) : vtkByteSwap::Swap4LE(&w);
+    word = w;
+  }
+  else
+  {
+    uint64_t w;
+    std::memcpy(&w, bytes, 8);
+    layout.BigEndian ? vtkByteSwap::Swap8BE(&w) : vtkByteSwap::Swap8LE(&w);
+    word = w;
+  }
+  return true;
+}
+
+/**
+ * A compressed array's data starts with its block count, then two sizes and one compressed
+ * size per block: vtkXMLDataParser sizes a table by that count before it reads the table, so
+ * the table must fit in what the file holds there.
+ */
+std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* array)
+{
+  const char* format = array->GetAttribute("format");
+  const std::string kind = format ? format : "";
+  std::string bytes;
+  bool base64 = true;
+  if (kind == "appended")
+  {
+    uint64_t offset = 0;
+    if (layout.Appended < 0 || !Count(array->GetAttribute("offset"), offset) ||
+      static_cast<uint64_t>(layout.Appended) + offset > layout.FileSize)
+    {
+      return "an appended DataArray's offset lies outside the file";
+    }
+    const uint64_t at = static_cast<uint64_t>(layout.Appended) + offset;
+    bytes.resize(static_cast<size_t>(std::min<uint64_t>(layout.FileSize - at, 16)));
+    std::ifstream in(layout.Path, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(at));
+    in.read(&bytes[0], static_cast<std::streamsize>(bytes.size()));
+    base64 = layout.Base64Appended;
+    const uint64_t left = layout.FileSize - at;
+    uint64_t blocks = 0;
+    if (!FirstWord(layout, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+          base64, blocks) ||
+      (3 + blocks) * layout.Word > (base64 ? left / 4 * 3 : left))
+    {
+      return "a compressed DataArray's header counts more blocks than the file holds";
+    }
+    return std::string();
+  }
+  if (kind != "binary")
+  {
+    return std::string();
+  }
+  std::string text = array->GetCharacterData() ? array->GetCharacterData() : "";
+  text.erase(0, text.find_first_not_of(" \t\r\n"));
+  uint64_t blocks = 0;
+  if (!FirstWord(
+        layout, reinterpret_cast<const unsigned char*>(text.data()), text.size(), true, blocks) ||
+    (3 + blocks) * layout.Word > text.size() / 4 * 3)
+  {
+    return "a compressed DataArray's header counts more blocks than its data holds";
+  }
+  return std::string();
+}
+
+std::string CheckElement(const Layout& layout, vtkXMLDataElement* element)
 {
   if (std::string(element->GetName() ? element->GetName() : "") == "DataArray")
   {
+    // vtkXMLReader reads on with no array for a type it does not know.
+    int type = 0;
+    if (!element->GetWordTypeAttribute("type", type))
+    {
+      const char* name = element->GetAttribute("Name");
+      const char* declared = element->GetAttribute("type");
+      return "DataArray" + (name ? " '" + std::string(name) + "'" : std::string()) +
+        " has type \"" + std::string(declared ? declared : "").substr(0, 24) +
+        "\", not one of VTK's";
+    }
     const char* components = element->GetAttribute("NumberOfComponents");
     uint64_t count;
     if (components && (!Count(components, count) || count < 1 || count > MaxComponents))
@@ -52,10 +169,18 @@ std::string CheckElement(vtkXMLDataElement* element)
         (std::string(components).size() > 24 ? "..." : "") + "\" (a count from 1 to " +
         std::to_string(MaxComponents) + " is expected)";
     }
+    if (layout.Compressed)
+    {
+      const std::string problem = CheckCompressionHeader(layout, element);
+      if (!problem.empty())
+      {
+        return problem;
+      }
+    }
   }
   for (int k = 0; k < element->GetNumberOfNestedElements(); ++k)
   {
-    const std::string problem = CheckElement(element->GetNestedElement(k));
+    const std::string problem = CheckElement(layout, element->GetNestedElement(k));
     if (!problem.empty())
     {
       return problem;
@@ -74,6 +199,22 @@ std::string CheckVTPFile(const std::string& path)
   {
     return std::string();
   }
-  return CheckElement(parser->GetRootElement());
+  vtkXMLDataElement* root = parser->GetRootElement();
+  Layout layout;
+  layout.Path = path;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  layout.FileSize = static_cast<uint64_t>(in.tellg());
+  layout.Compressed = root->GetAttribute("compressor") != nullptr;
+  const char* order = root->GetAttribute("byte_order");
+  layout.BigEndian = order && std::string(order) == "BigEndian";
+  const char* header = root->GetAttribute("header_type");
+  layout.Word = header && std::string(header) == "UInt64" ? 8 : 4;
+  if (vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData"))
+  {
+    layout.Appended = parser->GetAppendedDataPosition();
+    const char* encoding = appended->GetAttribute("encoding");
+    layout.Base64Appended = encoding && std::string(encoding) == "base64";
+  }
+  return CheckElement(layout, root);
 }
 }

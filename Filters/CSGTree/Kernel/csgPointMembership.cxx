@@ -18,6 +18,8 @@ namespace
 // Blocks of at most this many points run their pruned program point by point: enough to
 // pay for the split and the pruning, few enough for a box that prunes well.
 constexpr size_t BlockPoints = 128;
+// A program this short (one test, perhaps complemented) runs on every point without a split.
+constexpr size_t DirectProgram = 2;
 
 enum class Op : uint8_t
 {
@@ -198,12 +200,17 @@ Program Compile(const Scene& scene)
   return program;
 }
 
-bool Run(const Scene& scene, const Program& program, const Vec3& p, std::vector<uint8_t>& stack,
-  int64_t& tests)
+bool Evaluate(const Scene& scene, const Program& program, const Vec3& p,
+  std::vector<uint8_t>& stack, int64_t& tests)
 {
   if (program.Code.empty())
   {
     return program.Value;
+  }
+  if (program.Code.size() == 1)
+  {
+    ++tests;
+    return PrimitiveContains(scene.Primitives[program.Code[0].Primitive], p);
   }
   stack.clear();
   for (const Instruction& in : program.Code)
@@ -251,6 +258,22 @@ struct Classifier
   std::atomic<int64_t> Blocks{ 0 };
   std::atomic<int64_t> Tests{ 0 };
 
+  /** The points of [begin, end), one by one, by `program`: a block. */
+  void Run(int32_t* begin, int32_t* end, const Program& program)
+  {
+    thread_local std::vector<uint8_t> stack;
+    int64_t tests = 0;
+    for (const int32_t* i = begin; i != end; ++i)
+    {
+      this->Classes[*i] = Evaluate(this->Scene_, program, this->Points[*i], stack, tests)
+        ? PointClass::Inside
+        : PointClass::Outside;
+    }
+    this->Tests += tests;
+    this->Blocks += 1;
+    this->Done += end - begin;
+  }
+
   void Classify(int32_t* begin, int32_t* end, const Box& box, const Program& parent)
   {
     if (this->Abort)
@@ -263,17 +286,16 @@ struct Classifier
     const size_t count = static_cast<size_t>(end - begin);
     if (program.Code.empty() || count <= BlockPoints)
     {
-      thread_local std::vector<uint8_t> stack;
-      int64_t tests = 0;
-      for (const int32_t* i = begin; i != end; ++i)
-      {
-        this->Classes[*i] = Run(this->Scene_, program, this->Points[*i], stack, tests)
-          ? PointClass::Inside
-          : PointClass::Outside;
-      }
-      this->Tests += tests;
-      this->Blocks += 1;
-      this->Done += static_cast<int64_t>(count);
+      this->Run(begin, end, program);
+      return;
+    }
+    if (program.Code.size() <= DirectProgram)
+    {
+      // Nothing left to prune but the test itself, cheaper than a split.
+      tbb::parallel_for(tbb::blocked_range<int32_t*>(begin, end, BlockPoints),
+        [&](const tbb::blocked_range<int32_t*>& range) {
+          this->Run(range.begin(), range.end(), program);
+        });
       return;
     }
     const Vec3 extent = box.hi - box.lo;

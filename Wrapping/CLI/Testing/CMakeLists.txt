@@ -332,14 +332,22 @@ vtkcsg_add_cli_test(ViewsNoCount ARGS views sphere --size 32x32 -o bad-views FAI
 # Files that crashed or hung VTK 9.1's readers or the OFF reader (found by Fuzz.MutateInputs
 # and the MeshFile fuzz target: forged counts, truncated bodies, a face element without its
 # index list, NUL bytes, a last line without its newline, an element without properties, an
-# OBJ texture index without texture coordinates, a VTP array of billions of components): each is
-# refused in one line naming it, and nothing is written.
+# OBJ texture index without texture coordinates, a VTP array of billions of components, a VTP
+# compressed block count beyond the file, a VTP array of an unknown type; and, found by the
+# CloudFile target, a PCD body PCL would read as a header line): each is refused in one line
+# naming it, and nothing is written. Point clouds go through crop, meshes through boolean.
 file(GLOB vtkcsg_reader_regressions CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/Regressions/*")
 foreach (file IN LISTS vtkcsg_reader_regressions)
   get_filename_component(name "${file}" NAME_WE)
-  vtkcsg_add_cli_test(Refuses.${name}
-    ARGS boolean -e "0 | 1" -o "refused-${name}.ply" "${file}" tetrahedron.off
-    FAIL "${name}" FILES "refused-${name}.ply")
+  if (file MATCHES "[.]pcd$")
+    vtkcsg_add_cli_test(Refuses.${name}
+      ARGS crop tetrahedron.off --points "${file}" -o "refused-${name}.pcd"
+      FAIL "${name}" FILES "refused-${name}.pcd")
+  else ()
+    vtkcsg_add_cli_test(Refuses.${name}
+      ARGS boolean -e "0 | 1" -o "refused-${name}.ply" "${file}" tetrahedron.off
+      FAIL "${name}" FILES "refused-${name}.ply")
+  endif ()
 endforeach ()
 
 # vtk for all; the ones that draw with OpenGL carry gl too (set above).

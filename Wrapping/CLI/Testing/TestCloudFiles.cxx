@@ -2,7 +2,8 @@
 // Point clouds through vtkcsg's cloud I/O and vtkCSGPointClassifier against PCL's own
 // pcl::CropBox: the same points in the same order with the same colours, for clouds written
 // by PCL in ascii, binary and binary_compressed (NaN points among them) and, when the shared
-// data is there, a real depth frame; forged PCD files refused with one message naming them.
+// data is there, a real depth frame; the kept points through .ply, .vtp and .xyz and back;
+// forged PCD files refused with one message naming them.
 #include "vtkcsgCloudIO.h"
 #include "vtkcsgCommands.h"
 #include "vtkcsgMessages.h"
@@ -80,6 +81,21 @@ void CompareWithCropBox(
   {
     const pcl::PointXYZRGB &a = expected[i], &b = written[i];
     same = a.x == b.x && a.y == b.y && a.z == b.z && a.rgba == b.rgba;
+  }
+  // The same points through .ply, .vtp and .xyz.
+  for (const char* extension : { ".ply", ".vtp", ".xyz" })
+  {
+    vtkcsg::WriteCloud(kept, out + extension, messages);
+    vtkSmartPointer<vtkPolyData> back = vtkcsg::ReadCloud(out + extension, messages);
+    bool equal = back->GetNumberOfPoints() == kept->GetNumberOfPoints();
+    for (vtkIdType i = 0; equal && i < back->GetNumberOfPoints(); ++i)
+    {
+      double p[3], q[3];
+      back->GetPoint(i, p);
+      kept->GetPoint(i, q);
+      equal = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+    }
+    Check(equal, out + extension + ": the kept points read back as written");
   }
   std::cout << path << ": " << written.size() << " of " << source->size() << " points kept\n";
   Check(same,
