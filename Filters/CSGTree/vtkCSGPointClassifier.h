@@ -18,6 +18,9 @@
  * extracted, `Inside` 0. Field data: `PointsInside`, `PointsOutside`,
  * `PointsSkipped` and `Seconds`.
  *
+ * In parallel, each piece of the points is classified against the whole solid:
+ * input 1 is asked for all of it on every rank.
+ *
  * Progress events come from the thread that runs RequestData; setting
  * AbortExecute stops the work and leaves the output empty. A solid that is
  * neither, or a mesh the boolean would refuse, is reported with vtkErrorMacro
@@ -74,6 +77,8 @@ protected:
   ~vtkCSGPointClassifier() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

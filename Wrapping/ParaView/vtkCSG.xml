@@ -210,6 +210,53 @@
       </IntVectorProperty>
     </SourceProxy>
 
+    <SourceProxy name="CSGPointClassifier" class="vtkCSGPointClassifier" label="CSG Crop Points">
+      <Documentation short_help="The points of a point set inside a CSG tree or a closed mesh."
+                     long_help="Keeps the points inside (or outside) a solid: a CSG tree, or a closed surface decided by its exact winding number.">
+        The tree's primitives decide, the tree pruned per block of nearby points; a closed,
+        consistently oriented surface is decided by the boolean kernel's exact winding number.
+        Points with a NaN coordinate are skipped. Field data: PointsInside, PointsOutside,
+        PointsSkipped, Seconds.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Documentation>The points.</Documentation>
+      </InputProperty>
+      <InputProperty name="Solid" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <Documentation>The solid: a CSG tree or a closed surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="ExtractPoints" command="SetExtractPoints" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Only the points on one side; off: every point with an Inside array.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="InsideOut" command="SetInsideOut" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the points outside instead.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateVertices" command="SetGenerateVertices" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>A vertex cell per output point, so that the cloud renders.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Worker threads (0: all); the output does not depend on it.</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+
     <SourceProxy name="CSGReferenceRender" class="vtkCSGReferenceRenderer" label="CSG Reference Render">
       <Documentation short_help="Ray traces a CSG tree on the CPU into id, depth and colour images."
                      long_help="The CPU reference of the GPU ray tracer: one ray per pixel.">

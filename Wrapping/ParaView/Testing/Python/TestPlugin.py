@@ -1,6 +1,6 @@
 """Loads the vtkCSG plugin into pvbatch and runs every proxy: booleans of two spheres against
-the lens formula and inclusion-exclusion, scene files with known volumes, the paper scenes
-through the optimizer and CSG To Mesh, each mesh closed.
+the lens formula and inclusion-exclusion, scene files with known volumes, points cropped by a
+scene, the paper scenes through the optimizer and CSG To Mesh, each mesh closed.
 
     pvbatch TestPlugin.py PLUGIN RESULTS.json [REFERENCE.json]
 
@@ -91,6 +91,23 @@ for name, (text, expected) in scenes.items():
         volume = measure(f"{name}{' optimized' if optimized else ''}", simple.CSGToMesh(Input=tree))
         if abs(volume - expected) > 1e-9:
             failures.append(f"{name}: volume {volume}, not {expected}")
+
+# CSG Crop Points: the points of a sphere's surface in the box minus the bar, counted
+# independently from the solid's definition (every rank holds the whole tree).
+bar = simple.OpenDataFile(os.path.join(directory, "bar.csg.json"))
+surface = simple.Sphere(Center=[1, 1, 1], Radius=0.9, ThetaResolution=40, PhiResolution=40)
+kept = simple.CSGCropPoints(Input=surface, Solid=bar)
+kept.UpdatePipeline()
+points, cloud = servermanager.Fetch(kept), servermanager.Fetch(surface)
+
+
+def in_bar_solid(p):
+    return all(0 < c < 2 for c in p) and not (0.5 < p[0] < 1.5 and 0.5 < p[1] < 1.5)
+
+
+expected = sum(in_bar_solid(cloud.GetPoint(i)) for i in range(cloud.GetNumberOfPoints()))
+if points.GetNumberOfPoints() != expected or expected == 0:
+    failures.append(f"CSG Crop Points: {points.GetNumberOfPoints()} points kept, {expected} inside")
 
 # The paper scenes, small: the optimizer must not change the solid.
 paper_volumes = {}
