@@ -51,6 +51,7 @@ include(GNUInstallDirs) # relative install destinations for vtk_module_build
 
 # The VTK-free kernel first: the modules below link it.
 add_subdirectory(Filters/Boolean/Kernel)
+add_subdirectory(Filters/Boolean/Volumetric)
 add_subdirectory(Filters/CSGTree/Kernel)
 add_subdirectory(Filters/VisualHull/Kernel)
 add_subdirectory(Rendering/CSG/Kernel)

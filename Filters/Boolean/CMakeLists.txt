@@ -6,4 +6,5 @@ vtk_module_add_module(vtkCSG::FiltersBoolean
 vtk_module_link(vtkCSG::FiltersBoolean
   PRIVATE
     csgKernel
+    csgVolumetricKernel
     vtkCSGDataConversion)

@@ -21,6 +21,7 @@
 
 #include "csgBooleanFunction.h"
 #include "csgNaryBoolean.h"
+#include "csgVolumetricBoolean.h"
 
 #include <cmath>
 #include <memory>
@@ -42,7 +43,7 @@ void ConvertResult(const csg::NaryBooleanResult& result,
   {
     const vtkCSGDataConversion::FacetCells& cells = facetCells[result.InputIndex[c]];
     const int64_t facet = result.InputCellId[c];
-    inputCellIds[c] = cells.empty() ? facet : cells[facet];
+    inputCellIds[c] = cells.empty() || facet < 0 ? facet : cells[facet];
   }
   vtkCellData* cellData = output->GetCellData();
   vtkCSGDataConversion::AddCellArray<vtkIntArray>(cellData, "InputIndex", result.InputIndex);
@@ -70,6 +71,11 @@ void ConvertResult(const csg::NaryBooleanResult& result,
   AddFieldArray<vtkIdTypeArray>(fieldData, "CollapsedFacets", { s.CollapsedFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesFiltered", { s.PredicatesFiltered });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesExact", { s.PredicatesExact });
+  if (s.VoxelSize > 0)
+  {
+    AddFieldArray<vtkDoubleArray>(fieldData, "VoxelSize", { s.VoxelSize });
+    AddFieldArray<vtkDoubleArray>(fieldData, "ErrorEstimate", { s.ErrorEstimate });
+  }
 }
 }
 
@@ -172,7 +178,13 @@ int vtkNaryBooleanPolyDataFilter::RequestData(vtkInformation* vtkNotUsed(request
   };
 
   this->UpdateProgress(0.0);
-  const csg::NaryBooleanResult result = csg::ComputeNaryBoolean(meshes, *function, options);
+  csg::VolumetricOptions volumetric;
+  volumetric.VoxelSize = this->VoxelSize;
+  volumetric.NumberOfThreads = this->NumberOfThreads;
+  volumetric.Progress = options.Progress;
+  const csg::NaryBooleanResult result = this->Volumetric
+    ? csg::ComputeVolumetricBoolean(meshes, *function, volumetric)
+    : csg::ComputeNaryBoolean(meshes, *function, options);
   if (this->GetAbortExecute())
   {
     vtkDebugMacro("Aborted.");
@@ -198,5 +210,7 @@ void vtkNaryBooleanPolyDataFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exact: " << (this->Exact ? "On" : "Off") << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
+  os << indent << "Volumetric: " << (this->Volumetric ? "On" : "Off") << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "OutputTriangles: " << (this->OutputTriangles ? "On" : "Off") << "\n";
 }

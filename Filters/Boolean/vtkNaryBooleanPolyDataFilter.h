@@ -29,6 +29,13 @@
  * no area once rounded), `PredicatesFiltered` and `PredicatesExact` (side tests the
  * floating-point filter decided, and those it left to integer arithmetic).
  *
+ * With Volumetric on, the inputs need not be closed or free of self-intersections:
+ * the same function is evaluated on OpenVDB level sets of VoxelSize (0: the joint
+ * box's diagonal over 256) and their zero crossing meshed (csgVolumetricBoolean.h),
+ * an approximation with its voxel stated: field data `VoxelSize` and `ErrorEstimate`
+ * (half a voxel's diagonal); `InputIndex` is the input whose surface is nearest and
+ * `InputCellId` is -1.
+ *
  * Progress events come from the thread that runs RequestData; setting
  * AbortExecute from an observer stops the kernel and leaves the output empty.
  *
@@ -96,6 +103,22 @@ public:
 
   ///@{
   /**
+   * The volumetric boolean on level sets instead of the exact kernel (default off), for
+   * inputs that one refuses: open, self-intersecting.
+   */
+  vtkSetMacro(Volumetric, bool);
+  vtkGetMacro(Volumetric, bool);
+  vtkBooleanMacro(Volumetric, bool);
+  ///@}
+
+  ///@{
+  /** The voxel of the volumetric boolean in world units (default 0: automatic). */
+  vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /**
    * KD cells with at most this many facets are solved by brute force
    * (default 20).
    */
@@ -130,6 +153,8 @@ protected:
   vtkTypeUInt64 Seed;
   int LeafSize;
   bool OutputTriangles;
+  bool Volumetric = false;
+  double VoxelSize = 0;
 
 private:
   vtkNaryBooleanPolyDataFilter(const vtkNaryBooleanPolyDataFilter&) = delete;

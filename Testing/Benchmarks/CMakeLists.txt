@@ -2,7 +2,8 @@
 # manifold3d runs from the environment Testing/Benchmarks/setup_peers.sh creates.
 find_package(CGAL REQUIRED)
 add_executable(csgBenchmark csgBenchmark.cxx)
-target_link_libraries(csgBenchmark PRIVATE csgKernel csgVisualHullKernel CGAL::CGAL)
+target_link_libraries(csgBenchmark
+  PRIVATE csgKernel csgVolumetricKernel csgVisualHullKernel CGAL::CGAL)
 target_compile_definitions(csgBenchmark PRIVATE VTKCSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The visual hull case: polyhedral hull against OpenVDB voxel carving (a program too).

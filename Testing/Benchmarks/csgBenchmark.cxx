@@ -2,10 +2,12 @@
 // The QuickCSG paper's benchmark cases (§8.1, §8.2) timed against CGAL's corefinement and
 // manifold3d in the same run. A program, not a test:
 //
-//   csgBenchmark [--float [--seed S]] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold]
-//                [CASE...]
+//   csgBenchmark [--float [--seed S] | --volumetric] [--no-cgal] [--cgal-budget SECONDS]
+//                [--no-manifold] [CASE...]
 //
-// vtkcsg's kernel is the exact one unless --float asks for the floating-point one (jittered).
+// vtkcsg's kernel is the exact one unless --float asks for the floating-point one (jittered)
+// or --volumetric for the level sets (OpenVDB, the automatic voxel): run it beside a plain run
+// for the volumetric path's time, memory and volume against the exact one on the same inputs.
 //
 // CGAL evaluates n-ary cases as binary corefinements (as manifold3d's peer script does); a
 // budget per case (60 s by default) stops it between two booleans, its time then a lower bound.
@@ -16,6 +18,7 @@
 #include "csgPaperCases.h"
 #include "csgSilhouetteCone.h"
 #include "csgSyntheticViews.h"
+#include "csgVolumetricBoolean.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -60,8 +63,9 @@ struct Options
   uint64_t Seed = 1;
   bool Cgal = true;
   bool Manifold = true;
-  double CgalBudget = 60; // seconds per case; CGAL's time is a lower bound beyond
-  bool Exact = true;      // false (--float): the floating-point kernel, jittered
+  double CgalBudget = 60;  // seconds per case; CGAL's time is a lower bound beyond
+  bool Exact = true;       // false (--float): the floating-point kernel, jittered
+  bool Volumetric = false; // --volumetric: the level sets instead
 };
 
 struct Case
@@ -581,7 +585,11 @@ int RunCase(const std::string& name, const Options& options)
     const double t = Best(
       [&] {
         const double start = Now();
-        csg::NaryBooleanResult r = csg::ComputeNaryBoolean(c.Paper.Inputs, *f, o);
+        csg::VolumetricOptions v;
+        v.NumberOfThreads = threads;
+        csg::NaryBooleanResult r = options.Volumetric
+          ? csg::ComputeVolumetricBoolean(c.Paper.Inputs, *f, v)
+          : csg::ComputeNaryBoolean(c.Paper.Inputs, *f, o);
         const double elapsed = Now() - start;
         if (elapsed < fastest)
         {
@@ -598,9 +606,17 @@ int RunCase(const std::string& name, const Options& options)
     }
     seconds[threads - 1] = t;
     const csg::NaryBooleanStatistics& s = result.Statistics;
-    std::printf("  vtkcsg %d thread : %8.4f s (topology %.4f, KD+vertices %.4f, facets %.4f), "
-                "%lld errors\n",
-      threads, t, s.TopologySeconds, s.KdVerticesSeconds, s.FacetsSeconds, (long long)s.Errors);
+    if (options.Volumetric)
+    {
+      std::printf("  volumetric %d th : %8.4f s (voxel %.4g, error estimate %.4g)\n", threads, t,
+        s.VoxelSize, s.ErrorEstimate);
+    }
+    else
+    {
+      std::printf("  vtkcsg %d thread : %8.4f s (topology %.4f, KD+vertices %.4f, facets %.4f), "
+                  "%lld errors\n",
+        threads, t, s.TopologySeconds, s.KdVerticesSeconds, s.FacetsSeconds, (long long)s.Errors);
+    }
     if (threads == 2)
     {
       csg::Mesh out;
@@ -686,6 +702,10 @@ int main(int argc, char* argv[])
     {
       options.Exact = arg == "--exact";
     }
+    else if (arg == "--volumetric")
+    {
+      options.Volumetric = true;
+    }
     else if (arg == "--cgal-budget" && i + 1 < argc)
     {
       options.CgalBudget = std::strtod(argv[++i], nullptr);
@@ -697,7 +717,8 @@ int main(int argc, char* argv[])
     else if (arg.rfind("--", 0) == 0)
     {
       std::fprintf(stderr,
-        "usage: %s [--float [--seed S]] [--no-cgal] [--cgal-budget SECONDS] [--no-manifold] "
+        "usage: %s [--float [--seed S] | --volumetric] [--no-cgal] [--cgal-budget SECONDS] "
+        "[--no-manifold] "
         "[CASE...]\n",
         argv[0]);
       return 2;
@@ -723,6 +744,7 @@ int main(int argc, char* argv[])
   flags += options.Cgal ? " --cgal-budget " + std::to_string(options.CgalBudget) : " --no-cgal";
   flags += options.Manifold ? "" : " --no-manifold";
   flags += options.Exact ? " --exact" : " --float";
+  flags += options.Volumetric ? " --volumetric" : "";
   std::map<std::string, Figures> figures;
   for (const std::string& name : names)
   {

@@ -6,7 +6,12 @@ doubles) on the same polygons: the reference where CGAL has none (self-intersect
 usage: manifold_reference.py VTKCSG DATA WORKDIR
 
 Every result vtkcsg returns must have manifold3d's volume within 1e-6 (relative); a refusal is
-reported with its message. Exits 125 (skipped) without the shared data.
+reported with its message. The self-intersecting pairs, which the exact kernel refuses, must go
+through `--volumetric` (level sets) with the volume of the solids by the positive winding rule
+within 2 % (plus three standard errors): a Monte Carlo count of a million random points that
+`vtkcsg crop` classifies by exact winding numbers. manifold3d is no reference there: on
+self_intersectA its union has 4 % more volume than the positive rule gives. Exits 125 (skipped)
+without the shared data.
 """
 import json
 import os
@@ -22,6 +27,11 @@ PAIRS = [("Cray_left", "Cray_right"), ("Generic_Twin_7081.1.t0_left", "Generic_T
          ("self_intersectA", "self_intersectB"), ("Offset1", "Offset2"), ("Offset3", "Offset4")]
 OPERATIONS = [("0 | 1", "union"), ("0 - 1", "difference"), ("0 & 1", "intersection")]
 RELATIVE = 1e-6
+# Self-intersecting inputs: the volumetric boolean answers them, within a few voxels (7863 has
+# features thinner than the automatic voxel, its box's diagonal / 256).
+SELF_INTERSECTING = {"Generic_Twin_7863.1.t0_left": "0.25", "self_intersectA": "auto"}
+VOLUMETRIC_RELATIVE = 0.02
+SAMPLES = 1000000
 
 
 def read_obj(path):
@@ -56,6 +66,52 @@ def solid(points, polygons):
     return Manifold(mesh)
 
 
+def crop(vtkcsg, solid, points, output):
+    """How many of the points `vtkcsg crop` keeps inside the solid (written to output)."""
+    stats = output + ".json"
+    subprocess.run([vtkcsg, "crop", solid, "--points", points, "-o", output, "--stats", stats],
+                   check=True, capture_output=True)
+    with open(stats) as f:
+        return json.load(f)["points_in"]
+
+
+def winding_volumes(vtkcsg, files, points, work, name):
+    """Union, difference and intersection volumes (and their standard errors) of the two
+    inputs by the positive winding rule, from random points in their box."""
+    box = np.vstack([p for p, _ in points])
+    lo, hi = box.min(axis=0), box.max(axis=0)
+    cloud = os.path.join(work, name + "-samples.xyz")
+    samples = lo + (hi - lo) * np.random.default_rng(1).random((SAMPLES, 3))
+    np.savetxt(cloud, samples, fmt="%.17g")
+    in_a = crop(vtkcsg, files[0], cloud, os.path.join(work, name + "-in-a.xyz"))
+    in_b = crop(vtkcsg, files[1], cloud, os.path.join(work, name + "-in-b.xyz"))
+    in_both = crop(vtkcsg, files[1], os.path.join(work, name + "-in-a.xyz"),
+                   os.path.join(work, name + "-in-both.xyz"))
+    counts = {"union": in_a + in_b - in_both, "difference": in_a - in_both, "intersection": in_both}
+    volume = float(np.prod(hi - lo))
+    return {op: (volume * k / SAMPLES, volume * np.sqrt(k / SAMPLES * (1 - k / SAMPLES) / SAMPLES))
+            for op, k in counts.items()}
+
+
+def volumetric(vtkcsg, expression, voxel, files, work, name, reference, failures):
+    """The same boolean on level sets: exit 0 and the positive rule's volume within 2 %."""
+    stats = os.path.join(work, name + "-volumetric.json")
+    run = subprocess.run([vtkcsg, "boolean", "--volumetric", voxel, "-e", expression, "-o",
+                          os.path.join(work, name + "-volumetric.vtp"), "--stats", stats, *files],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        failures.append(f"{name} --volumetric: {run.stderr.strip()[:140]}")
+        return
+    with open(stats) as f:
+        figures = json.load(f)
+    volume, (expected, error) = figures["volume"], reference
+    print(f"{'':28} {'':12} --volumetric {voxel}: volume {volume:.6g} (winding rule {expected:.6g}"
+          f" +- {error:.2g}, {100 * (volume / expected - 1):+.2f} %, voxel "
+          f"{figures['voxel_size']:.3g}, {figures['time_s']:.2f} s)")
+    if not abs(volume - expected) <= VOLUMETRIC_RELATIVE * abs(expected) + 3 * error:
+        failures.append(f"{name} --volumetric: {volume!r}, winding rule {expected!r} +- {error!r}")
+
+
 def main():
     if len(sys.argv) != 4:
         sys.exit(__doc__)
@@ -73,6 +129,8 @@ def main():
             files.append(os.path.join(work, name + ".off"))
             write_off(files[-1], points, polygons)
         a, b = (solid(points, polygons) for points, polygons in inputs)
+        winding = (winding_volumes(vtkcsg, files, inputs, work, left)
+                   if left in SELF_INTERSECTING else None)
         references = {"union": a + b, "difference": a - b, "intersection": a ^ b}
         for expression, operation in OPERATIONS:
             reference = references[operation]
@@ -84,6 +142,9 @@ def main():
             if run.returncode != 0:
                 refused += 1
                 print(f"{left:28} {operation:12} refused: {run.stderr.strip()[:140]}")
+                if winding:
+                    volumetric(vtkcsg, expression, SELF_INTERSECTING[left], files, work,
+                               f"{left}-{operation}", winding[operation], failures)
                 continue
             whole += 1
             with open(stats) as f:

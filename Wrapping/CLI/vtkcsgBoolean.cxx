@@ -19,7 +19,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -44,6 +47,7 @@ struct BooleanArguments
   bool Exact = true;
   int LeafSize = 20;
   bool Polygons = false;
+  double Voxel = -1; // --volumetric: the voxel, 0 automatic; -1 the exact (or float) kernel
 };
 
 void PrintUsage(std::ostream& os)
@@ -74,6 +78,10 @@ void PrintUsage(std::ostream& os)
         "                         against degeneracies and is not exact\n"
         "  --seed S               with --float: seed of the jitter (default 0)\n"
         "  --no-jitter            with --float: no random translation and rotation\n"
+        "  --volumetric VOXEL     the boolean on OpenVDB level sets of that voxel (or\n"
+        "                         'auto': the box's diagonal / 256), for inputs the exact\n"
+        "                         kernel refuses (open, self-intersecting); approximate,\n"
+        "                         with voxel_size and error_estimate in the figures\n"
         "  --leaf-size N          facets per brute-force KD leaf (default 20)\n"
         "  --polygons             keep convex output facets as polygons (STL gets triangles)\n"
         "  --stats FILE.json      write the figures as JSON\n"
@@ -108,6 +116,16 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
         [&](const std::string& o, const std::string& v) {
           args.LeafSize = static_cast<int>(ParseInteger(o, v, 1));
         })
+      .AddOption({ "--volumetric" },
+        [&](const std::string& o, const std::string& v) {
+          char* end = nullptr;
+          args.Voxel = v == "auto" ? 0.0 : std::strtod(v.c_str(), &end);
+          if (v != "auto" &&
+            (end != v.c_str() + v.size() || !(args.Voxel > 0) || !std::isfinite(args.Voxel)))
+          {
+            throw UsageError(o + " takes a positive voxel size or 'auto', not '" + v + "'");
+          }
+        })
       .AddFlag({ "--no-jitter" },
         [&] {
           args.Jitter = false;
@@ -123,6 +141,11 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
     return false;
   }
 
+  if (args.Voxel >= 0 && (!args.Exact || args.JitterChosen))
+  {
+    throw UsageError(
+      "--volumetric is a kernel of its own: not with --float, --seed or --no-jitter");
+  }
   if (args.Exact && args.JitterChosen)
   {
     throw UsageError(
@@ -243,6 +266,11 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
   figures["predicates"] = { { "filtered", count("PredicatesFiltered") },
     { "exact", count("PredicatesExact") }, { "collapsed_facets", count("CollapsedFacets") } };
   figures["threads"] = count("Threads");
+  if (output->GetFieldData()->GetArray("VoxelSize"))
+  {
+    figures["voxel_size"] = FieldValue(output, "VoxelSize");
+    figures["error_estimate"] = FieldValue(output, "ErrorEstimate");
+  }
   figures["kd"] = { { "nodes", count("KdNodes") }, { "leaves", count("KdLeaves") },
     { "pruned", count("KdPrunedCells") }, { "copied", count("KdCopiedCells") },
     { "max_depth", count("KdMaxDepth") } };
@@ -267,6 +295,11 @@ void PrintFigures(const nlohmann::json& f, std::ostream& os)
      << "kd                 " << kd["nodes"] << " nodes, " << kd["leaves"] << " leaves, "
      << kd["pruned"] << " pruned, " << kd["copied"] << " copied, depth " << kd["max_depth"] << "\n"
      << "threads            " << f["threads"] << "\n";
+  if (f.contains("voxel_size"))
+  {
+    os << std::setprecision(6) << "voxel_size         " << f["voxel_size"].get<double>()
+       << " (error_estimate " << f["error_estimate"].get<double>() << ")\n";
+  }
   const nlohmann::json& p = f["predicates"];
   const long long decided = p["filtered"].get<long long>() + p["exact"].get<long long>();
   if (decided > 0)
@@ -329,6 +362,8 @@ int RunBoolean(int argc, char* argv[])
   boolean->SetExact(args.Exact);
   boolean->SetLeafSize(args.LeafSize);
   boolean->SetOutputTriangles(!args.Polygons);
+  boolean->SetVolumetric(args.Voxel >= 0);
+  boolean->SetVoxelSize(std::max(0.0, args.Voxel));
 
   std::chrono::duration<double> elapsed{};
   {
@@ -337,7 +372,21 @@ int RunBoolean(int argc, char* argv[])
     boolean->Update();
     elapsed = std::chrono::steady_clock::now() - start;
   }
-  messages->ThrowIfError("");
+  try
+  {
+    messages->ThrowIfError("");
+  }
+  catch (const Error& error)
+  {
+    // Inputs the exact kernel refuses (open, self-intersecting, flattened by the grid) still
+    // have an answer, an approximate one.
+    const std::string message = error.what();
+    if (args.Voxel < 0 && args.Exact && message.rfind("Expression", 0) != 0)
+    {
+      throw Error(message + " (--volumetric VOXEL|auto takes open and self-intersecting inputs)");
+    }
+    throw;
+  }
   vtkPolyData* output = boolean->GetOutput();
 
   vtkSmartPointer<vtkPolyData> triangles = output;

@@ -102,6 +102,19 @@
           Off: the floating-point kernel, with Jitter.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Volumetric" command="SetVolumetric" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          The boolean on OpenVDB level sets instead, for inputs the exact kernel refuses (open,
+          self-intersecting): approximate, its voxel and error estimate in the field data.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The voxel of the volumetric boolean in world units (0: the inputs' box diagonal / 256).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Jitter" command="SetJitter" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -5,6 +5,7 @@ include(Testing/CMake/vtkCSGTesting.cmake) # labels of the plugin's tests
 
 # The VTK-free kernels, as in the main build: the modules link them.
 add_subdirectory(Filters/Boolean/Kernel)
+add_subdirectory(Filters/Boolean/Volumetric)
 add_subdirectory(Filters/CSGTree/Kernel)
 add_subdirectory(Rendering/CSG/Kernel)
 add_subdirectory(Common)

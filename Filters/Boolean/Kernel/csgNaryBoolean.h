@@ -35,6 +35,8 @@ struct NaryBooleanStatistics
   double KdVerticesSeconds = 0; // KD exploration with vertex classification (§6)
   double FacetsSeconds = 0;     // looplets, facet assembly and tessellation (§5)
   double TotalSeconds = 0;
+  double VoxelSize = 0;     // volumetric: the level sets' voxel (0: the exact or float kernel)
+  double ErrorEstimate = 0; // volumetric: how far the surface may lie from the true one
   int64_t InputFacets = 0;
   int64_t KdNodes = 0;       // cells visited
   int64_t KdLeaves = 0;      // cells where CSGVERTICES ran

@@ -84,6 +84,19 @@ vtkcsg_add_cli_test(ExpressionNamesMissingInput
   ARGS boolean -e "0 | 1" -o bad.off tetrahedron.off FAIL "over 1 input,")
 vtkcsg_add_cli_test(MissingFile ARGS boolean -e 0 -o bad.off missing.off FAIL "missing.off")
 vtkcsg_add_cli_test(OpenInput ARGS boolean -e 0 -o bad.off open.off FAIL "not closed")
+vtkcsg_add_cli_test(OpenInputNamesVolumetric
+  ARGS boolean -e 0 -o bad.off open.off FAIL "--volumetric")
+# The volumetric boolean on the sphere-sphere case: the exact kernel's volume (1.99051) within
+# 2 %, the voxel and the error estimate in the figures.
+vtkcsg_add_cli_test(VolumetricSphereSphere
+  ARGS boolean --case sphere-sphere --volumetric auto -o sphere-sphere-volumetric.ply
+    --stats sphere-sphere-volumetric.json
+  STATS sphere-sphere-volumetric.json VOLUME 1.9507 2.0303 KEYS voxel_size error_estimate
+  FILES sphere-sphere-volumetric.ply)
+vtkcsg_add_cli_test(VolumetricWithFloat
+  ARGS boolean --case sphere-sphere --volumetric auto --float FAIL "kernel of its own")
+vtkcsg_add_cli_test(VolumetricBadVoxel
+  ARGS boolean --case sphere-sphere --volumetric -1 FAIL "positive voxel size")
 
 vtkcsg_add_cli_test(Tetrahedron
   ARGS boolean -e 0 -o tetrahedron.ply --stats tetrahedron.json tetrahedron.off

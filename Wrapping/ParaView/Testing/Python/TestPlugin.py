@@ -66,6 +66,12 @@ if abs(volumes["0 & 1"] + volumes["0 | 1"] - ball - other) > 1e-6:
 if abs(volumes["0 - 1"] - (ball - volumes["0 & 1"])) > 1e-6:
     failures.append("the difference does not add up")
 
+# The volumetric boolean on the same balls: the exact union's volume within 2 %.
+level_sets = measure("0 | 1 volumetric",
+                     simple.NaryBoolean(Input=balls, Expression="0 | 1", Volumetric=1))
+if abs(level_sets - volumes["0 | 1"]) > 0.02 * volumes["0 | 1"]:
+    failures.append(f"volumetric union {level_sets} vs exact {volumes['0 | 1']}")
+
 # Scene files through the reader factory: a box minus a bar through it (8 - 2) and an OpenSCAD
 # cylinder with $fn = 6 (a hexagonal prism).
 directory = os.path.dirname(os.path.abspath(results_path))

@@ -1,0 +1,13 @@
+# The volumetric boolean on OpenVDB level sets: an answer, with its voxel size stated, for inputs
+# the exact kernel refuses (open, self-intersecting). Debian ships FindOpenVDB.cmake outside
+# CMake's module path.
+list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
+find_package(OpenVDB REQUIRED)
+add_library(csgVolumetricKernel STATIC csgVolumetricBoolean.cxx)
+target_include_directories(csgVolumetricKernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(csgVolumetricKernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(csgVolumetricKernel PUBLIC csgKernel PRIVATE OpenVDB::openvdb)
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()
