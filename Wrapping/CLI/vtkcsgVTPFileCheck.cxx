@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The VTP check of vtkcsgMeshFileCheck.h: the XML parsed by VTK's own parser (expat), its
-// DataArray declarations and the headers of their compressed data checked before
-// vtkXMLPolyDataReader acts on them.
+// DataArray declarations and the headers of their compressed data (block count, block sizes,
+// compressed sizes) checked before vtkXMLPolyDataReader acts on them.
 #include "vtkcsgMeshFileCheck.h"
 
 #include "vtkBase64Utilities.h"
@@ -10,11 +10,13 @@
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace vtkcsg
 {
@@ -23,6 +25,9 @@ namespace
 // More than any array vtkcsg reads or writes has (points: 3); vtkXMLReader 9.1 looks up a
 // name for every declared component, so a forged count keeps it busy for hours.
 constexpr uint64_t MaxComponents = 256;
+// An uncompressed block larger than any VTK writer makes (32 KiB by default; this allows a
+// writer set to 64 MiB): vtkXMLDataParser allocates one before it reads the block.
+constexpr uint64_t MaxBlockBytes = uint64_t(1) << 26;
 
 /** The value of a decimal count attribute, or false when it is not one. */
 bool Count(const char* text, uint64_t& value)
@@ -55,55 +60,64 @@ struct Layout
   uint64_t Word = 4; // header_type UInt32 or UInt64
 };
 
-/** The first header word of a block at `text` (base64 when `base64`), of `available` bytes. */
-bool FirstWord(
-  const Layout& layout, const unsigned char* text, size_t available, bool base64, uint64_t& word)
+/**
+ * The first `count` words of a compressed array's header at `data` (base64 when `base64`),
+ * of which `available` bytes are there; false when they are not all there.
+ */
+bool HeaderWords(const Layout& layout, const unsigned char* data, size_t available, bool base64,
+  size_t count, std::vector<uint64_t>& words)
 {
-  unsigned char bytes[9] = { 0 };
+  const size_t bytes = count * layout.Word;
+  std::vector<unsigned char> raw(bytes + 3);
   if (base64)
   {
-    const size_t encoded = 4 * ((layout.Word + 2) / 3);
+    const size_t encoded = 4 * ((bytes + 2) / 3);
     if (available < encoded ||
-      vtkBase64Utilities::DecodeSafely(text, encoded, bytes, sizeof bytes) < layout.Word)
+      vtkBase64Utilities::DecodeSafely(data, encoded, raw.data(), raw.size()) < bytes)
     {
       return false;
     }
   }
-  else if (available < layout.Word)
+  else if (available < bytes)
   {
     return false;
   }
   else
   {
-    std::memcpy(bytes, text, layout.Word);
+    std::memcpy(raw.data(), data, bytes);
   }
-  if (layout.Word == 4)
+  words.resize(count);
+  for (size_t k = 0; k < count; ++k)
   {
-    uint32_t w;
-    std::memcpy(&w, bytes, 4);
-    layout.BigEndian ? vtkByteSwap::Swap4BE(&w) : vtkByteSwap::Swap4LE(&w);
-    word = w;
-  }
-  else
-  {
-    uint64_t w;
-    std::memcpy(&w, bytes, 8);
-    layout.BigEndian ? vtkByteSwap::Swap8BE(&w) : vtkByteSwap::Swap8LE(&w);
-    word = w;
+    if (layout.Word == 4)
+    {
+      uint32_t w;
+      std::memcpy(&w, raw.data() + 4 * k, 4);
+      layout.BigEndian ? vtkByteSwap::Swap4BE(&w) : vtkByteSwap::Swap4LE(&w);
+      words[k] = w;
+    }
+    else
+    {
+      uint64_t w;
+      std::memcpy(&w, raw.data() + 8 * k, 8);
+      layout.BigEndian ? vtkByteSwap::Swap8BE(&w) : vtkByteSwap::Swap8LE(&w);
+      words[k] = w;
+    }
   }
   return true;
 }
 
 /**
- * A compressed array's data starts with its block count, then two sizes and one compressed
- * size per block: vtkXMLDataParser sizes a table by that count before it reads the table, so
- * the table must fit in what the file holds there.
+ * A compressed array's data starts with its block count, the size of a block, that of the
+ * last one, and each block's compressed size: vtkXMLDataParser sizes a table by the count and
+ * a buffer by the block size before it reads them, so the table and the compressed blocks
+ * must fit in what the file holds there, and a block in what a writer makes.
  */
 std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* array)
 {
   const char* format = array->GetAttribute("format");
   const std::string kind = format ? format : "";
-  std::string bytes;
+  std::string data;
   bool base64 = true;
   if (kind == "appended")
   {
@@ -114,33 +128,44 @@ std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* arra
       return "an appended DataArray's offset lies outside the file";
     }
     const uint64_t at = static_cast<uint64_t>(layout.Appended) + offset;
-    bytes.resize(static_cast<size_t>(std::min<uint64_t>(layout.FileSize - at, 16)));
+    data.resize(static_cast<size_t>(layout.FileSize - at));
     std::ifstream in(layout.Path, std::ios::binary);
     in.seekg(static_cast<std::streamoff>(at));
-    in.read(&bytes[0], static_cast<std::streamsize>(bytes.size()));
+    in.read(&data[0], static_cast<std::streamsize>(data.size()));
     base64 = layout.Base64Appended;
-    const uint64_t left = layout.FileSize - at;
-    uint64_t blocks = 0;
-    if (!FirstWord(layout, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
-          base64, blocks) ||
-      (3 + blocks) * layout.Word > (base64 ? left / 4 * 3 : left))
-    {
-      return "a compressed DataArray's header counts more blocks than the file holds";
-    }
-    return std::string();
   }
-  if (kind != "binary")
+  else if (kind == "binary")
+  {
+    data = array->GetCharacterData() ? array->GetCharacterData() : "";
+    data.erase(0, data.find_first_not_of(" \t\r\n"));
+  }
+  else
   {
     return std::string();
   }
-  std::string text = array->GetCharacterData() ? array->GetCharacterData() : "";
-  text.erase(0, text.find_first_not_of(" \t\r\n"));
-  uint64_t blocks = 0;
-  if (!FirstWord(
-        layout, reinterpret_cast<const unsigned char*>(text.data()), text.size(), true, blocks) ||
-    (3 + blocks) * layout.Word > text.size() / 4 * 3)
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+  const uint64_t room = base64 ? data.size() / 4 * 3 : data.size(); // decoded bytes there
+  std::vector<uint64_t> words;
+  if (!HeaderWords(layout, bytes, data.size(), base64, 1, words) ||
+    (3 + words[0]) * layout.Word > room ||
+    !HeaderWords(layout, bytes, data.size(), base64, static_cast<size_t>(3 + words[0]), words))
   {
-    return "a compressed DataArray's header counts more blocks than its data holds";
+    return "a compressed DataArray's header counts more blocks than the file holds";
+  }
+  if (words[1] > MaxBlockBytes || words[2] > words[1])
+  {
+    return "a compressed DataArray's header declares blocks of " + std::to_string(words[1]) +
+      " bytes and a last one of " + std::to_string(words[2]) + " (blocks hold at most " +
+      std::to_string(MaxBlockBytes) + " bytes, the last one no more than the others)";
+  }
+  uint64_t compressed = 0;
+  for (size_t k = 3; k < words.size(); ++k)
+  {
+    compressed += std::min<uint64_t>(words[k], room);
+  }
+  if (compressed > room - (words.size() * layout.Word))
+  {
+    return "a compressed DataArray's blocks take more bytes than the file holds";
   }
   return std::string();
 }
