@@ -145,6 +145,7 @@ NaryBooleanResult ComputeVolumetricBoolean(
   std::vector<openvdb::Vec3I> triangles;
   std::vector<openvdb::Vec4I> quads;
   openvdb::FloatGrid::Ptr combined;
+  int leaked = -1;
   const Combiner combiner{ f, HalfWidth * static_cast<float>(voxel) };
   const bool finished = RunWithProgress(
     WorkerThreads(options.NumberOfThreads), options.Progress, abort,
@@ -156,6 +157,24 @@ NaryBooleanResult ComputeVolumetricBoolean(
         ++done;
       });
       if (abort)
+      {
+        return;
+      }
+      // An input with facets but no voxel inside was flooded from outside through a hole
+      // wider than the voxels hold: its solid is lost, and the result would be wrong.
+      for (int i = 0; i < n; ++i)
+      {
+        bool inside = false;
+        for (auto v = grids[i]->cbeginValueOn(); v && !inside; ++v)
+        {
+          inside = *v < 0;
+        }
+        if (!inside && inputs[i].GetNumberOfFacets() > 0 && leaked < 0)
+        {
+          leaked = i;
+        }
+      }
+      if (leaked >= 0)
       {
         return;
       }
@@ -206,6 +225,14 @@ NaryBooleanResult ComputeVolumetricBoolean(
   if (!finished)
   {
     result.ErrorMessage = "aborted";
+    return result;
+  }
+  if (leaked >= 0)
+  {
+    result.ErrorMessage = "input " + std::to_string(leaked) + " encloses no voxel of " +
+      std::to_string(voxel) +
+      ": it is open by more than about two voxels (a larger voxel closes "
+      "smaller holes)";
     return result;
   }
   // Quads (not planar) as two triangles each, facing out of the solid.

@@ -27,7 +27,8 @@ constexpr double AutomaticVoxels = 256;
  * refuses: each input becomes a narrow-band signed distance field (meshToVolume, whose sign
  * comes from a flood fill from outside, so overlapping or self-intersecting shells are their
  * union, and a hole up to about two voxels across is closed: the fill does not get through
- * the voxels the surface crosses); at each voxel the result's distance is
+ * the voxels the surface crosses; an input left with no voxel inside is an error, not an
+ * empty solid); at each voxel the result's distance is
  * signed by f of the inputs' signs and sized by the nearest surface of an input whose flip
  * changes f there (so xor and at-least-k work as union and intersection do); volumeToMesh
  * meshes its zero crossing. Open meshes and meshes with stray points are taken; the result

@@ -122,6 +122,13 @@ int main()
   }
   Compare("holed sphere - box", "0 - 1", { open, box }, "0 - 1", { a, box }, 0.05);
 
+  // The same hole at the automatic voxel (0.016) lets the outside in: an error, not nothing.
+  const NaryBooleanResult flooded =
+    ComputeVolumetricBoolean({ open, box }, *Function("0 - 1", 2), VolumetricOptions());
+  CSG_CHECK(!flooded.Ok && flooded.ErrorMessage.find("input 0") != std::string::npos &&
+      flooded.Points.empty(),
+    "a hole wider than the voxels is refused (%s)", flooded.ErrorMessage.c_str());
+
   // The voxel asked for is the voxel used; abort.
   VolumetricOptions fine;
   fine.VoxelSize = 0.01;
