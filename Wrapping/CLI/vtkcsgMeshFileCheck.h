@@ -31,7 +31,9 @@ std::string CheckSTLFile(const std::string& path);
 
 /**
  * What is wrong with the VTP file at `path`, or an empty string: every DataArray's
- * NumberOfComponents a small count (vtkXMLPolyDataReader loops over what it declares).
+ * NumberOfComponents a small count (vtkXMLPolyDataReader loops over what it declares), every
+ * count a Piece or DataArray declares no more than the file can hold (the reader allocates by
+ * them), and a compressed array's header within the file.
  */
 std::string CheckVTPFile(const std::string& path);
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The VTP check of vtkcsgMeshFileCheck.h: the XML parsed by VTK's own parser (expat), its
-// DataArray declarations and the headers of their compressed data (block count, block sizes,
-// compressed sizes) checked before vtkXMLPolyDataReader acts on them.
+// Piece and DataArray declarations (counts, types, components) and the headers of their
+// compressed data (block count, block sizes, compressed sizes) checked before
+// vtkXMLPolyDataReader acts on them.
 #include "vtkcsgMeshFileCheck.h"
 
 #include "vtkBase64Utilities.h"
@@ -28,6 +29,12 @@ constexpr uint64_t MaxComponents = 256;
 // An uncompressed block larger than any VTK writer makes (32 KiB by default; this allows a
 // writer set to 64 MiB): vtkXMLDataParser allocates one before it reads the block.
 constexpr uint64_t MaxBlockBytes = uint64_t(1) << 26;
+// Bytes of data one byte of compressed data can stand for: LZMA, the strongest of VTK's
+// compressors, turns a long run of zeros into about 1/6,800 of it (zlib 1/1,030, LZ4 1/255).
+constexpr uint64_t MaxCompressionRatio = 8192;
+// The counts a Piece declares: vtkXMLPolyDataReader sizes its arrays by them before reading.
+constexpr const char* PieceCounts[] = { "NumberOfPoints", "NumberOfVerts", "NumberOfLines",
+  "NumberOfStrips", "NumberOfPolys" };
 
 /** The value of a decimal count attribute, or false when it is not one. */
 bool Count(const char* text, uint64_t& value)
@@ -58,7 +65,36 @@ struct Layout
   bool Compressed = false;
   bool BigEndian = false;
   uint64_t Word = 4; // header_type UInt32 or UInt64
+
+  /** The most values the file can hold: a value takes a byte at least, before compression. */
+  uint64_t MaxValues() const { return Compressed ? FileSize * MaxCompressionRatio : FileSize; }
 };
+
+/** Why the count attribute `name` of `element` is more than the file can hold, if it is. */
+std::string CheckDeclaredCount(
+  const Layout& layout, vtkXMLDataElement* element, const char* name, uint64_t valuesEach)
+{
+  const char* text = element->GetAttribute(name);
+  uint64_t count = 0;
+  if (!text)
+  {
+    return std::string();
+  }
+  const char* array = element->GetAttribute("Name");
+  const std::string where = std::string(element->GetName() ? element->GetName() : "") +
+    (array ? " '" + std::string(array).substr(0, 40) + "'" : std::string());
+  if (!Count(text, count))
+  {
+    return where + " declares " + name + "=\"" + std::string(text).substr(0, 24) +
+      "\", which is not a count";
+  }
+  if (count > layout.MaxValues() / valuesEach)
+  {
+    return where + " declares " + name + "=\"" + text + "\", more than a file of " +
+      std::to_string(layout.FileSize) + " bytes can hold";
+  }
+  return std::string();
+}
 
 /**
  * The first `count` words of a compressed array's header at `data` (base64 when `base64`),
@@ -115,17 +151,18 @@ bool HeaderWords(const Layout& layout, const unsigned char* data, size_t availab
  */
 std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* array)
 {
+  // As vtkXMLDataReader decides: appended data when there is an offset, whatever the format;
+  // inline binary data only when the format says so, ascii otherwise.
   const char* format = array->GetAttribute("format");
-  const std::string kind = format ? format : "";
   std::string data;
   bool base64 = true;
-  if (kind == "appended")
+  if (array->GetAttribute("offset"))
   {
     uint64_t offset = 0;
     if (layout.Appended < 0 || !Count(array->GetAttribute("offset"), offset) ||
       static_cast<uint64_t>(layout.Appended) + offset > layout.FileSize)
     {
-      return "an appended DataArray's offset lies outside the file";
+      return "an appended DataArray's offset is not a position within the file";
     }
     const uint64_t at = static_cast<uint64_t>(layout.Appended) + offset;
     data.resize(static_cast<size_t>(layout.FileSize - at));
@@ -134,7 +171,7 @@ std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* arra
     in.read(&data[0], static_cast<std::streamsize>(data.size()));
     base64 = layout.Base64Appended;
   }
-  else if (kind == "binary")
+  else if (format && std::string(format) == "binary")
   {
     data = array->GetCharacterData() ? array->GetCharacterData() : "";
     data.erase(0, data.find_first_not_of(" \t\r\n"));
@@ -185,7 +222,7 @@ std::string CheckElement(const Layout& layout, vtkXMLDataElement* element)
         "\", not one of VTK's";
     }
     const char* components = element->GetAttribute("NumberOfComponents");
-    uint64_t count;
+    uint64_t count = 1;
     if (components && (!Count(components, count) || count < 1 || count > MaxComponents))
     {
       const char* name = element->GetAttribute("Name");
@@ -194,9 +231,25 @@ std::string CheckElement(const Layout& layout, vtkXMLDataElement* element)
         (std::string(components).size() > 24 ? "..." : "") + "\" (a count from 1 to " +
         std::to_string(MaxComponents) + " is expected)";
     }
+    const std::string tuples = CheckDeclaredCount(layout, element, "NumberOfTuples", count);
+    if (!tuples.empty())
+    {
+      return tuples;
+    }
     if (layout.Compressed)
     {
       const std::string problem = CheckCompressionHeader(layout, element);
+      if (!problem.empty())
+      {
+        return problem;
+      }
+    }
+  }
+  else if (std::string(element->GetName() ? element->GetName() : "") == "Piece")
+  {
+    for (const char* name : PieceCounts)
+    {
+      const std::string problem = CheckDeclaredCount(layout, element, name, 1);
       if (!problem.empty())
       {
         return problem;
