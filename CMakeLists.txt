@@ -54,6 +54,7 @@ add_subdirectory(Filters/Boolean/Kernel)
 add_subdirectory(Filters/Boolean/Volumetric)
 add_subdirectory(Filters/CSGTree/Kernel)
 add_subdirectory(Filters/VisualHull/Kernel)
+add_subdirectory(Filters/PointCloud/Kernel)
 add_subdirectory(Rendering/CSG/Kernel)
 add_subdirectory(Rendering/CSG/Standalone) # the traversal shader on EGL, without VTK
 add_subdirectory(Common) # header-only conversions the VTK modules share
@@ -69,7 +70,8 @@ set(vtkcsg_module_directories
 vtk_module_find_modules(vtkcsg_module_files ${vtkcsg_module_directories})
 vtk_module_scan(
   MODULE_FILES      ${vtkcsg_module_files}
-  REQUEST_MODULES   vtkCSG::FiltersBoolean vtkCSG::FiltersCSGTree vtkCSG::FiltersVisualHull vtkCSG::RenderingCSG
+  REQUEST_MODULES   vtkCSG::FiltersBoolean vtkCSG::FiltersCSGTree vtkCSG::FiltersPointCloud
+                    vtkCSG::FiltersVisualHull vtkCSG::RenderingCSG
   PROVIDES_MODULES  vtkcsg_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 vtk_module_build(
@@ -84,6 +86,7 @@ if (VTKCSG_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)
 endif ()
 add_subdirectory(Examples/VisualHull)
+add_subdirectory(Examples/Mould)
 if (BUILD_TESTING)
   add_subdirectory(Testing/Fuzz)
   # Every tracked C++ file in the style of .clang-format (Scripts/format.sh applies it).

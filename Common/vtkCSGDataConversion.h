@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Kernel arrays into VTK data and polygon meshes into kernel meshes, for the adapters of every
 // module (the n-ary boolean, CSG tree meshing, visual hulls). Header-only: each module links VTK
-// already, and helpers this small need no library, export or wrapping of their own.
+// already, and helpers this small need no library, export or wrapping of their own. Also how
+// each adapter ends on its kernel's answer (KernelSucceeded).
 #ifndef vtkCSGDataConversion_h
 #define vtkCSGDataConversion_h
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -23,6 +25,7 @@
 #include <initializer_list>
 #include <ostream>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace vtkCSGDataConversion
@@ -192,6 +195,26 @@ inline bool MeshFromPolyData(
     return false;
   }
   return true; // closedness and orientation: the kernel's topology pass checks them
+}
+
+/**
+ * Whether an adapter goes on to convert its kernel's answer: not when it was aborted (the
+ * output left empty, no error: the user asked) nor when the kernel failed (its message the
+ * algorithm's one error event, the output left empty).
+ */
+inline bool KernelSucceeded(vtkAlgorithm* algorithm, bool ok, const std::string& error)
+{
+  if (algorithm->GetAbortExecute())
+  {
+    vtkDebugWithObjectMacro(algorithm, "Aborted.");
+    return false;
+  }
+  if (!ok)
+  {
+    vtkErrorWithObjectMacro(algorithm, << error);
+    return false;
+  }
+  return true;
 }
 }
 

@@ -185,14 +185,8 @@ int vtkNaryBooleanPolyDataFilter::RequestData(vtkInformation* vtkNotUsed(request
   const csg::NaryBooleanResult result = this->Volumetric
     ? csg::ComputeVolumetricBoolean(meshes, *function, volumetric)
     : csg::ComputeNaryBoolean(meshes, *function, options);
-  if (this->GetAbortExecute())
+  if (!vtkCSGDataConversion::KernelSucceeded(this, result.Ok, result.ErrorMessage))
   {
-    vtkDebugMacro("Aborted.");
-    return 1;
-  }
-  if (!result.Ok)
-  {
-    vtkErrorMacro(<< result.ErrorMessage);
     return 1;
   }
   ConvertResult(result, facetCells, output);

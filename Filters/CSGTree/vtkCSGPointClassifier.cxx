@@ -122,14 +122,9 @@ int vtkCSGPointClassifier::RequestData(
   {
     error = "give a vtkCSGTree or a closed vtkPolyData as the solid (input 1)";
   }
-  if (error == "aborted" || this->GetAbortExecute())
+  // The kernel answers "aborted" only when AbortExecute made its progress callback stop it.
+  if (!vtkCSGDataConversion::KernelSucceeded(this, error.empty(), error))
   {
-    vtkDebugMacro("Aborted.");
-    return 1;
-  }
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
     return 1;
   }
 

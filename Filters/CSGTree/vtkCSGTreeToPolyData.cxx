@@ -150,14 +150,8 @@ int vtkCSGTreeToPolyData::RequestData(
 
   this->UpdateProgress(0.0);
   const csg::TreeToMeshResult result = csg::TreeToMesh(scene, options);
-  if (this->GetAbortExecute())
+  if (!vtkCSGDataConversion::KernelSucceeded(this, result.Ok, result.ErrorMessage))
   {
-    vtkDebugMacro("Aborted.");
-    return 1;
-  }
-  if (!result.Ok)
-  {
-    vtkErrorMacro(<< result.ErrorMessage);
     return 1;
   }
   ConvertResult(result, output);

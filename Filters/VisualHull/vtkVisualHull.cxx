@@ -143,14 +143,8 @@ int vtkVisualHull::RequestData(
     options3d.Boolean = booleanOptions;
     result = csg::ComputeVisualHull(cameras, silhouettes, options3d);
   }
-  if (this->GetAbortExecute())
+  if (!vtkCSGDataConversion::KernelSucceeded(this, result.Ok, result.ErrorMessage))
   {
-    vtkDebugMacro("Aborted.");
-    return 1;
-  }
-  if (!result.Ok)
-  {
-    vtkErrorMacro(<< result.ErrorMessage);
     return 1;
   }
 

@@ -10,6 +10,11 @@
 #     For a test that cannot run here (a program or a data set is missing): one that CTest
 #     reports as skipped, with the reason, instead of one that is not there at all.
 #
+#   vtkcsg_add_test_driver(<target> <test>...)
+#     One executable for a module's tests, as VTK's modules have (create_test_sourcelist: each
+#     <test>.cxx defines int <test>(int, char*[]); `<target> <test>` runs one), with the checks
+#     every module's tests share (Testing/Cxx) on its include path.
+#
 #   vtkcsg_skip_return_code
 #     What a test program returns when what it needs is absent; its test declares it as
 #     SKIP_RETURN_CODE.
@@ -27,4 +32,14 @@ endfunction ()
 function (vtkcsg_add_skipped_test name reason)
   add_test(NAME ${name} COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${reason}")
   set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
+endfunction ()
+
+function (vtkcsg_add_test_driver target)
+  set(sources)
+  foreach (test IN LISTS ARGN)
+    list(APPEND sources "${test}.cxx")
+  endforeach ()
+  create_test_sourcelist(driver_sources ${target}.cxx ${sources})
+  add_executable(${target} ${driver_sources})
+  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 endfunction ()

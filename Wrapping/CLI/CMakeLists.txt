@@ -34,6 +34,7 @@ add_executable(vtkcsg
   vtkcsgRender.cxx
   vtkcsgScene.cxx
   vtkcsgSceneIO.cxx
+  vtkcsgSurface.cxx
   vtkcsgViews.cxx
   vtkcsgView.cxx
   vtkcsgVisualHull.cxx)
@@ -44,6 +45,7 @@ target_link_libraries(vtkcsg
     vtkcsgFiles
     vtkCSG::FiltersBoolean
     vtkCSG::FiltersCSGTree
+    vtkCSG::FiltersPointCloud
     vtkCSG::FiltersVisualHull
     vtkCSG::RenderingCSG
     csgKernel

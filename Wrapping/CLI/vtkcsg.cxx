@@ -24,6 +24,7 @@ const Command Commands[] = {
   { "views", "write synthetic silhouettes and cameras of a mesh", vtkcsg::RunViews },
   { "mesh", "the exact boundary mesh of a CSG scene", vtkcsg::RunMesh },
   { "crop", "the points of a cloud inside a CSG scene or a closed mesh", vtkcsg::RunCrop },
+  { "surface", "a closed solid from a scanned point cloud", vtkcsg::RunSurface },
 };
 
 void PrintUsage(std::ostream& os)

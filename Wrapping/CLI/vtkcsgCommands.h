@@ -54,6 +54,9 @@ int RunMesh(int argc, char* argv[]);
 
 /** `vtkcsg crop ...`: the points of a cloud inside a scene's solid or a closed mesh. */
 int RunCrop(int argc, char* argv[]);
+
+/** `vtkcsg surface ...`: a closed solid from a scanned point cloud. */
+int RunSurface(int argc, char* argv[]);
 }
 
 #endif

@@ -396,3 +396,29 @@ vtkcsg_add_cli_test(CropOpenMesh
 vtkcsg_add_cli_test(CropNoPoints
   ARGS crop "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off" -o never.pcd FAIL "--points")
 set_tests_properties(CLI.CloudFilesAgainstPCLCropBox PROPERTIES FIXTURES_SETUP CloudFiles)
+# Scan to solid on the sphere points TestCloudFiles writes (radius 1.5: volume 14.137), with
+# their normals and without, within 3 %; the solid then moulded: a block of 4 x 4 x 4 about
+# it minus the scan (64 - 14.137) through the exact boolean.
+set(surface_keys points normals_estimated poisson_triangles removed_components
+  removed_triangles output_triangles volume time_s)
+vtkcsg_add_cli_test(SurfaceWithNormals
+  ARGS surface made-scan.pcd -o scan-solid.ply --stats scan-solid.json
+  STATS scan-solid.json VOLUME 13.713 14.561 KEYS ${surface_keys} FILES scan-solid.ply
+  STDOUT "normals +given" REQUIRES CloudFiles SETUP ScanSolid)
+vtkcsg_add_cli_test(SurfaceEstimatedNormals
+  ARGS surface made-scan.xyz -o scan-estimated.vtp --depth 7 --stats scan-estimated.json
+  STATS scan-estimated.json VOLUME 13.713 14.561 KEYS ${surface_keys} FILES scan-estimated.vtp
+  STDOUT "normals +estimated" REQUIRES CloudFiles)
+file(WRITE "${vtkcsg_cli_work}/mould-block.off"
+  "OFF\n8 6 0\n-1.5 -2 -2\n2.5 -2 -2\n2.5 2 -2\n-1.5 2 -2\n-1.5 -2 2\n2.5 -2 2\n2.5 2 2\n-1.5 2 2\n"
+  "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n")
+vtkcsg_add_cli_test(SurfaceMould
+  ARGS boolean -e "0 - 1" mould-block.off scan-solid.ply -o mould.ply --stats mould.json
+  STATS mould.json VOLUME 49.439 50.287 FILES mould.ply REQUIRES ScanSolid)
+vtkcsg_add_cli_test(SurfaceOfMeshFile
+  ARGS surface "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off" -o never.ply
+  FAIL "unknown point cloud extension")
+file(WRITE "${vtkcsg_cli_work}/four-points.xyz" "0 0 0\n1 0 0\n0 1 0\n0 0 1\n")
+vtkcsg_add_cli_test(SurfaceFourPoints
+  ARGS surface four-points.xyz -o never.ply FAIL "too few" FILES never.ply)
+

@@ -21,6 +21,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -182,6 +183,26 @@ int main(int argc, char* argv[])
     "no-data.pcd", header + "WIDTH 1\nHEIGHT 1\nPOINTS 1\n", "before its DATA line", messages);
   Refused("order.pcd", "SIZE 4 4 4\nFIELDS x y z\n", "where FIELDS belongs", messages);
   Refused("empty.xyz", "", "no points read", messages);
+  // A scan for CLI.Surface*: points on a sphere of radius 1.5 about (0.5, 0, 0), with
+  // outward normals as PCL writes them (made-scan.pcd) and without (made-scan.xyz).
+  pcl::PointCloud<pcl::PointNormal> scan;
+  std::ofstream xyz("made-scan.xyz");
+  for (int i = 0; i < 20000; ++i)
+  {
+    const double z = csgtest::Uniform(rng, -1, 1),
+                 phi = csgtest::Uniform(rng, 0, 6.283185307179586);
+    const double r = std::sqrt(1 - z * z), n[3] = { r * std::cos(phi), r * std::sin(phi), z };
+    pcl::PointNormal p;
+    p.x = static_cast<float>(0.5 + 1.5 * n[0]);
+    p.y = static_cast<float>(1.5 * n[1]);
+    p.z = static_cast<float>(1.5 * n[2]);
+    p.normal_x = static_cast<float>(n[0]);
+    p.normal_y = static_cast<float>(n[1]);
+    p.normal_z = static_cast<float>(n[2]);
+    scan.push_back(p);
+    xyz << p.x << " " << p.y << " " << p.z << "\n";
+  }
+  pcl::io::savePCDFileBinaryCompressed("made-scan.pcd", scan);
   std::printf("TestCloudFiles: %d failed\n", failures);
   return failures == 0 ? 0 : 1;
 }

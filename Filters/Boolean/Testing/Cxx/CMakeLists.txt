@@ -4,14 +4,7 @@ set(tests
   TestNaryBooleanThreads
   TestNaryBooleanVolume)
 
-set(test_sources)
-foreach (test IN LISTS tests)
-  list(APPEND test_sources "${test}.cxx")
-endforeach ()
-create_test_sourcelist(driver_sources vtkCSGFiltersBooleanCxxTests.cxx ${test_sources})
-add_executable(vtkCSGFiltersBooleanCxxTests ${driver_sources})
-# ErrorObserver and Check, shared by every module's tests.
-target_include_directories(vtkCSGFiltersBooleanCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+vtkcsg_add_test_driver(vtkCSGFiltersBooleanCxxTests ${tests})
 target_link_libraries(vtkCSGFiltersBooleanCxxTests
   PRIVATE
     vtkCSG::FiltersBoolean

@@ -11,14 +11,7 @@ set(tests
   TestCSGTreeSource
   TestCSGTreeToPolyData)
 
-set(test_sources)
-foreach (test IN LISTS tests)
-  list(APPEND test_sources "${test}.cxx")
-endforeach ()
-create_test_sourcelist(driver_sources vtkCSGFiltersCSGTreeCxxTests.cxx ${test_sources})
-add_executable(vtkCSGFiltersCSGTreeCxxTests ${driver_sources})
-# ErrorObserver and Check, shared by every module's tests.
-target_include_directories(vtkCSGFiltersCSGTreeCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+vtkcsg_add_test_driver(vtkCSGFiltersCSGTreeCxxTests ${tests})
 # The tests build scenes with the kernel and reuse its random scenes (csgRandomScene.h).
 target_include_directories(vtkCSGFiltersCSGTreeCxxTests
   PRIVATE

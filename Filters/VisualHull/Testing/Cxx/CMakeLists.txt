@@ -6,14 +6,7 @@ set(tests
   TestVisualHullBadInputs
   TestVisualHullSphere)
 
-set(test_sources)
-foreach (test IN LISTS tests)
-  list(APPEND test_sources "${test}.cxx")
-endforeach ()
-create_test_sourcelist(driver_sources vtkCSGFiltersVisualHullCxxTests.cxx ${test_sources})
-add_executable(vtkCSGFiltersVisualHullCxxTests ${driver_sources})
-# ErrorObserver and Check, shared by every module's tests.
-target_include_directories(vtkCSGFiltersVisualHullCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+vtkcsg_add_test_driver(vtkCSGFiltersVisualHullCxxTests ${tests})
 target_include_directories(vtkCSGFiltersVisualHullCxxTests
   PRIVATE
     "${CMAKE_CURRENT_SOURCE_DIR}/../../Kernel/Testing")

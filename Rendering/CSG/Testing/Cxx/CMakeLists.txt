@@ -10,14 +10,7 @@ set(tests
   TestCSGMapperShadows
   TestCSGMapperTooDeep)
 
-set(test_sources)
-foreach (test IN LISTS tests)
-  list(APPEND test_sources "${test}.cxx")
-endforeach ()
-create_test_sourcelist(driver_sources vtkCSGRenderingCSGCxxTests.cxx ${test_sources})
-add_executable(vtkCSGRenderingCSGCxxTests ${driver_sources})
-# ErrorObserver and Check, shared by every module's tests.
-target_include_directories(vtkCSGRenderingCSGCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+vtkcsg_add_test_driver(vtkCSGRenderingCSGCxxTests ${tests})
 # The reference side builds scenes with the kernel and reuses its random scenes.
 target_include_directories(vtkCSGRenderingCSGCxxTests
   PRIVATE
