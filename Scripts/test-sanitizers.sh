@@ -9,6 +9,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "${root}/Scripts/build-sanitizers.sh"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=${root}/Testing/Sanitizers/ubsan.supp"
+export LSAN_OPTIONS="suppressions=${root}/Testing/Sanitizers/lsan.supp"
 # Left out: the tests whose inputs are benchmark-sized (100k-facet CAD meshes and scans in both
 # kernels, a million primitives, ...), tens of minutes each under the sanitizers; the smaller
 # tests and the fuzz targets run the same code.

@@ -106,6 +106,7 @@ int vtkCSGSurfaceReconstruction::RequestData(
   AddFieldArray<vtkIdTypeArray>(field, "PoissonTriangles", { statistics.PoissonTriangles });
   AddFieldArray<vtkIdTypeArray>(field, "RemovedComponents", { statistics.RemovedComponents });
   AddFieldArray<vtkIdTypeArray>(field, "RemovedTriangles", { statistics.RemovedTriangles });
+  AddFieldArray<vtkIdTypeArray>(field, "FilledHoles", { statistics.FilledHoles });
   AddFieldArray<vtkDoubleArray>(field, "NormalsSeconds", { statistics.NormalsSeconds });
   AddFieldArray<vtkDoubleArray>(
     field, "ReconstructionSeconds", { statistics.ReconstructionSeconds });

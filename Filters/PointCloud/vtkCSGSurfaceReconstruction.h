@@ -10,12 +10,12 @@
  * Viewpoint when UseViewpoint is on (a depth camera's position), else away from the cloud's
  * centroid (a scan all round an object). PCL's Poisson reconstruction at octree Depth makes
  * a surface, which CGAL's polygon mesh processing cleans into what
- * vtkNaryBooleanPolyDataFilter takes: the largest piece, closed, outward, with no
- * self-intersection. A cloud that cannot make one (too few points, an open or
- * self-intersecting surface) is reported with vtkErrorMacro and leaves the output empty.
+ * vtkNaryBooleanPolyDataFilter takes: the largest piece, closed (holes the extraction left
+ * triangulated), outward, with no self-intersection. A cloud that cannot make one (too few points,
+ * an open or self-intersecting surface) is reported with vtkErrorMacro and leaves the output empty.
  *
  * The output is triangles; its field data holds `NormalsEstimated` (0 or 1),
- * `PoissonTriangles`, `RemovedComponents`, `RemovedTriangles`, `NormalsSeconds`,
+ * `PoissonTriangles`, `RemovedComponents`, `RemovedTriangles`, `FilledHoles`, `NormalsSeconds`,
  * `ReconstructionSeconds`, `CleaningSeconds`. Progress runs over the stages; AbortExecute
  * is honoured between them.
  *

@@ -36,8 +36,9 @@ void PrintUsage(std::ostream& os)
         "A closed solid from a scan, ready for `vtkcsg boolean`: the cloud's normals (a .pcd's\n"
         "normal_x normal_y normal_z, a .ply's or .vtp's normals) or, without them, normals\n"
         "estimated by PCL from each point's nearest neighbours; PCL's Poisson reconstruction;\n"
-        "then CGAL keeps the largest piece, closed and outward, and checks that it does not\n"
-        "intersect itself. Points with a NaN coordinate are skipped. Prints the figures.\n"
+        "then CGAL keeps the largest piece, fills the holes the reconstruction left, orients it\n"
+        "outward and checks that it does not intersect itself. Points with a NaN coordinate are "
+        "skipped. Prints the figures.\n"
         "\n"
         "  -o, --output MESH       the solid: .ply .stl .obj .vtp or .off\n"
         "  --depth N               Poisson octree depth, 1 to 12 (default 8): detail down to\n"
@@ -156,6 +157,7 @@ int RunSurface(int argc, char* argv[])
   stats["poisson_triangles"] = static_cast<long long>(FieldValue(solid, "PoissonTriangles"));
   stats["removed_components"] = static_cast<long long>(FieldValue(solid, "RemovedComponents"));
   stats["removed_triangles"] = static_cast<long long>(FieldValue(solid, "RemovedTriangles"));
+  stats["filled_holes"] = static_cast<long long>(FieldValue(solid, "FilledHoles"));
   stats["output_triangles"] = static_cast<long long>(solid->GetNumberOfPolys());
   stats["volume"] = mass->GetVolume();
   stats["stages"] = { { "normals", FieldValue(solid, "NormalsSeconds") },
@@ -167,7 +169,8 @@ int RunSurface(int argc, char* argv[])
             << "normals            " << (stats["normals_estimated"] ? "estimated" : "given") << "\n"
             << "poisson_triangles  " << stats["poisson_triangles"] << "\n"
             << "removed            " << stats["removed_components"] << " components, "
-            << stats["removed_triangles"] << " triangles\n"
+            << stats["removed_triangles"] << " triangles; filled_holes " << stats["filled_holes"]
+            << "\n"
             << "output_triangles   " << stats["output_triangles"] << "\n"
             << "volume             " << stats["volume"].get<double>() << "\n"
             << "time_s             " << stats["time_s"].get<double>() << " (normals "

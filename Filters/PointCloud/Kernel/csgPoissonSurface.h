@@ -44,6 +44,7 @@ struct PoissonSurfaceStatistics
   int64_t PoissonTriangles = 0;     // as reconstructed, before cleaning
   int64_t RemovedComponents = 0;    // pieces other than the largest, left out
   int64_t RemovedTriangles = 0;     // their triangles and those of no area
+  int64_t FilledHoles = 0;          // holes the reconstruction left, triangulated
   double NormalsSeconds = 0;        // NormalEstimation
   double ReconstructionSeconds = 0; // Poisson
   double CleaningSeconds = 0;       // to one closed, outward, non-self-intersecting shell
@@ -68,8 +69,9 @@ PoissonSurfaceResult ReconstructPoissonSurface(
 
 /**
  * The largest connected piece of a triangle soup as one closed, outward-oriented mesh with no
- * self-intersection (CGAL: soup repair and orientation, components, exact self-intersection
- * test); otherwise a message saying what is wrong. `removed` counts what was left out.
+ * self-intersection (CGAL: soup repair and orientation, components, holes filled, exact
+ * self-intersection test); otherwise a message saying what is wrong. `statistics` counts what
+ * was left out and filled in.
  */
 std::string CleanToSolid(const Mesh& soup, Mesh& solid, PoissonSurfaceStatistics& statistics);
 }

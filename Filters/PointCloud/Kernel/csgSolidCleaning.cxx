@@ -4,6 +4,7 @@
 #include "csgPoissonSurface.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -11,8 +12,10 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <iterator>
 #include <unordered_map>
 
 namespace csg
@@ -52,6 +55,17 @@ std::string CleanToSolid(const Mesh& soup, Mesh& solid, PoissonSurfaceStatistics
   PMP::remove_degenerate_faces(mesh);
   mesh.collect_garbage();
   statistics.RemovedTriangles = reconstructed - static_cast<int64_t>(mesh.number_of_faces());
+  // A level set of the indicator function has no boundary, but PCL's extraction drops the
+  // triangles of a cell where it finds no edge pair ("Vertex pair not in list"), a few small
+  // holes on a large model: each is closed by CGAL's minimal-area triangulation of its loop.
+  std::vector<SurfaceMesh::Halfedge_index> holes;
+  PMP::extract_boundary_cycles(mesh, std::back_inserter(holes));
+  for (auto hole : holes)
+  {
+    std::vector<SurfaceMesh::Face_index> patch;
+    PMP::triangulate_hole(mesh, hole, std::back_inserter(patch));
+  }
+  statistics.FilledHoles = static_cast<int64_t>(holes.size());
   if (!CGAL::is_closed(mesh))
   {
     size_t border = 0;

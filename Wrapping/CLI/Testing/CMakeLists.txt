@@ -400,7 +400,7 @@ set_tests_properties(CLI.CloudFilesAgainstPCLCropBox PROPERTIES FIXTURES_SETUP C
 # their normals and without, within 3 %; the solid then moulded: a block of 4 x 4 x 4 about
 # it minus the scan (64 - 14.137) through the exact boolean.
 set(surface_keys points normals_estimated poisson_triangles removed_components
-  removed_triangles output_triangles volume time_s)
+  removed_triangles filled_holes output_triangles volume time_s)
 vtkcsg_add_cli_test(SurfaceWithNormals
   ARGS surface made-scan.pcd -o scan-solid.ply --stats scan-solid.json
   STATS scan-solid.json VOLUME 13.713 14.561 KEYS ${surface_keys} FILES scan-solid.ply

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Scan to solid against what the points were sampled from: 20,000 points of a unit sphere
 // (with their normals, and without: estimated) and of a closed scanned model from the shared
-// data (spot.obj, read and measured by CGAL); the surface must be closed and consistently
-// oriented (checked here, edge by edge), within 3 % of the volume, its vertices within 1 % of
-// the diagonal of the original surface on average, and taken by the exact boolean: a block
+// data (the Stanford armadillo, read and measured by CGAL); the surface must be closed and
+// consistently oriented (checked here, edge by edge), within 3 % of the volume, its vertices within
+// 1 % of the diagonal of the original surface on average, and taken by the exact boolean: a block
 // minus it (a mould) has the block's volume less the surface's.
 #include "csgBooleanFunction.h"
 #include "csgNaryBoolean.h"
@@ -105,9 +105,10 @@ void CheckSurface(const char* name, const csg::OrientedCloud& cloud, double volu
   }
   const double mean = sum / static_cast<double>(surface.GetNumberOfPoints());
   CSG_CHECK(mean < 0.01 * diagonal, "%s: mean distance %.3g, diagonal %.3g", name, mean, diagonal);
-  std::printf("%s: %lld triangles, volume %+.2f %%, mean distance %.2g of the diagonal, "
-              "normals %.2f s, Poisson %.2f s, cleaning %.2f s\n",
-    name, static_cast<long long>(surface.GetNumberOfFacets()), 100 * error, mean / diagonal,
+  std::printf("%s: %lld triangles (%lld holes filled), volume %+.2f %%, mean distance %.2g of "
+              "the diagonal, normals %.2f s, Poisson %.2f s, cleaning %.2f s\n",
+    name, static_cast<long long>(surface.GetNumberOfFacets()),
+    static_cast<long long>(result.Statistics.FilledHoles), 100 * error, mean / diagonal,
     result.Statistics.NormalsSeconds, result.Statistics.ReconstructionSeconds,
     result.Statistics.CleaningSeconds);
 
@@ -193,8 +194,8 @@ void CheckScan(const std::string& path)
   const auto box = CGAL::Polygon_mesh_processing::bbox(scan);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) +
     CGAL::square(box.ymax() - box.ymin()) + CGAL::square(box.zmax() - box.zmin()));
-  CheckSurface(
-    "spot.obj", cloud, CGAL::Polygon_mesh_processing::volume(scan), diagonal, [&](const double* p) {
+  CheckSurface(path.substr(path.rfind('/') + 1).c_str(), cloud,
+    CGAL::Polygon_mesh_processing::volume(scan), diagonal, [&](const double* p) {
       return std::sqrt(tree.squared_distance(Kernel::Point_3(p[0], p[1], p[2])));
     });
 }
@@ -224,15 +225,16 @@ int main()
   const std::string source = __FILE__;
   const std::string data =
     (env ? std::string(env) : source.substr(0, source.rfind('/')) + "/../../../../../shared/data");
-  const std::string spot = data + "/meshes/common-3d-test-models/spot.obj";
-  if (std::FILE* file = std::fopen(spot.c_str(), "r"))
+  // The Stanford armadillo: a real scan, closed (genus 0), thin fingers and ears.
+  const std::string scan = data + "/meshes/libigl-tutorial-data/armadillo.obj";
+  if (std::FILE* file = std::fopen(scan.c_str(), "r"))
   {
     std::fclose(file);
-    CheckScan(spot);
+    CheckScan(scan);
   }
   else
   {
-    std::printf("%s absent: the scan case is skipped\n", spot.c_str());
+    std::printf("%s absent: the scan case is skipped\n", scan.c_str());
   }
   return csgtest::Finish("TestPoissonSurface");
 }
