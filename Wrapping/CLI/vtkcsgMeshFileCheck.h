@@ -30,10 +30,12 @@ std::string CheckOBJFile(const std::string& path);
 std::string CheckSTLFile(const std::string& path);
 
 /**
- * What is wrong with the VTP file at `path`, or an empty string: every DataArray's
- * NumberOfComponents a small count (vtkXMLPolyDataReader loops over what it declares), every
- * count a Piece or DataArray declares no more than the file can hold (the reader allocates by
- * them), and a compressed array's header within the file.
+ * What is wrong with the VTP file at `path`, or an empty string: every DataArray's (and every
+ * element's inside FieldData, PointData, CellData, Points and the cell arrays, which the
+ * reader takes for arrays whatever their name) NumberOfComponents a small count
+ * (vtkXMLPolyDataReader loops over what it declares), every count a Piece or DataArray declares no
+ * more than the file can hold (the reader allocates by them), and a compressed array's header
+ * within the file.
  */
 std::string CheckVTPFile(const std::string& path);
 

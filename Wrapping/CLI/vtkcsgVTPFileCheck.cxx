@@ -207,9 +207,14 @@ std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* arra
   return std::string();
 }
 
-std::string CheckElement(const Layout& layout, vtkXMLDataElement* element)
+// The elements whose every child vtkXMLReader takes for an array, whatever its name.
+constexpr const char* ArrayContainers[] = { "FieldData", "PointData", "CellData", "Points", "Verts",
+  "Lines", "Strips", "Polys" };
+
+std::string CheckElement(const Layout& layout, vtkXMLDataElement* element, bool inContainer)
 {
-  if (std::string(element->GetName() ? element->GetName() : "") == "DataArray")
+  const std::string elementName = element->GetName() ? element->GetName() : "";
+  if (inContainer || elementName == "DataArray")
   {
     // vtkXMLReader reads on with no array for a type it does not know.
     int type = 0;
@@ -245,7 +250,7 @@ std::string CheckElement(const Layout& layout, vtkXMLDataElement* element)
       }
     }
   }
-  else if (std::string(element->GetName() ? element->GetName() : "") == "Piece")
+  else if (elementName == "Piece")
   {
     for (const char* name : PieceCounts)
     {
@@ -256,9 +261,11 @@ std::string CheckElement(const Layout& layout, vtkXMLDataElement* element)
       }
     }
   }
+  const bool container = std::any_of(std::begin(ArrayContainers), std::end(ArrayContainers),
+    [&](const char* name) { return elementName == name; });
   for (int k = 0; k < element->GetNumberOfNestedElements(); ++k)
   {
-    const std::string problem = CheckElement(layout, element->GetNestedElement(k));
+    const std::string problem = CheckElement(layout, element->GetNestedElement(k), container);
     if (!problem.empty())
     {
       return problem;
@@ -293,6 +300,6 @@ std::string CheckVTPFile(const std::string& path)
     const char* encoding = appended->GetAttribute("encoding");
     layout.Base64Appended = encoding && std::string(encoding) == "base64";
   }
-  return CheckElement(layout, root);
+  return CheckElement(layout, root, false);
 }
 }

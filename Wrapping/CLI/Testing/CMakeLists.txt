@@ -347,10 +347,10 @@ vtkcsg_add_cli_test(ViewsNoCount ARGS views sphere --size 32x32 -o bad-views FAI
 # index list, NUL bytes, a last line without its newline, an element without properties, an
 # OBJ texture index without texture coordinates, a VTP array of billions of components, a VTP
 # compressed block count beyond the file or a last block of gigabytes (also where the array's
-# format attribute is missing), a VTP array of an unknown type, VTP piece and tuple counts of
-# billions in a small file; and, found by the CloudFile target, a PCD body PCL would read as
-# a header line): each is refused in one line
-# naming it, and nothing is written. Point clouds go through crop, meshes through boolean.
+# format attribute is missing or its element misnamed), a VTP array of an unknown type, VTP
+# piece and tuple counts of billions in a small file; and, found by the CloudFile target, a
+# PCD body PCL would read as a header line): each is refused in one line naming it, and
+# nothing is written. Point clouds go through crop, meshes through boolean.
 file(GLOB vtkcsg_reader_regressions CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/Regressions/*")
 foreach (file IN LISTS vtkcsg_reader_regressions)
   get_filename_component(name "${file}" NAME_WE)
