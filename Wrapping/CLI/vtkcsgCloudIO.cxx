@@ -184,6 +184,23 @@ vtkSmartPointer<vtkPolyData> ReadPCD(const std::string& path)
   return cloud;
 }
 
+// The DATA kind of the .pcd a cloud was read from (PCDData: 0 ascii, 1 binary), else 2
+// (binary_compressed), also for a PCDData a .vtp carries without a value (no tuples) or with
+// another one.
+int WrittenKind(vtkPolyData* cloud)
+{
+  vtkDataArray* kind = cloud->GetFieldData()->GetArray("PCDData");
+  if (kind && kind->GetNumberOfTuples() > 0 && kind->GetNumberOfComponents() > 0)
+  {
+    const double value = kind->GetComponent(0, 0);
+    if (value == 0 || value == 1)
+    {
+      return static_cast<int>(value);
+    }
+  }
+  return 2;
+}
+
 void WritePCD(vtkPolyData* cloud, const std::string& path)
 {
   pcl::PCLPointCloud2 pcd;
@@ -205,7 +222,8 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
   for (int a = 0; a < data->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* array = data->GetArray(a);
-    if (!array || !array->GetName() || PCLType(array->GetDataType()) == 0)
+    if (!array || !array->GetName() || PCLType(array->GetDataType()) == 0 ||
+      array->GetNumberOfTuples() != count)
     {
       continue;
     }
@@ -258,8 +276,7 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
       std::memcpy(row, from, bytes);
     }
   }
-  vtkDataArray* kind = cloud->GetFieldData()->GetArray("PCDData");
-  int how = kind ? static_cast<int>(kind->GetComponent(0, 0)) : 2;
+  int how = WrittenKind(cloud);
   if (how == 1 &&
     ReadsAsPCDHeaderLine(std::string(pcd.data.begin(),
       pcd.data.begin() + static_cast<std::ptrdiff_t>(std::min<size_t>(pcd.data.size(), 4096)))))

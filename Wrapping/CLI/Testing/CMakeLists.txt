@@ -393,6 +393,12 @@ vtkcsg_add_cli_test(CropForgedPCD
 vtkcsg_add_cli_test(CropOpenMesh
   ARGS crop open.off --points made-ascii.pcd
     -o never.pcd FAIL "not closed" REQUIRES CloudFiles)
+# A .vtp whose PCDData (the DATA kind a .pcd is written back in) has no value, found by the
+# CloudFile target: it crashed the .pcd writer; now binary_compressed.
+vtkcsg_add_cli_test(CropVTPWithoutPCDDataValue
+  ARGS crop tetrahedron.off --points "${CMAKE_CURRENT_SOURCE_DIR}/Data/pcddata-without-tuples.vtp"
+    -o pcddata-kept.pcd
+  STDOUT "points_in +1" FILES pcddata-kept.pcd)
 vtkcsg_add_cli_test(CropNoPoints
   ARGS crop "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off" -o never.pcd FAIL "--points")
 set_tests_properties(CLI.CloudFilesAgainstPCLCropBox PROPERTIES FIXTURES_SETUP CloudFiles)
