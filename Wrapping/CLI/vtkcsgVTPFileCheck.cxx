@@ -154,9 +154,12 @@ std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* arra
   // As vtkXMLDataReader decides: appended data when there is an offset, whatever the format;
   // inline binary data only when the format says so, ascii otherwise.
   const char* format = array->GetAttribute("format");
-  std::string data;
+  const bool appended = array->GetAttribute("offset") != nullptr;
+  std::string text;       // inline: the array's data
+  uint64_t at = 0;        // appended: where its data starts in the file
+  uint64_t available = 0; // bytes from the data's start to the end of the file or text
   bool base64 = true;
-  if (array->GetAttribute("offset"))
+  if (appended)
   {
     uint64_t offset = 0;
     if (layout.Appended < 0 || !Count(array->GetAttribute("offset"), offset) ||
@@ -164,28 +167,45 @@ std::string CheckCompressionHeader(const Layout& layout, vtkXMLDataElement* arra
     {
       return "an appended DataArray's offset is not a position within the file";
     }
-    const uint64_t at = static_cast<uint64_t>(layout.Appended) + offset;
-    data.resize(static_cast<size_t>(layout.FileSize - at));
-    std::ifstream in(layout.Path, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(at));
-    in.read(&data[0], static_cast<std::streamsize>(data.size()));
+    at = static_cast<uint64_t>(layout.Appended) + offset;
+    available = layout.FileSize - at;
     base64 = layout.Base64Appended;
   }
   else if (format && std::string(format) == "binary")
   {
-    data = array->GetCharacterData() ? array->GetCharacterData() : "";
-    data.erase(0, data.find_first_not_of(" \t\r\n"));
+    text = array->GetCharacterData() ? array->GetCharacterData() : "";
+    text.erase(0, text.find_first_not_of(" \t\r\n"));
+    available = text.size();
   }
   else
   {
     return std::string();
   }
-  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
-  const uint64_t room = base64 ? data.size() / 4 * 3 : data.size(); // decoded bytes there
+  // The header's first `count` words, reading only their bytes: an appended array's data
+  // runs to the end of the file, and every array is checked.
+  const auto header = [&](size_t count, std::vector<uint64_t>& words) {
+    const size_t bytes = count * layout.Word;
+    const size_t wanted =
+      static_cast<size_t>(std::min<uint64_t>(available, base64 ? 4 * ((bytes + 2) / 3) : bytes));
+    std::string data;
+    if (appended)
+    {
+      data.resize(wanted);
+      std::ifstream in(layout.Path, std::ios::binary);
+      in.seekg(static_cast<std::streamoff>(at));
+      in.read(&data[0], static_cast<std::streamsize>(wanted));
+    }
+    else
+    {
+      data = text.substr(0, wanted);
+    }
+    return HeaderWords(layout, reinterpret_cast<const unsigned char*>(data.data()), data.size(),
+      base64, count, words);
+  };
+  const uint64_t room = base64 ? available / 4 * 3 : available; // decoded bytes there
   std::vector<uint64_t> words;
-  if (!HeaderWords(layout, bytes, data.size(), base64, 1, words) ||
-    (3 + words[0]) * layout.Word > room ||
-    !HeaderWords(layout, bytes, data.size(), base64, static_cast<size_t>(3 + words[0]), words))
+  if (!header(1, words) || (3 + words[0]) * layout.Word > room ||
+    !header(static_cast<size_t>(3 + words[0]), words))
   {
     return "a compressed DataArray's header counts more blocks than the file holds";
   }
