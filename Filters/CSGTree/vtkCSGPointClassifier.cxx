@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCSGPointClassifier.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkCSGDataConversion.h"
 #include "vtkCSGTree.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -18,6 +20,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -73,9 +76,24 @@ int vtkCSGPointClassifier::RequestData(
 
   const vtkIdType count = input ? input->GetNumberOfPoints() : 0;
   std::vector<csg::Vec3> points(static_cast<size_t>(count));
-  for (vtkIdType i = 0; i < count; ++i)
+  if (count > 0)
   {
-    input->GetPoint(i, &points[i].x);
+    const auto copy = [&points](auto* coordinates) {
+      const auto tuples = vtk::DataArrayTupleRange<3>(coordinates);
+      vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          points[i] = { static_cast<double>(tuples[i][0]), static_cast<double>(tuples[i][1]),
+            static_cast<double>(tuples[i][2]) };
+        }
+      });
+    };
+    vtkDataArray* coordinates = input->GetPoints()->GetData();
+    // Float and double coordinates read directly, any other type through GetComponent.
+    if (!vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>::Execute(coordinates, copy))
+    {
+      copy(coordinates);
+    }
   }
   csg::MembershipOptions options;
   options.NumberOfThreads = this->NumberOfThreads;

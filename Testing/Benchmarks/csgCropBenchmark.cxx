@@ -212,12 +212,22 @@ int main(int argc, char* argv[])
   std::string error;
   const std::string scenePath = "csgCropBenchmark-room.csg.json";
   csg::WriteSceneJSONFile(scenePath, room, &error);
-  const std::string command = "'" + vtkcsg + "' crop " + scenePath + " --points '" + path +
-    "' -o csgCropBenchmark-kept.pcd > /dev/null";
+  const std::string command =
+    "'" + vtkcsg + "' crop " + scenePath + " --points '" + path + "' -o csgCropBenchmark-kept.pcd";
   const auto start = Clock::now();
-  const int status = std::system(command.c_str());
+  FILE* output = popen(command.c_str(), "r");
+  // The process's own figure: reading the solid and the cloud, cropping, writing.
+  double inProcess = -1;
+  char line[256];
+  while (output && std::fgets(line, sizeof line, output))
+  {
+    std::sscanf(line, "time_s %lf", &inProcess);
+  }
+  const int status = output ? pclose(output) : -1;
   const double cli = std::chrono::duration<double>(Clock::now() - start).count();
-  std::printf("vtkcsg crop (cold process, %s): %.4f s, exit %d\n", name, cli, status);
+  std::printf("vtkcsg crop (cold process, %s): %.4f s, of which reading, cropping and writing "
+              "%.4f s (its time_s), exit %d\n",
+    name, cli, inProcess, status);
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   std::printf("peak memory of this process: %.1f MiB\n", usage.ru_maxrss / 1024.0);

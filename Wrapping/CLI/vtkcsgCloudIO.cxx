@@ -7,6 +7,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkDataCompressor.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -23,12 +24,15 @@
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
+#include <pcl/io/lzf.h>
 #include <pcl/io/pcd_io.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace vtkcsg
 {
@@ -101,6 +105,153 @@ uint8_t PCLType(int vtkType)
   }
 }
 
+/** Where one field's values lie: the first point's bytes and the step to the next point's. A
+ * PCLPointCloud2 interleaves its fields point by point; a binary_compressed body packs each
+ * field's values together (x x x ... y y y ...), which PCL's reader and writer convert through
+ * an interleaved copy, byte by byte on writing: the spans let both layouts go straight to and
+ * from VTK's arrays. */
+struct FieldSpan
+{
+  uint8_t* First;
+  size_t Stride;
+};
+
+size_t FieldBytes(const Field& field)
+{
+  return pcl::getFieldSize(field.datatype) * field.count;
+}
+
+std::vector<FieldSpan> InterleavedSpans(pcl::PCLPointCloud2& pcd)
+{
+  std::vector<FieldSpan> spans;
+  for (const Field& field : pcd.fields)
+  {
+    spans.push_back({ pcd.data.data() + field.offset, pcd.point_step });
+  }
+  return spans;
+}
+
+std::vector<FieldSpan> PackedSpans(const std::vector<Field>& fields, size_t count, uint8_t* body)
+{
+  std::vector<FieldSpan> spans;
+  for (const Field& field : fields)
+  {
+    spans.push_back({ body, FieldBytes(field) });
+    body += FieldBytes(field) * count;
+  }
+  return spans;
+}
+
+/** Copies `count` values of `bytes` each between a contiguous array and a span. */
+void CopyToSpan(const uint8_t* from, size_t bytes, const FieldSpan& to, size_t count)
+{
+  if (to.Stride == bytes)
+  {
+    std::memcpy(to.First, from, bytes * count);
+    return;
+  }
+  for (size_t i = 0; i < count; ++i)
+  {
+    std::memcpy(to.First + i * to.Stride, from + i * bytes, bytes);
+  }
+}
+
+void CopyFromSpan(const FieldSpan& from, size_t bytes, uint8_t* to, size_t count)
+{
+  if (from.Stride == bytes)
+  {
+    std::memcpy(to, from.First, bytes * count);
+    return;
+  }
+  for (size_t i = 0; i < count; ++i)
+  {
+    std::memcpy(to + i * bytes, from.First + i * from.Stride, bytes);
+  }
+}
+
+/** One coordinate of every point, between a span of floats or doubles and xyz triples. */
+template <typename Point>
+void CopyAxisFromSpan(const FieldSpan& from, bool single, Point* xyz, int axis, size_t count)
+{
+  for (size_t i = 0; i < count; ++i)
+  {
+    const uint8_t* value = from.First + i * from.Stride;
+    if (single)
+    {
+      float v;
+      std::memcpy(&v, value, sizeof v);
+      xyz[3 * i + axis] = static_cast<Point>(v);
+    }
+    else
+    {
+      double v;
+      std::memcpy(&v, value, sizeof v);
+      xyz[3 * i + axis] = static_cast<Point>(v);
+    }
+  }
+}
+
+template <typename Point>
+void CopyAxisToSpan(const Point* xyz, int axis, const FieldSpan& to, size_t count)
+{
+  for (size_t i = 0; i < count; ++i)
+  {
+    const Point v = xyz[3 * i + axis];
+    std::memcpy(to.First + i * to.Stride, &v, sizeof v);
+  }
+}
+
+/** The cloud of `count` points whose fields lie in `spans`: x, y and z as its points (float
+ * when x is), every other field (not PCL's "_" padding) as an array of its type and count. */
+vtkSmartPointer<vtkPolyData> CloudFromFields(
+  const std::vector<Field>& fields, const std::vector<FieldSpan>& spans, size_t count)
+{
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  size_t xyz[3] = { 0, 0, 0 };
+  for (size_t f = 0; f < fields.size(); ++f)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      xyz[axis] = fields[f].name == std::string(1, static_cast<char>('x' + axis)) ? f : xyz[axis];
+    }
+  }
+  const bool singlePoints = fields[xyz[0]].datatype == Field::FLOAT32;
+  points->SetDataType(singlePoints ? VTK_FLOAT : VTK_DOUBLE);
+  points->SetNumberOfPoints(static_cast<vtkIdType>(count));
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const bool single = fields[xyz[axis]].datatype == Field::FLOAT32;
+    void* to = points->GetVoidPointer(0);
+    if (singlePoints)
+    {
+      CopyAxisFromSpan(spans[xyz[axis]], single, static_cast<float*>(to), axis, count);
+    }
+    else
+    {
+      CopyAxisFromSpan(spans[xyz[axis]], single, static_cast<double*>(to), axis, count);
+    }
+  }
+  cloud->SetPoints(points);
+  for (size_t f = 0; f < fields.size(); ++f)
+  {
+    const Field& field = fields[f];
+    if (field.name == "x" || field.name == "y" || field.name == "z" || field.name == "_")
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkDataArray> array =
+      vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(VTKType(field.datatype)));
+    array->SetName(field.name.c_str());
+    array->SetNumberOfComponents(static_cast<int>(field.count));
+    array->SetNumberOfTuples(static_cast<vtkIdType>(count));
+    CopyFromSpan(
+      spans[f], FieldBytes(field), static_cast<uint8_t*>(array->GetVoidPointer(0)), count);
+    cloud->GetPointData()->AddArray(array);
+  }
+  return cloud;
+}
+
 vtkSmartPointer<vtkPolyData> ReadPCD(const std::string& path)
 {
   const std::string problem = CheckPCDFile(path);
@@ -115,67 +266,34 @@ vtkSmartPointer<vtkPolyData> ReadPCD(const std::string& path)
   unsigned int dataIndex = 0;
   pcl::PCDReader reader;
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); // refusals are ours, one line
-  if (reader.readHeader(path, pcd, origin, orientation, version, dataType, dataIndex) < 0 ||
-    reader.read(path, pcd) < 0)
+  if (reader.readHeader(path, pcd, origin, orientation, version, dataType, dataIndex) < 0)
   {
-    Fail(path, "PCL could not read it");
+    Fail(path, "PCL could not read its header");
   }
   const size_t count = static_cast<size_t>(pcd.width) * pcd.height;
-  const Field* xyz[3] = { nullptr, nullptr, nullptr };
-  for (const Field& field : pcd.fields)
+  vtkSmartPointer<vtkPolyData> cloud;
+  if (dataType == 2)
   {
-    for (int axis = 0; axis < 3; ++axis)
+    // CheckPCDFile has matched the block's sizes with the file and the fields.
+    uint32_t sizes[2]; // compressed, uncompressed
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(dataIndex);
+    in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
+    std::vector<uint8_t> compressed(sizes[0]), body(sizes[1]);
+    if (!in.read(reinterpret_cast<char*>(compressed.data()), sizes[0]) ||
+      pcl::lzfDecompress(compressed.data(), sizes[0], body.data(), sizes[1]) != sizes[1])
     {
-      if (field.name == std::string(1, static_cast<char>('x' + axis)))
-      {
-        xyz[axis] = &field;
-      }
+      Fail(path, "its compressed block does not unpack to its points");
     }
+    cloud = CloudFromFields(pcd.fields, PackedSpans(pcd.fields, count, body.data()), count);
   }
-  auto cloud = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataType(xyz[0]->datatype == Field::FLOAT32 ? VTK_FLOAT : VTK_DOUBLE);
-  points->SetNumberOfPoints(static_cast<vtkIdType>(count));
-  const uint8_t* row = pcd.data.data();
-  for (size_t i = 0; i < count; ++i, row += pcd.point_step)
+  else
   {
-    double p[3];
-    for (int axis = 0; axis < 3; ++axis)
+    if (reader.read(path, pcd) < 0)
     {
-      if (xyz[axis]->datatype == Field::FLOAT32)
-      {
-        float v;
-        std::memcpy(&v, row + xyz[axis]->offset, sizeof v);
-        p[axis] = v;
-      }
-      else
-      {
-        std::memcpy(&p[axis], row + xyz[axis]->offset, sizeof(double));
-      }
+      Fail(path, "PCL could not read it");
     }
-    points->SetPoint(static_cast<vtkIdType>(i), p);
-  }
-  cloud->SetPoints(points);
-  // Every other field (not PCL's "_" padding) as an array of its type and count.
-  for (const Field& field : pcd.fields)
-  {
-    if (field.name == "x" || field.name == "y" || field.name == "z" || field.name == "_")
-    {
-      continue;
-    }
-    vtkSmartPointer<vtkDataArray> array =
-      vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(VTKType(field.datatype)));
-    array->SetName(field.name.c_str());
-    array->SetNumberOfComponents(static_cast<int>(field.count));
-    array->SetNumberOfTuples(static_cast<vtkIdType>(count));
-    const size_t bytes = static_cast<size_t>(array->GetDataTypeSize()) * field.count;
-    auto* to = static_cast<uint8_t*>(array->GetVoidPointer(0));
-    row = pcd.data.data() + field.offset;
-    for (size_t i = 0; i < count; ++i, row += pcd.point_step, to += bytes)
-    {
-      std::memcpy(to, row, bytes);
-    }
-    cloud->GetPointData()->AddArray(array);
+    cloud = CloudFromFields(pcd.fields, InterleavedSpans(pcd), count);
   }
   vtkNew<vtkIntArray> kind;
   kind->SetName("PCDData");
@@ -201,12 +319,53 @@ int WrittenKind(vtkPolyData* cloud)
   return 2;
 }
 
+/** A binary_compressed .pcd: PCL's header, then the fields packed, compressed with PCL's LZF. */
+void WriteCompressedPCD(
+  pcl::PCLPointCloud2& pcd, const std::vector<uint8_t>& body, const std::string& path)
+{
+  std::ostringstream header;
+  pcl::PCDWriter writer;
+  if (writer.generateHeaderBinaryCompressed(
+        header, pcd, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity()) != 0)
+  {
+    Fail(path, "PCL could not write its header");
+  }
+  header << "DATA binary_compressed\n";
+  // LZF grows incompressible data by at most 1 byte in 32, plus a few bytes.
+  std::vector<uint8_t> block(8 + body.size() + body.size() / 32 + 16);
+  const uint32_t sizes[2] = { body.empty()
+      ? 0
+      : pcl::lzfCompress(body.data(), static_cast<unsigned int>(body.size()), block.data() + 8,
+          static_cast<unsigned int>(block.size() - 8)),
+    static_cast<uint32_t>(body.size()) };
+  if (!body.empty() && sizes[0] == 0)
+  {
+    Fail(path, "PCL could not compress its points");
+  }
+  std::memcpy(block.data(), sizes, sizeof sizes);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << header.str();
+  out.write(reinterpret_cast<const char*>(block.data()), 8 + sizes[0]);
+  if (!out.flush())
+  {
+    Fail(path, std::strerror(errno));
+  }
+}
+
 void WritePCD(vtkPolyData* cloud, const std::string& path)
 {
   pcl::PCLPointCloud2 pcd;
-  const vtkIdType count = cloud->GetNumberOfPoints();
-  const bool single = !cloud->GetPoints() || cloud->GetPoints()->GetDataType() == VTK_FLOAT;
-  const uint32_t coordinate = single ? 4 : 8;
+  const size_t count = static_cast<size_t>(cloud->GetNumberOfPoints());
+  // Float or double coordinates as they are, any other type as doubles.
+  vtkSmartPointer<vtkDataArray> coordinates =
+    cloud->GetPoints() ? cloud->GetPoints()->GetData() : nullptr;
+  const bool single = !coordinates || coordinates->GetDataType() == VTK_FLOAT;
+  if (coordinates && !single && coordinates->GetDataType() != VTK_DOUBLE)
+  {
+    vtkNew<vtkDoubleArray> asDoubles;
+    asDoubles->DeepCopy(coordinates);
+    coordinates = asDoubles;
+  }
   for (const char* name : { "x", "y", "z" })
   {
     Field field;
@@ -215,7 +374,7 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
     field.datatype = single ? Field::FLOAT32 : Field::FLOAT64;
     field.count = 1;
     pcd.fields.push_back(field);
-    pcd.point_step += coordinate;
+    pcd.point_step += single ? 4 : 8;
   }
   std::vector<vtkDataArray*> arrays;
   vtkPointData* data = cloud->GetPointData();
@@ -223,7 +382,8 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
   {
     vtkDataArray* array = data->GetArray(a);
     if (!array || !array->GetName() || PCLType(array->GetDataType()) == 0 ||
-      array->GetNumberOfTuples() != count)
+      array->GetNumberOfTuples() != static_cast<vtkIdType>(count) ||
+      std::string(array->GetName()) == "_")
     {
       continue;
     }
@@ -237,46 +397,47 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
     field.datatype = PCLType(array->GetDataType());
     field.count = static_cast<uint32_t>(array->GetNumberOfComponents());
     pcd.fields.push_back(field);
-    pcd.point_step += static_cast<uint32_t>(array->GetDataTypeSize()) * field.count;
+    pcd.point_step += static_cast<uint32_t>(FieldBytes(field));
     arrays.push_back(array);
   }
   pcd.width = static_cast<uint32_t>(count);
   pcd.height = 1;
   pcd.row_step = pcd.point_step * pcd.width;
-  pcd.data.resize(static_cast<size_t>(pcd.row_step));
-  pcd.is_dense = true;
-  uint8_t* row = pcd.data.data();
-  for (vtkIdType i = 0; i < count; ++i, row += pcd.point_step)
+  int how = WrittenKind(cloud);
+  std::vector<uint8_t> packed;
+  std::vector<FieldSpan> spans;
+  if (how == 2)
   {
-    double p[3];
-    cloud->GetPoint(i, p);
-    pcd.is_dense =
-      pcd.is_dense && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-    for (int axis = 0; axis < 3; ++axis)
+    packed.resize(static_cast<size_t>(pcd.row_step));
+    spans = PackedSpans(pcd.fields, count, packed.data());
+  }
+  else
+  {
+    pcd.data.resize(static_cast<size_t>(pcd.row_step));
+    spans = InterleavedSpans(pcd);
+  }
+  for (int axis = 0; coordinates && axis < 3; ++axis)
+  {
+    if (single)
     {
-      if (single)
-      {
-        const float v = static_cast<float>(p[axis]);
-        std::memcpy(row + axis * 4, &v, 4);
-      }
-      else
-      {
-        std::memcpy(row + axis * 8, &p[axis], 8);
-      }
+      CopyAxisToSpan(static_cast<float*>(coordinates->GetVoidPointer(0)), axis, spans[axis], count);
+    }
+    else
+    {
+      CopyAxisToSpan(
+        static_cast<double*>(coordinates->GetVoidPointer(0)), axis, spans[axis], count);
     }
   }
   for (size_t a = 0; a < arrays.size(); ++a)
   {
-    const Field& field = pcd.fields[3 + a];
-    const size_t bytes = static_cast<size_t>(arrays[a]->GetDataTypeSize()) * field.count;
-    const auto* from = static_cast<const uint8_t*>(arrays[a]->GetVoidPointer(0));
-    row = pcd.data.data() + field.offset;
-    for (vtkIdType i = 0; i < count; ++i, row += pcd.point_step, from += bytes)
-    {
-      std::memcpy(row, from, bytes);
-    }
+    CopyToSpan(static_cast<const uint8_t*>(arrays[a]->GetVoidPointer(0)),
+      FieldBytes(pcd.fields[3 + a]), spans[3 + a], count);
   }
-  int how = WrittenKind(cloud);
+  if (how == 2)
+  {
+    WriteCompressedPCD(pcd, packed, path);
+    return;
+  }
   if (how == 1 &&
     ReadsAsPCDHeaderLine(std::string(pcd.data.begin(),
       pcd.data.begin() + static_cast<std::ptrdiff_t>(std::min<size_t>(pcd.data.size(), 4096)))))
@@ -284,13 +445,26 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
     vtkGenericWarningMacro(
       "'" << path << "': the first points' bytes would read as a PCD header line: written "
           << "binary_compressed instead of binary");
-    how = 2;
+    std::vector<uint8_t> repacked(pcd.data.size());
+    const std::vector<FieldSpan> from = InterleavedSpans(pcd);
+    const std::vector<FieldSpan> to = PackedSpans(pcd.fields, count, repacked.data());
+    for (size_t f = 0; f < pcd.fields.size(); ++f)
+    {
+      CopyFromSpan(from[f], FieldBytes(pcd.fields[f]), to[f].First, count);
+    }
+    WriteCompressedPCD(pcd, repacked, path);
+    return;
+  }
+  // Enough digits to read back the same float or double (PCL's default is 8).
+  bool doubles = false;
+  for (const Field& field : pcd.fields)
+  {
+    doubles = doubles || field.datatype == Field::FLOAT64;
   }
   pcl::PCDWriter writer;
-  const int written = how == 0 ? writer.writeASCII(path, pcd)
-    : how == 1                 ? writer.writeBinary(path, pcd)
-                               : writer.writeBinaryCompressed(path, pcd);
-  if (written < 0)
+  if ((how == 0 ? writer.writeASCII(path, pcd, Eigen::Vector4f::Zero(),
+                    Eigen::Quaternionf::Identity(), doubles ? 17 : 9)
+                : writer.writeBinary(path, pcd)) < 0)
   {
     Fail(path, "PCL could not write it");
   }

@@ -3,16 +3,25 @@
 // pcl::CropBox: the same points in the same order with the same colours, for clouds written
 // by PCL in ascii, binary and binary_compressed (NaN points among them) and, when the shared
 // data is there, a real depth frame; the kept points through .ply, .vtp and .xyz and back;
-// forged PCD files refused with one message naming them.
+// clouds of double coordinates and fields of several types and counts written in each DATA
+// kind and read back by PCL's reader value for value; forged PCD files refused with one
+// message naming them.
 #include "vtkcsgCloudIO.h"
 #include "vtkcsgCommands.h"
 #include "vtkcsgMessages.h"
 
 #include "vtkCSGPointClassifier.h"
 #include "vtkCSGTree.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkShortArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "csgScene.h"
 #include "csgTestRandom.h"
@@ -23,6 +32,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -104,6 +114,114 @@ void CompareWithCropBox(
       std::to_string(expected.size()) + " (the same points and colours, in order)");
 }
 
+/** `count` points of double coordinates with normals (3 floats), a label (one byte) and a
+ * pair of shorts, the first point's x the bytes of "FIEL" when `headerLike`. */
+vtkSmartPointer<vtkPolyData> ManyFields(int count, bool headerLike, std::mt19937_64& rng)
+{
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkUnsignedCharArray> label;
+  label->SetName("label");
+  vtkNew<vtkShortArray> pair;
+  pair->SetName("pair");
+  pair->SetNumberOfComponents(2);
+  for (int i = 0; i < count; ++i)
+  {
+    points->InsertNextPoint(
+      csgtest::Uniform(rng, -1, 1), csgtest::Uniform(rng, -1, 1), csgtest::Uniform(rng, -1, 1));
+    normals->InsertNextTuple3(csgtest::Uniform(rng, -1, 1), csgtest::Uniform(rng, -1, 1), 0.5);
+    label->InsertNextValue(static_cast<unsigned char>(rng()));
+    pair->InsertNextTuple2(static_cast<int16_t>(rng()), -i);
+  }
+  if (headerLike)
+  {
+    double x = 0;
+    std::memcpy(&x, "FIELDS x", sizeof x);
+    points->SetPoint(0, x, 0, 0);
+  }
+  cloud->SetPoints(points);
+  cloud->GetPointData()->AddArray(normals);
+  cloud->GetPointData()->AddArray(label);
+  cloud->GetPointData()->AddArray(pair);
+  return cloud;
+}
+
+/** The bytes of point i's field `name` in a cloud PCL has read. */
+const uint8_t* PCLValue(const pcl::PCLPointCloud2& pcd, const std::string& name, size_t i)
+{
+  for (const pcl::PCLPointField& field : pcd.fields)
+  {
+    if (field.name == name)
+    {
+      return pcd.data.data() + i * pcd.point_step + field.offset;
+    }
+  }
+  return nullptr;
+}
+
+/** `cloud` written as a .pcd of DATA `kind` (0 ascii, 1 binary, 2 binary_compressed) holds
+ * the same values for PCL's reader, in the kind `expectedKind`, and reads back the same. */
+void RoundTrip(vtkPolyData* cloud, int kind, int expectedKind, const std::string& path,
+  vtkcsg::MessageWindow* messages)
+{
+  vtkNew<vtkIntArray> data;
+  data->SetName("PCDData");
+  data->InsertNextValue(kind);
+  cloud->GetFieldData()->AddArray(data);
+  vtkcsg::WriteCloud(cloud, path, messages);
+  pcl::PCLPointCloud2 pcd;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, written = -1;
+  unsigned int dataIndex = 0;
+  pcl::PCDReader reader;
+  reader.readHeader(path, pcd, origin, orientation, version, written, dataIndex);
+  Check(reader.read(path, pcd) == 0 && written == expectedKind &&
+      pcd.width * pcd.height == static_cast<uint32_t>(cloud->GetNumberOfPoints()),
+    path + ": PCL reads it, DATA kind " + std::to_string(written));
+  bool same = pcd.width * pcd.height == static_cast<uint32_t>(cloud->GetNumberOfPoints());
+  vtkPointData* fields = cloud->GetPointData();
+  for (vtkIdType i = 0; same && i < cloud->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const uint8_t* value = PCLValue(pcd, std::string(1, static_cast<char>('x' + axis)), i);
+      same = same && value && std::memcmp(value, &p[axis], sizeof(double)) == 0;
+    }
+    for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = fields->GetArray(a);
+      const size_t bytes = static_cast<size_t>(array->GetDataTypeSize()) *
+        static_cast<size_t>(array->GetNumberOfComponents());
+      const uint8_t* value = PCLValue(pcd, array->GetName(), static_cast<size_t>(i));
+      same = same && value &&
+        std::memcmp(value, static_cast<uint8_t*>(array->GetVoidPointer(0)) + i * bytes, bytes) == 0;
+    }
+  }
+  Check(same, path + ": PCL reads the coordinates and every field as written");
+  vtkSmartPointer<vtkPolyData> back = vtkcsg::ReadCloud(path, messages);
+  for (int a = 0; same && a < fields->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = fields->GetArray(a);
+    vtkDataArray* read = back->GetPointData()->GetArray(array->GetName());
+    same = read && read->GetDataType() == array->GetDataType() &&
+      read->GetNumberOfComponents() == array->GetNumberOfComponents() &&
+      read->GetNumberOfTuples() == array->GetNumberOfTuples() &&
+      std::memcmp(read->GetVoidPointer(0), array->GetVoidPointer(0),
+        static_cast<size_t>(array->GetDataSize() * array->GetDataTypeSize())) == 0;
+  }
+  same = same && back->GetPoints()->GetDataType() == VTK_DOUBLE &&
+    std::memcmp(back->GetPoints()->GetVoidPointer(0), cloud->GetPoints()->GetVoidPointer(0),
+      static_cast<size_t>(cloud->GetNumberOfPoints()) * 3 * sizeof(double)) == 0;
+  Check(same, path + ": read back, the same points and fields");
+}
+
 /** A file with `text` is refused, the message naming it and containing `why`. */
 void Refused(const std::string& name, const std::string& text, const std::string& why,
   vtkcsg::MessageWindow* messages)
@@ -148,6 +266,14 @@ int main(int argc, char* argv[])
     CompareWithCropBox(
       std::string("made-") + kind + ".pcd", std::string("kept-") + kind + ".pcd", messages);
   }
+  // Double coordinates and fields of several types and counts in each DATA kind; a binary
+  // body whose first bytes PCL would read as a header line goes binary_compressed.
+  for (int kind = 0; kind < 3; ++kind)
+  {
+    RoundTrip(ManyFields(3000, false, rng), kind, kind, "fields-" + std::to_string(kind) + ".pcd",
+      messages);
+  }
+  RoundTrip(ManyFields(10, true, rng), 1, 2, "fields-header-like.pcd", messages);
   // A real depth frame (rgb, 640 x 480, NaN where no depth), when the shared data is there.
   if (argc > 1 && std::ifstream(argv[1]))
   {
