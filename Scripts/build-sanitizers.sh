@@ -19,6 +19,7 @@ if [[ ! -f "${build}/build.ninja" ]]; then
     -DVTKCSG_FUZZING=ON -DVTKCSG_WRAP_PYTHON=OFF -DVTKCSG_BUILD_BENCHMARKS=OFF -DVTKCSG_WARNINGS_AS_ERRORS=ON \
     "-DCMAKE_C_FLAGS=${sanitizers}" "-DCMAKE_CXX_FLAGS=${sanitizers} -fsanitize=fuzzer-no-link" \
     "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
-    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" \
+    "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined"
 fi
 cmake --build "${build}"

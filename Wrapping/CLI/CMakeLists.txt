@@ -23,51 +23,77 @@ target_link_libraries(vtkcsgFiles
   PRIVATE VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOXMLParser
     "${PCL_IO_LIBRARY}" "${PCL_COMMON_LIBRARY}" Eigen3::Eigen Boost::headers)
 
-add_executable(vtkcsg
-  vtkcsg.cxx
-  vtkcsgBoolean.cxx
-  vtkcsgCrop.cxx
-  vtkcsgGLScene.cxx
-  vtkcsgMesh.cxx
-  vtkcsgOffscreenMasks.cxx
-  vtkcsgOptimize.cxx
-  vtkcsgRender.cxx
-  vtkcsgScene.cxx
-  vtkcsgSceneIO.cxx
-  vtkcsgSurface.cxx
-  vtkcsgViews.cxx
-  vtkcsgView.cxx
-  vtkcsgVisualHull.cxx)
+# Each command is a module of its own, which `vtkcsg` loads when it is named: a process then
+# maps the libraries of one command, not those of all (the visual hull's OpenCV alone brings
+# GDAL and 139 libraries), and start-up is mostly the dynamic linker's symbol lookup, which
+# grows with the number of libraries mapped.
+set(vtkcsg_command_directory "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/vtkcsg")
+file(RELATIVE_PATH vtkcsg_command_path "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  "${vtkcsg_command_directory}")
+add_executable(vtkcsg vtkcsg.cxx)
+target_compile_definitions(vtkcsg PRIVATE "VTKCSG_COMMAND_PATH=\"${vtkcsg_command_path}\"")
+target_link_libraries(vtkcsg PRIVATE ${CMAKE_DL_LIBS})
+
+# Code more than one command shares.
+add_library(vtkcsgSceneFiles STATIC vtkcsgSceneIO.cxx)
+target_link_libraries(vtkcsgSceneFiles
+  PUBLIC vtkcsgFiles vtkCSG::FiltersCSGTree nlohmann_json::nlohmann_json VTK::CommonCore)
 # RequireDisplay opens the X display itself: VTK's X window aborts without one.
 find_package(X11 REQUIRED)
-target_link_libraries(vtkcsg
-  PRIVATE
-    vtkcsgFiles
-    vtkCSG::FiltersBoolean
-    vtkCSG::FiltersCSGTree
-    vtkCSG::FiltersPointCloud
-    vtkCSG::FiltersVisualHull
-    vtkCSG::RenderingCSG
-    csgKernel
-    csgTreeKernel
-    csgVisualHullKernel
-    nlohmann_json::nlohmann_json
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::FiltersCore
-    VTK::IOGeometry
-    VTK::IOImage
-    VTK::IOPLY
-    VTK::IOXML
-    VTK::RenderingCore
-    VTK::RenderingOpenGL2
-    VTK::InteractionStyle
-    VTK::RenderingUI
-    VTK::glew
-    X11::X11)
+add_library(vtkcsgDrawing STATIC vtkcsgGLScene.cxx)
+target_link_libraries(vtkcsgDrawing
+  PUBLIC vtkcsgSceneFiles vtkCSG::RenderingCSG csgTreeKernel VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::glew X11::X11)
+set_target_properties(vtkcsgFiles vtkcsgSceneFiles vtkcsgDrawing
+  PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# vtkcsg_add_command(NAME SOURCE [SOURCES more...] LIBRARIES... [AUTOINIT VTK modules...]): the
+# module vtkcsg-NAME, whose vtkcsgRunCommand (vtkcsgCommandEntry.cxx) runs the command SOURCE
+# defines (vtkcsgCrop.cxx: RunCrop).
+function (vtkcsg_add_command name source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LIBRARIES;AUTOINIT")
+  get_filename_component(stem "${source}" NAME_WE) # vtkcsgVisualHull: RunVisualHull
+  string(REPLACE "vtkcsg" "Run" function "${stem}")
+  set(target "vtkcsg-${name}")
+  add_library(${target} MODULE vtkcsgCommandEntry.cxx ${source} ${arg_SOURCES})
+  set_target_properties(${target} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+    "${vtkcsg_command_directory}")
+  target_compile_definitions(${target} PRIVATE "VTKCSG_COMMAND=${function}")
+  # Only the libraries the command calls into are mapped.
+  target_link_options(${target} PRIVATE "LINKER:--as-needed")
+  target_link_libraries(${target} PRIVATE ${arg_LIBRARIES})
+  if (arg_AUTOINIT)
+    vtk_module_autoinit(TARGETS ${target} MODULES ${arg_AUTOINIT})
+  endif ()
+  add_dependencies(vtkcsg ${target})
+endfunction ()
+
+vtkcsg_add_command(boolean vtkcsgBoolean.cxx
+  LIBRARIES vtkcsgFiles vtkCSG::FiltersBoolean csgKernel nlohmann_json::nlohmann_json
+    VTK::FiltersCore)
+vtkcsg_add_command(scene vtkcsgScene.cxx LIBRARIES vtkcsgSceneFiles)
+vtkcsg_add_command(optimize vtkcsgOptimize.cxx LIBRARIES vtkcsgSceneFiles)
+vtkcsg_add_command(mesh vtkcsgMesh.cxx
+  LIBRARIES vtkcsgFiles vtkcsgSceneFiles VTK::FiltersCore)
+vtkcsg_add_command(crop vtkcsgCrop.cxx
+  LIBRARIES vtkcsgFiles vtkcsgSceneFiles)
+vtkcsg_add_command(surface vtkcsgSurface.cxx
+  LIBRARIES vtkcsgFiles vtkcsgSceneFiles vtkCSG::FiltersPointCloud VTK::FiltersCore)
+vtkcsg_add_command(visualhull vtkcsgVisualHull.cxx
+  LIBRARIES vtkcsgFiles vtkCSG::FiltersVisualHull nlohmann_json::nlohmann_json
+    VTK::FiltersCore)
 # The factory overrides that make vtkRenderWindow an OpenGL window (views renders masks, render
 # and view draw scenes) and vtkRenderWindowInteractor an X one (view).
-vtk_module_autoinit(TARGETS vtkcsg MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingUI)
+vtkcsg_add_command(views vtkcsgViews.cxx SOURCES vtkcsgOffscreenMasks.cxx
+  LIBRARIES vtkcsgFiles csgVisualHullKernel csgKernel VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::IOImage
+  AUTOINIT VTK::RenderingOpenGL2)
+vtkcsg_add_command(render vtkcsgRender.cxx
+  LIBRARIES vtkcsgDrawing VTK::IOImage VTK::IOXML
+  AUTOINIT VTK::RenderingOpenGL2)
+vtkcsg_add_command(view vtkcsgView.cxx
+  LIBRARIES vtkcsgDrawing VTK::IOImage VTK::InteractionStyle VTK::RenderingUI
+  AUTOINIT VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingUI)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `vtkcsg <command> ...`: dispatches to one subcommand per source file.
-#include "vtkcsgCommands.h"
+// `vtkcsg <command> ...`: loads the command's module (vtkcsg-<command>.so, in
+// VTKCSG_COMMAND_PATH from this executable's directory) and runs it.
+#include <dlfcn.h>
+#include <limits.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <iostream>
+#include <string>
 
 namespace
 {
@@ -11,20 +15,19 @@ struct Command
 {
   const char* Name;
   const char* Summary;
-  int (*Run)(int argc, char* argv[]);
 };
 
 const Command Commands[] = {
-  { "boolean", "n-ary boolean of closed meshes or of a QuickCSG paper case", vtkcsg::RunBoolean },
-  { "scene", "write a procedural scene of the CSG tree layout paper", vtkcsg::RunScene },
-  { "optimize", "restructure a CSG tree for fast ray traversal", vtkcsg::RunOptimize },
-  { "render", "ray trace a CSG scene into an image and buffers", vtkcsg::RunRender },
-  { "view", "a CSG scene in an interactive window", vtkcsg::RunView },
-  { "visualhull", "visual hull of calibrated silhouette images", vtkcsg::RunVisualHull },
-  { "views", "write synthetic silhouettes and cameras of a mesh", vtkcsg::RunViews },
-  { "mesh", "the exact boundary mesh of a CSG scene", vtkcsg::RunMesh },
-  { "crop", "the points of a cloud inside a CSG scene or a closed mesh", vtkcsg::RunCrop },
-  { "surface", "a closed solid from a scanned point cloud", vtkcsg::RunSurface },
+  { "boolean", "n-ary boolean of closed meshes or of a QuickCSG paper case" },
+  { "scene", "write a procedural scene of the CSG tree layout paper" },
+  { "optimize", "restructure a CSG tree for fast ray traversal" },
+  { "render", "ray trace a CSG scene into an image and buffers" },
+  { "view", "a CSG scene in an interactive window" },
+  { "visualhull", "visual hull of calibrated silhouette images" },
+  { "views", "write synthetic silhouettes and cameras of a mesh" },
+  { "mesh", "the exact boundary mesh of a CSG scene" },
+  { "crop", "the points of a cloud inside a CSG scene or a closed mesh" },
+  { "surface", "a closed solid from a scanned point cloud" },
 };
 
 void PrintUsage(std::ostream& os)
@@ -36,6 +39,36 @@ void PrintUsage(std::ostream& os)
        << command.Summary << "\n";
   }
   os << "\n'vtkcsg <command> --help' describes a command's options.\n";
+}
+
+/** The path of a command's module, or "" where this executable's own path is unknown. */
+std::string ModulePath(const std::string& name)
+{
+  char self[PATH_MAX];
+  const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (length <= 0)
+  {
+    return std::string();
+  }
+  const std::string executable(self, static_cast<size_t>(length));
+  return executable.substr(0, executable.rfind('/') + 1) + VTKCSG_COMMAND_PATH + "/vtkcsg-" + name +
+    ".so";
+}
+
+int Run(const std::string& name, int argc, char* argv[])
+{
+  const std::string path = ModulePath(name);
+  // RTLD_NOW: a module that cannot resolve a symbol fails here, in one line.
+  void* module = path.empty() ? nullptr : dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  using Entry = int (*)(int, char*[]);
+  Entry run = module ? reinterpret_cast<Entry>(dlsym(module, "vtkcsgRunCommand")) : nullptr;
+  if (!run)
+  {
+    std::cerr << "vtkcsg " << name << ": error: cannot load the command's module: "
+              << (path.empty() ? "this executable's path is unknown" : dlerror()) << std::endl;
+    return 1;
+  }
+  return run(argc, argv);
 }
 }
 
@@ -55,20 +88,7 @@ int main(int argc, char* argv[])
   {
     if (!std::strcmp(argv[1], command.Name))
     {
-      try
-      {
-        return command.Run(argc - 1, argv + 1);
-      }
-      catch (const vtkcsg::Error& error)
-      {
-        std::cerr << "vtkcsg " << command.Name << ": error: " << error.what() << std::endl;
-        return error.ExitCode;
-      }
-      catch (const std::exception& error)
-      {
-        std::cerr << "vtkcsg " << command.Name << ": error: " << error.what() << std::endl;
-        return 1;
-      }
+      return Run(command.Name, argc - 1, argv + 1);
     }
   }
   std::cerr << "vtkcsg: unknown command '" << argv[1] << "' (see vtkcsg --help)" << std::endl;

@@ -216,12 +216,6 @@ private:
   vtkNew<vtkCallbackCommand> Callback;
 };
 
-double FieldValue(vtkPolyData* output, const char* name, int tuple = 0)
-{
-  vtkDataArray* array = output->GetFieldData()->GetArray(name);
-  return array && tuple < array->GetNumberOfTuples() ? array->GetComponent(tuple, 0) : 0.0;
-}
-
 nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double seconds)
 {
   auto count = [&](const char* name, int tuple = 0) {

@@ -88,12 +88,6 @@ bool ParseArguments(int argc, char* argv[], CropArguments& args)
   }
   return true;
 }
-
-long long Count(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array ? static_cast<long long>(array->GetComponent(0, 0)) : 0;
-}
 }
 
 int RunCrop(int argc, char* argv[])
@@ -140,12 +134,11 @@ int RunCrop(int argc, char* argv[])
   stats["solid"] = args.Solid;
   stats["points"] = args.Points;
   stats["outside"] = args.Outside;
-  stats["points_in"] = Count(kept, "PointsInside");
-  stats["points_out"] = Count(kept, "PointsOutside");
-  stats["points_skipped"] = Count(kept, "PointsSkipped");
+  stats["points_in"] = static_cast<long long>(FieldValue(kept, "PointsInside"));
+  stats["points_out"] = static_cast<long long>(FieldValue(kept, "PointsOutside"));
+  stats["points_skipped"] = static_cast<long long>(FieldValue(kept, "PointsSkipped"));
   stats["points_written"] = static_cast<long long>(kept->GetNumberOfPoints());
-  vtkDataArray* seconds = kept->GetFieldData()->GetArray("Seconds");
-  stats["classify_s"] = seconds ? seconds->GetComponent(0, 0) : 0.0;
+  stats["classify_s"] = FieldValue(kept, "Seconds");
   stats["time_s"] = elapsed.count();
   std::cout << std::setprecision(6) << "points_in          " << stats["points_in"] << "\n"
             << "points_out         " << stats["points_out"] << "\n"

@@ -50,7 +50,7 @@ vtkSmartPointer<vtkCSGTree> ReadSceneForRendering(
     optimizer->Update();
     messages->ThrowIfError("optimize");
     tree = optimizer->GetOutput();
-    stats["optimize_time_s"] = tree->GetFieldData()->GetArray("Seconds")->GetComponent(0, 0);
+    stats["optimize_time_s"] = FieldValue(tree, "Seconds");
   }
   stats["nodes"] = static_cast<long long>(tree->GetNumberOfNodes());
   stats["tree_height"] = tree->GetHeight();

@@ -90,11 +90,6 @@ bool ParseArguments(int argc, char* argv[], MeshArguments& args)
   return true;
 }
 
-double Figure(vtkPolyData* mesh, const char* name)
-{
-  vtkDataArray* array = mesh->GetFieldData()->GetArray(name);
-  return array ? array->GetComponent(0, 0) : 0.0;
-}
 }
 
 int RunMesh(int argc, char* argv[])
@@ -142,9 +137,9 @@ int RunMesh(int argc, char* argv[])
   stats["grouping"] = args.Grouping;
   stats["openscad_facets"] = args.Resolution == 0 && !tree->GetOpenSCADFacets().empty();
   stats["resolution"] = mesher->GetResolution();
-  stats["booleans"] = static_cast<long long>(Figure(output, "Booleans"));
-  stats["errors"] = static_cast<long long>(Figure(output, "Errors"));
-  stats["kernel_s"] = Figure(output, "Seconds");
+  stats["booleans"] = static_cast<long long>(FieldValue(output, "Booleans"));
+  stats["errors"] = static_cast<long long>(FieldValue(output, "Errors"));
+  stats["kernel_s"] = FieldValue(output, "Seconds");
   stats["time_s"] = elapsed.count();
   stats["output_triangles"] = static_cast<long long>(triangles->GetOutput()->GetNumberOfPolys());
   stats["output_points"] = static_cast<long long>(output->GetNumberOfPoints());

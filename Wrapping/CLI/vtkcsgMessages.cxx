@@ -3,6 +3,9 @@
 
 #include "vtkcsgCommands.h"
 
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 
@@ -204,6 +207,14 @@ CommandLine::Word CommandLine::One(std::string& slot, const std::string& what)
     }
     slot = word;
   };
+}
+
+double FieldValue(vtkDataObject* data, const char* name, int tuple)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && tuple < array->GetNumberOfTuples() && array->GetNumberOfComponents() > 0
+    ? array->GetComponent(tuple, 0)
+    : 0.0;
 }
 
 long long ParseInteger(const std::string& option, const std::string& text, long long minimum)

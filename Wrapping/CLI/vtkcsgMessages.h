@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+class vtkDataObject;
+
 namespace vtkcsg
 {
 /**
@@ -101,6 +103,10 @@ private:
   std::vector<Entry> Entries;
   Word TakeWord;
 };
+
+/** The first component of tuple `tuple` of the field data array `name` of `data` (a filter's
+ * figure), or 0 where there is no such array or tuple. */
+double FieldValue(vtkDataObject* data, const char* name, int tuple = 0);
 
 /** `text` as an integer of at least `minimum`; throws a UsageError naming `option`. */
 long long ParseInteger(const std::string& option, const std::string& text, long long minimum);

@@ -67,11 +67,6 @@ bool ParseArguments(int argc, char* argv[], OptimizeArguments& args)
   return true;
 }
 
-double Figure(vtkCSGTree* tree, const char* name)
-{
-  vtkDataArray* array = tree->GetFieldData()->GetArray(name);
-  return array ? array->GetComponent(0, 0) : 0.0;
-}
 }
 
 int RunOptimize(int argc, char* argv[])
@@ -94,7 +89,7 @@ int RunOptimize(int argc, char* argv[])
   messages->ThrowIfError("");
   vtkCSGTree* output = optimizer->GetOutput();
 
-  auto count = [&](const char* name) { return static_cast<long long>(Figure(output, name)); };
+  auto count = [&](const char* name) { return static_cast<long long>(FieldValue(output, name)); };
   nlohmann::json stats;
   stats["input"] = args.Input;
   stats["primitives"] = static_cast<long long>(output->GetNumberOfPrimitives());
@@ -102,12 +97,12 @@ int RunOptimize(int argc, char* argv[])
   stats["nodes_after"] = count("NodesAfter");
   stats["height_before"] = count("HeightBefore");
   stats["height_after"] = count("HeightAfter");
-  stats["sah_before"] = Figure(output, "SAHBefore");
-  stats["sah_after"] = Figure(output, "SAHAfter");
+  stats["sah_before"] = FieldValue(output, "SAHBefore");
+  stats["sah_after"] = FieldValue(output, "SAHAfter");
   stats["duplicated_leaves"] = count("DuplicatedLeaves");
   stats["rotations"] = count("Rotations");
   stats["distributions"] = count("Distributions");
-  stats["time_s"] = Figure(output, "Seconds");
+  stats["time_s"] = FieldValue(output, "Seconds");
   std::cout << std::setprecision(6) << "primitives         " << stats["primitives"] << "\n"
             << "nodes              " << stats["nodes_before"] << " -> " << stats["nodes_after"]
             << "\n"

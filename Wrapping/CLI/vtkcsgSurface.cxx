@@ -105,11 +105,6 @@ bool ParseArguments(int argc, char* argv[], SurfaceArguments& args)
   return true;
 }
 
-double FieldValue(vtkPolyData* output, const char* name)
-{
-  vtkDataArray* array = output->GetFieldData()->GetArray(name);
-  return array ? array->GetComponent(0, 0) : 0.0;
-}
 }
 
 int RunSurface(int argc, char* argv[])

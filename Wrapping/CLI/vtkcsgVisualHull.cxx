@@ -142,11 +142,6 @@ bool ParseArguments(int argc, char* argv[], VisualHullArguments& args)
   return true;
 }
 
-double FieldValue(vtkPolyData* output, const char* name)
-{
-  vtkDataArray* array = output->GetFieldData()->GetArray(name);
-  return array ? array->GetComponent(0, 0) : 0.0;
-}
 }
 
 int RunVisualHull(int argc, char* argv[])

@@ -378,6 +378,8 @@ target_link_libraries(TestCloudFiles PRIVATE vtkcsgFiles vtkCSG::FiltersCSGTree 
 add_test(NAME CLI.CloudFilesAgainstPCLCropBox
   COMMAND TestCloudFiles "${shared_data}/pointclouds/pcl/office1.pcd"
   WORKING_DIRECTORY "${vtkcsg_cli_work}")
+vtkcsg_add_cli_test(CropHelp ARGS crop --help)
+vtkcsg_add_cli_test(SurfaceHelp ARGS surface --help)
 set(crop_keys points_in points_out points_skipped time_s)
 vtkcsg_add_cli_test(CropByScene
   ARGS crop "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz/SceneJSON/difference.csg.json"
