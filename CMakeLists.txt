@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(vtkCSG LANGUAGES C CXX)
+project(vtkCSG VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,6 +13,8 @@ set(BUILD_SHARED_LIBS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+# Installed libraries find each other beside themselves, whatever the prefix.
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 
 # The ParaView plugin builds the same modules again against ParaView 5.11's own VTK 9.2, so
 # it is a configure of its own (Scripts/build-paraview-plugin.sh): the two VTKs cannot meet.
@@ -48,6 +50,7 @@ find_package(VTK 9.1 REQUIRED
 include(CTest)
 include(Testing/CMake/vtkCSGTesting.cmake) # labels, skipped tests
 include(GNUInstallDirs) # relative install destinations for vtk_module_build
+include(CMake/vtkCSGKernel.cmake)
 
 # The VTK-free kernel first: the modules below link it.
 add_subdirectory(Filters/Boolean/Kernel)
@@ -80,6 +83,21 @@ vtk_module_build(
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/vtkCSG"
   TEST_DIRECTORY_NAME "Testing")
 
+# find_package(vtkCSG) for an outside project: the modules' and kernels' targets
+# (vtk_module_build's export), the dependencies their interfaces name, the module properties
+# that vtk_module_autoinit reads.
+include(CMakePackageConfigHelpers)
+set(vtkcsg_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/vtkCSG")
+configure_package_config_file(CMake/vtkCSGConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${vtkcsg_cmake_destination}/vtkCSGConfig.cmake"
+  INSTALL_DESTINATION "${vtkcsg_cmake_destination}")
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${vtkcsg_cmake_destination}/vtkCSGConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/${vtkcsg_cmake_destination}/vtkCSGConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${vtkcsg_cmake_destination}/vtkCSGConfigVersion.cmake"
+  DESTINATION "${vtkcsg_cmake_destination}" COMPONENT development)
+
 add_subdirectory(Wrapping/CLI)
 option(VTKCSG_WRAP_PYTHON "Wrap the modules for Debian's /usr/bin/python3" ON)
 if (VTKCSG_WRAP_PYTHON)
@@ -89,6 +107,7 @@ add_subdirectory(Examples/VisualHull)
 add_subdirectory(Examples/Mould)
 if (BUILD_TESTING)
   add_subdirectory(Testing/Fuzz)
+  add_subdirectory(Testing/Install)
   # Every tracked C++ file in the style of .clang-format (Scripts/format.sh applies it).
   find_program(VTKCSG_CLANG_FORMAT clang-format-14)
   if (VTKCSG_CLANG_FORMAT AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git")

@@ -11,9 +11,10 @@ set(classes
 
 vtk_module_add_module(vtkCSG::FiltersCSGTree
   CLASSES ${classes})
-# Kernel types stay out of the public headers (vtkCSGTree forward-declares csg::Scene);
-# C++ users of vtkCSGTree::GetScene link csgTreeKernel themselves.
+# vtkCSGTree::GetScene gives the kernel's csg::Scene (forward-declared in vtkCSGTree.h), so a
+# user of the module links the kernel too.
 vtk_module_link(vtkCSG::FiltersCSGTree
-  PRIVATE
+  PUBLIC
     csgTreeKernel
+  PRIVATE
     vtkCSGDataConversion)

@@ -27,12 +27,15 @@ target_link_libraries(vtkcsgFiles
 # maps the libraries of one command, not those of all (the visual hull's OpenCV alone brings
 # GDAL and 139 libraries), and start-up is mostly the dynamic linker's symbol lookup, which
 # grows with the number of libraries mapped.
-set(vtkcsg_command_directory "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/vtkcsg")
-file(RELATIVE_PATH vtkcsg_command_path "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  "${vtkcsg_command_directory}")
+# The build tree lays them out as the install does (bin/, lib/vtkcsg/), so one path relative
+# to the executable serves both.
+set(vtkcsg_command_destination "${CMAKE_INSTALL_LIBDIR}/vtkcsg")
+file(RELATIVE_PATH vtkcsg_command_path "/prefix/${CMAKE_INSTALL_BINDIR}"
+  "/prefix/${vtkcsg_command_destination}")
 add_executable(vtkcsg vtkcsg.cxx)
 target_compile_definitions(vtkcsg PRIVATE "VTKCSG_COMMAND_PATH=\"${vtkcsg_command_path}\"")
 target_link_libraries(vtkcsg PRIVATE ${CMAKE_DL_LIBS})
+install(TARGETS vtkcsg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 
 # Code more than one command shares.
 add_library(vtkcsgSceneFiles STATIC vtkcsgSceneIO.cxx)
@@ -56,8 +59,10 @@ function (vtkcsg_add_command name source)
   string(REPLACE "vtkcsg" "Run" function "${stem}")
   set(target "vtkcsg-${name}")
   add_library(${target} MODULE vtkcsgCommandEntry.cxx ${source} ${arg_SOURCES})
-  set_target_properties(${target} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
-    "${vtkcsg_command_directory}")
+  set_target_properties(${target} PROPERTIES
+    PREFIX ""
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${vtkcsg_command_destination}"
+    INSTALL_RPATH "$ORIGIN/..") # the libraries, one folder up
   target_compile_definitions(${target} PRIVATE "VTKCSG_COMMAND=${function}")
   # Only the libraries the command calls into are mapped.
   target_link_options(${target} PRIVATE "LINKER:--as-needed")
@@ -66,6 +71,8 @@ function (vtkcsg_add_command name source)
     vtk_module_autoinit(TARGETS ${target} MODULES ${arg_AUTOINIT})
   endif ()
   add_dependencies(vtkcsg ${target})
+  install(TARGETS ${target}
+    LIBRARY DESTINATION "${vtkcsg_command_destination}" COMPONENT runtime)
 endfunction ()
 
 vtkcsg_add_command(boolean vtkcsgBoolean.cxx

@@ -126,7 +126,9 @@ std::vector<FieldSpan> InterleavedSpans(pcl::PCLPointCloud2& pcd)
   std::vector<FieldSpan> spans;
   for (const Field& field : pcd.fields)
   {
-    spans.push_back({ pcd.data.data() + field.offset, pcd.point_step });
+    // No points, no bytes: an empty cloud's spans point nowhere.
+    spans.push_back(
+      { pcd.data.empty() ? nullptr : pcd.data.data() + field.offset, pcd.point_step });
   }
   return spans;
 }
@@ -145,6 +147,10 @@ std::vector<FieldSpan> PackedSpans(const std::vector<Field>& fields, size_t coun
 /** Copies `count` values of `bytes` each between a contiguous array and a span. */
 void CopyToSpan(const uint8_t* from, size_t bytes, const FieldSpan& to, size_t count)
 {
+  if (count == 0)
+  {
+    return;
+  }
   if (to.Stride == bytes)
   {
     std::memcpy(to.First, from, bytes * count);
@@ -158,6 +164,10 @@ void CopyToSpan(const uint8_t* from, size_t bytes, const FieldSpan& to, size_t c
 
 void CopyFromSpan(const FieldSpan& from, size_t bytes, uint8_t* to, size_t count)
 {
+  if (count == 0)
+  {
+    return;
+  }
   if (from.Stride == bytes)
   {
     std::memcpy(to, from.First, bytes * count);

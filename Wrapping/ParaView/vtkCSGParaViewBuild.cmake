@@ -2,6 +2,7 @@
 # then ParaView 5.11 with the workarounds its Debian CMake package needs, then the plugin.
 include(GNUInstallDirs)
 include(Testing/CMake/vtkCSGTesting.cmake) # labels of the plugin's tests
+include(CMake/vtkCSGKernel.cmake)
 
 # The VTK-free kernels, as in the main build: the modules link them.
 add_subdirectory(Filters/Boolean/Kernel)

@@ -3,9 +3,7 @@
 # CMake's module path.
 list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
 find_package(OpenVDB REQUIRED)
-add_library(csgVolumetricKernel STATIC csgVolumetricBoolean.cxx)
-target_include_directories(csgVolumetricKernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-set_target_properties(csgVolumetricKernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+vtkcsg_add_kernel(csgVolumetricKernel VolumetricKernel csgVolumetricBoolean.cxx)
 target_link_libraries(csgVolumetricKernel PUBLIC csgKernel PRIVATE OpenVDB::openvdb)
 
 if (BUILD_TESTING)

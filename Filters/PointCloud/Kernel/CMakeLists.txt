@@ -10,11 +10,8 @@ endforeach ()
 find_package(CGAL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
-add_library(csgPointCloudKernel STATIC csgPoissonSurface.cxx csgSolidCleaning.cxx)
-target_include_directories(csgPointCloudKernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+vtkcsg_add_kernel(csgPointCloudKernel PointCloudKernel csgPoissonSurface.cxx csgSolidCleaning.cxx)
 target_include_directories(csgPointCloudKernel SYSTEM PRIVATE "${PCL_INCLUDE_DIR}")
-target_compile_features(csgPointCloudKernel PUBLIC cxx_std_17)
-set_target_properties(csgPointCloudKernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(csgPointCloudKernel
   PUBLIC csgKernel
   PRIVATE ${csg_pcl_libraries} CGAL::CGAL Eigen3::Eigen Boost::headers)

@@ -1,10 +1,7 @@
 # The VTK-free visual hull kernel (QuickCSG §9.1, issue 6): calibrated cameras, OpenCV
 # silhouettes, polyhedral viewing cones and their one-pass n-ary intersection by csgKernel.
 file(GLOB csg_visual_hull_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/csg*.cxx")
-add_library(csgVisualHullKernel STATIC ${csg_visual_hull_sources})
-target_include_directories(csgVisualHullKernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_features(csgVisualHullKernel PUBLIC cxx_std_17)
-set_target_properties(csgVisualHullKernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+vtkcsg_add_kernel(csgVisualHullKernel VisualHullKernel ${csg_visual_hull_sources})
 # cv::Mat appears in the silhouette and rasterizer headers, so OpenCV is public.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3.10 REQUIRED)

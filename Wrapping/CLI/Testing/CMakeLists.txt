@@ -378,6 +378,15 @@ target_link_libraries(TestCloudFiles PRIVATE vtkcsgFiles vtkCSG::FiltersCSGTree 
 add_test(NAME CLI.CloudFilesAgainstPCLCropBox
   COMMAND TestCloudFiles "${shared_data}/pointclouds/pcl/office1.pcd"
   WORKING_DIRECTORY "${vtkcsg_cli_work}")
+# Nothing inside: an empty cloud is written in the kind read (found by UBSan: the .pcd writer
+# offset a null pointer), binary and binary_compressed.
+file(WRITE "${vtkcsg_cli_work}/far-tetrahedron.off"
+  "OFF\n4 4 0\n100 0 0\n101 0 0\n100 1 0\n100 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+foreach (kind IN ITEMS binary compressed)
+  vtkcsg_add_cli_test(CropNothingInside-${kind}
+    ARGS crop far-tetrahedron.off --points made-${kind}.pcd -o nothing-${kind}.pcd
+    STDOUT "points_in +0\n" FILES nothing-${kind}.pcd REQUIRES CloudFiles)
+endforeach ()
 vtkcsg_add_cli_test(CropHelp ARGS crop --help)
 vtkcsg_add_cli_test(SurfaceHelp ARGS surface --help)
 set(crop_keys points_in points_out points_skipped time_s)
