@@ -21,6 +21,7 @@
       <Hints>
         <ReaderFactory extensions="csg.json csg" file_description="vtkCSG Scene Files"/>
         <Representation view="RenderView" type="CSGTreeRepresentation"/>
+        <ShowInMenu category="vtkCSG"/>
       </Hints>
     </SourceProxy>
 
@@ -53,6 +54,7 @@
       </IdTypeVectorProperty>
       <Hints>
         <Representation view="RenderView" type="CSGTreeRepresentation"/>
+        <ShowInMenu category="vtkCSG"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
@@ -114,6 +116,10 @@
                             default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>The voxel of the volumetric boolean in world units (0: the inputs' box diagonal / 256).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Volumetric"
+                                   value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="Jitter" command="SetJitter" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
@@ -133,6 +139,20 @@
         <BooleanDomain name="bool"/>
         <Documentation>Triangulate the output facets; off keeps convex facets as polygons.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Expression">
+        <Property name="Expression"/>
+      </PropertyGroup>
+      <PropertyGroup label="Kernel">
+        <Property name="Exact"/>
+        <Property name="Jitter"/>
+        <Property name="Volumetric"/>
+        <Property name="VoxelSize"/>
+        <Property name="LeafSize"/>
+        <Property name="NumberOfThreads"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="vtkCSG"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="CSGTreeOptimizer" class="vtkCSGTreeOptimizer" label="CSG Tree Optimizer">
@@ -176,6 +196,7 @@
       </DoubleVectorProperty>
       <Hints>
         <Representation view="RenderView" type="CSGTreeRepresentation"/>
+        <ShowInMenu category="vtkCSG"/>
       </Hints>
     </SourceProxy>
 
@@ -221,6 +242,9 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Worker threads of the booleans (0: all); the output does not depend on it.</Documentation>
       </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="vtkCSG"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="CSGPointClassifier" class="vtkCSGPointClassifier" label="CSG Crop Points">
@@ -268,6 +292,9 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Worker threads (0: all); the output does not depend on it.</Documentation>
       </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="vtkCSG"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="CSGReferenceRender" class="vtkCSGReferenceRenderer" label="CSG Reference Render">
@@ -322,6 +349,21 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
         <Documentation>RGB of the pixels that miss.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Image">
+        <Property name="Width"/>
+        <Property name="Height"/>
+        <Property name="Background"/>
+      </PropertyGroup>
+      <PropertyGroup label="Camera">
+        <Property name="Position"/>
+        <Property name="FocalPoint"/>
+        <Property name="ViewUp"/>
+        <Property name="ViewAngle"/>
+        <Property name="ResetCamera"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="vtkCSG"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 

@@ -3,6 +3,7 @@
 add_executable(TestVolumetricBoolean TestVolumetricBoolean.cxx)
 target_include_directories(TestVolumetricBoolean PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}/../../Kernel/Testing")
-target_link_libraries(TestVolumetricBoolean PRIVATE csgVolumetricKernel csgTreeKernel)
+find_package(CGAL REQUIRED)
+target_link_libraries(TestVolumetricBoolean PRIVATE csgVolumetricKernel csgTreeKernel CGAL::CGAL)
 add_test(NAME Kernel.TestVolumetricBoolean COMMAND TestVolumetricBoolean)
 vtkcsg_label_tests(kernel)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The volumetric boolean against the exact kernel on the same tessellated solids: union,
 // intersection, difference, xor and at-least-2 of spheres and a box within 2 % in volume and
-// closed; inputs only it takes (two overlapping shells in one input, a sphere with a hole)
+// closed; inputs only it takes (two overlapping shells in one input, a sphere with a hole, and
+// when the shared data is there a real scan, the Stanford bunny, with a hole punched in it)
 // against the exact kernel on their closed, separate equivalents; the stated voxel size; abort.
 #include "csgMesh.h"
 #include "csgPrimitiveTessellation.h"
@@ -9,7 +10,14 @@
 #include "csgTestCheck.h"
 #include "csgVolumetricBoolean.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 namespace
@@ -76,6 +84,74 @@ void Compare(const char* name, const std::string& expression, const std::vector<
     static_cast<size_t>(r.GetNumberOfPolygons()), r.Statistics.TotalSeconds);
 }
 
+/** The polygons of a mesh file as CGAL reads them. */
+Mesh ReadMesh(const std::string& path)
+{
+  std::vector<CGAL::Epick::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  CSG_CHECK(CGAL::IO::read_polygon_soup(path, points, polygons) && !polygons.empty(),
+    "CGAL reads %s", path.c_str());
+  Mesh mesh;
+  for (const auto& p : points)
+  {
+    mesh.Points.insert(mesh.Points.end(), { p.x(), p.y(), p.z() });
+  }
+  for (const auto& polygon : polygons)
+  {
+    std::vector<int64_t> ids(polygon.begin(), polygon.end());
+    mesh.AddFacet(ids.begin(), ids.end());
+  }
+  return mesh;
+}
+
+/** A real scan (closed) with one facet taken out, about a voxel across, in union with a box
+ * over a corner of it: against the exact union of the whole scan and the box. */
+void CheckHoledScan(const std::string& path)
+{
+  const Mesh scan = ReadMesh(path);
+  Box bounds;
+  for (int64_t v = 0; v < scan.GetNumberOfPoints(); ++v)
+  {
+    bounds.Add(Vec3(scan.Points[3 * v], scan.Points[3 * v + 1], scan.Points[3 * v + 2]));
+  }
+  const Vec3 centre = 0.5 * (bounds.lo + bounds.hi), extent = bounds.hi - bounds.lo;
+  const double voxel = std::sqrt(Dot(extent, extent)) / 120;
+  // The hole: the facet whose longest edge is nearest below the voxel, so that the narrow
+  // band seals it.
+  int64_t hole = -1;
+  double holeSize = 0;
+  for (int64_t f = 0; f < scan.GetNumberOfFacets(); ++f)
+  {
+    double longest = 0;
+    const int64_t first = scan.FacetOffsets[f], count = scan.FacetOffsets[f + 1] - first;
+    for (int64_t k = 0; k < count; ++k)
+    {
+      const double* a = &scan.Points[3 * scan.FacetVertices[first + k]];
+      const double* b = &scan.Points[3 * scan.FacetVertices[first + (k + 1) % count]];
+      longest = std::max(longest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+    }
+    if (longest <= voxel && longest > holeSize)
+    {
+      hole = f;
+      holeSize = longest;
+    }
+  }
+  CSG_CHECK(hole >= 0, "%s has a facet smaller than the voxel %.4g", path.c_str(), voxel);
+  Mesh holed;
+  holed.Points = scan.Points;
+  for (int64_t f = 0; f < scan.GetNumberOfFacets(); ++f)
+  {
+    if (f != hole)
+    {
+      holed.AddFacet(scan.FacetVertices.begin() + scan.FacetOffsets[f],
+        scan.FacetVertices.begin() + scan.FacetOffsets[f + 1]);
+    }
+  }
+  const Mesh box = Tessellated(MakeBox(centre, bounds.hi + 0.25 * extent));
+  std::printf("%s: hole %.4g across, voxel %.4g\n", path.c_str(), holeSize, voxel);
+  Compare("holed scan | box", "0 | 1", { holed, box }, "0 | 1", { scan, box }, voxel);
+}
+
 Mesh Joined(const Mesh& a, const Mesh& b)
 {
   Mesh m = a;
@@ -128,6 +204,21 @@ int main()
   CSG_CHECK(!flooded.Ok && flooded.ErrorMessage.find("input 0") != std::string::npos &&
       flooded.Points.empty(),
     "a hole wider than the voxels is refused (%s)", flooded.ErrorMessage.c_str());
+
+  const char* env = std::getenv("VTKCSG_DATA");
+  const std::string source = __FILE__;
+  const std::string data =
+    env ? std::string(env) : source.substr(0, source.rfind('/')) + "/../../../../../shared/data";
+  const std::string bunny = data + "/meshes/libigl-tutorial-data/bunny.off";
+  if (std::FILE* file = std::fopen(bunny.c_str(), "r"))
+  {
+    std::fclose(file);
+    CheckHoledScan(bunny);
+  }
+  else
+  {
+    std::printf("%s absent: the scan case is skipped\n", bunny.c_str());
+  }
 
   // The voxel asked for is the voxel used; abort.
   VolumetricOptions fine;

@@ -1,6 +1,7 @@
 """Loads the vtkCSG plugin into pvbatch and runs every proxy: booleans of two spheres against
 the lens formula and inclusion-exclusion, scene files with known volumes, points cropped by a
-scene, the paper scenes through the optimizer and CSG To Mesh, each mesh closed.
+scene, the paper scenes through the optimizer and CSG To Mesh, each mesh closed; every proxy in
+the vtkCSG menu, the boolean's expression and the reference render's camera in property groups.
 
     pvbatch TestPlugin.py PLUGIN RESULTS.json [REFERENCE.json]
 
@@ -131,6 +132,36 @@ for seed in (1, 2):
                      simple.CSGToMesh(Input=simple.CSGPaperScene(Scene="City", Size=40, Seed=seed)))
     if (volume == paper_volumes["City"]) != (seed == 1):
         failures.append(f"City of seed {seed}: volume {volume}, default seed's {paper_volumes['City']}")
+
+# Every proxy under a vtkCSG menu; the boolean's expression and the reference render's camera in
+# property groups of their own.
+prototypes = servermanager.ProxyManager().SMProxyManager
+for group, name in (("sources", "CSGSceneReader"), ("sources", "CSGPaperScene"),
+                    ("filters", "NaryBoolean"), ("filters", "CSGTreeOptimizer"), ("filters", "CSGToMesh"),
+                    ("filters", "CSGPointClassifier"), ("filters", "CSGReferenceRender")):
+    hints = prototypes.GetPrototypeProxy(group, name).GetHints()
+    menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
+    if menu is None or menu.GetAttribute("category") != "vtkCSG":
+        failures.append(f"{name}: not in the vtkCSG menu")
+
+
+def property_groups(group, name):
+    proxy = prototypes.GetPrototypeProxy(group, name)
+    groups = {}
+    for i in range(proxy.GetNumberOfPropertyGroups()):
+        members = proxy.GetPropertyGroup(i)
+        groups[members.GetXMLLabel()] = [proxy.GetPropertyName(members.GetProperty(k))
+                                         for k in range(members.GetNumberOfProperties())]
+    return groups
+
+
+for group, name, label, members in (
+        ("filters", "NaryBoolean", "Expression", ["Expression"]),
+        ("filters", "CSGReferenceRender", "Camera",
+         ["Position", "FocalPoint", "ViewUp", "ViewAngle", "ResetCamera"])):
+    got = property_groups(group, name).get(label)
+    if got != members:
+        failures.append(f"{name}: group {label} holds {got}, not {members}")
 
 with open(results_path, "w") as f:
     json.dump(results, f, indent=1, sort_keys=True)
