@@ -8,3 +8,17 @@ add_test(NAME Install.FindPackage
     "-DCOMPILER=${CMAKE_CXX_COMPILER}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/FindPackage.cmake")
 set_tests_properties(Install.FindPackage PROPERTIES LABELS install)
+
+# `pip install <checkout>` into a fresh venv of the python3 on PATH (not Debian's, which holds
+# the VTK wrapping): the kernels' package builds with scikit-build-core and nanobind from PyPI,
+# and its pytest suite passes there against manifold3d (and with PyVista where pip gets it).
+find_program(VTKCSG_PIP_PYTHON python3 NAMES_PER_DIR)
+if (VTKCSG_PIP_PYTHON)
+  add_test(NAME Install.PipPackage
+    COMMAND "${CMAKE_COMMAND}" "-DPYTHON=${VTKCSG_PIP_PYTHON}" "-DSOURCE=${PROJECT_SOURCE_DIR}"
+      "-DVENV=${CMAKE_CURRENT_BINARY_DIR}/pip-venv"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/PipPackage.cmake")
+  set_tests_properties(Install.PipPackage PROPERTIES LABELS install)
+else ()
+  vtkcsg_add_skipped_test(Install.PipPackage "no python3 on PATH")
+endif ()
