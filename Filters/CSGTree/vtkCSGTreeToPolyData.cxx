@@ -118,16 +118,7 @@ int vtkCSGTreeToPolyData::RequestData(
   options.Tessellation.ChordTolerance = this->ChordTolerance;
   if (this->UseOpenSCADFacets)
   {
-    // Each primitive with its own $fn/$fa/$fs, under OpenSCAD's rule.
-    for (const csg::OpenSCADFacets& facets : input->GetOpenSCADFacets())
-    {
-      csg::TessellationOptions own;
-      own.OpenSCADFragments = true;
-      own.Fn = facets.Fn;
-      own.Fa = facets.Fa;
-      own.Fs = facets.Fs;
-      options.PrimitiveTessellation.push_back(own);
-    }
+    options.PrimitiveTessellation = csg::OpenSCADTessellations(input->GetOpenSCADFacets());
   }
   options.GroupingFactor = this->GroupingFactor;
   options.Boolean.NumberOfThreads = this->NumberOfThreads;

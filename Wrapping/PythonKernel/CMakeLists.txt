@@ -1,6 +1,6 @@
 # The Python package of the VTK-free kernels, built by scikit-build-core from pyproject.toml
-# (pip install <checkout>): no VTK, so one wheel serves any VTK and PyVista. The kernels are
-# static inside the one extension module, vtkcsg._kernel (nanobind).
+# (pip install <checkout>): no VTK, so one wheel serves any VTK and PyVista. The boolean and CSG
+# tree kernels are static inside the one extension module, vtkcsg._kernel (nanobind).
 cmake_minimum_required(VERSION 3.18)
 project(vtkcsgPython LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -15,11 +15,12 @@ set(VTKCSG_KERNELS_STATIC ON)
 include(GNUInstallDirs)
 include("${vtkcsg_root}/CMake/vtkCSGKernel.cmake")
 add_subdirectory("${vtkcsg_root}/Filters/Boolean/Kernel" kernel)
+add_subdirectory("${vtkcsg_root}/Filters/CSGTree/Kernel" tree-kernel)
 
 find_package(Python 3.10 REQUIRED COMPONENTS Interpreter Development.Module)
 execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
   OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT COMMAND_ERROR_IS_FATAL ANY)
 find_package(nanobind CONFIG REQUIRED)
-nanobind_add_module(_kernel NB_STATIC csgPythonKernel.cxx)
-target_link_libraries(_kernel PRIVATE csgKernel)
+nanobind_add_module(_kernel NB_STATIC csgPythonKernel.cxx csgPythonScene.cxx)
+target_link_libraries(_kernel PRIVATE csgKernel csgTreeKernel)
 install(TARGETS _kernel LIBRARY DESTINATION vtkcsg)

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkcsg._kernel: the n-ary boolean kernel on numpy arrays (vtkcsg/__init__.py is the API).
+// vtkcsg._kernel.boolean: the n-ary boolean kernel on numpy arrays (vtkcsg/_boolean.py is its
+// API).
 // Inputs are checked here, before the kernel sees them: a bad array is a ValueError, never a
 // crash; the kernel runs without the GIL.
 #include "csgBooleanFunction.h"
 #include "csgNaryBoolean.h"
 
-#include <nanobind/nanobind.h>
-#include <nanobind/ndarray.h>
+#include "csgPythonArrays.h"
+
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
@@ -14,26 +15,10 @@
 #include <string>
 #include <vector>
 
-namespace nb = nanobind;
-
+namespace csgpython
+{
 namespace
 {
-using PointArray = nb::ndarray<const double, nb::ndim<2>, nb::c_contig, nb::device::cpu>;
-using FaceArray = nb::ndarray<const int64_t, nb::ndim<2>, nb::c_contig, nb::device::cpu>;
-
-/** A numpy array that owns a copy of `values`, of `rows` x `columns` (columns 0: 1-D). */
-template <typename T>
-nb::ndarray<nb::numpy, T> ToNumpy(const std::vector<T>& values, size_t rows, size_t columns)
-{
-  auto* data = new std::vector<T>(values);
-  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
-  if (columns == 0)
-  {
-    return nb::ndarray<nb::numpy, T>(data->data(), { rows }, owner);
-  }
-  return nb::ndarray<nb::numpy, T>(data->data(), { rows, columns }, owner);
-}
-
 csg::Mesh ToMesh(const PointArray& points, const FaceArray& faces, size_t index)
 {
   const std::string which = "mesh " + std::to_string(index);
@@ -142,12 +127,19 @@ nb::dict Boolean(const std::vector<PointArray>& points, const std::vector<FaceAr
 }
 }
 
-NB_MODULE(_kernel, m)
+void BindBoolean(nb::module_& m)
 {
-  m.doc() = "vtkCSG's n-ary boolean kernel (QuickCSG, exact) on numpy arrays";
   m.def("boolean", &Boolean, nb::arg("points"), nb::arg("faces"), nb::arg("expression"),
     nb::arg("threads") = 0,
     "The boolean function `expression` of the meshes (points N x 3 float64, faces M x k "
     "int64, closed and outward): a dict of points, faces (triangles), input_index, "
     "input_cell_id, flipped and stats. Raises ValueError with the kernel's message.");
+}
+}
+
+NB_MODULE(_kernel, m)
+{
+  m.doc() = "vtkCSG's VTK-free kernels (exact n-ary booleans, CSG scenes) on numpy arrays";
+  csgpython::BindBoolean(m);
+  csgpython::BindScene(m);
 }

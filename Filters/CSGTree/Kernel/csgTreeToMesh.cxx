@@ -315,4 +315,19 @@ TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options
   result.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
+
+std::vector<TessellationOptions> OpenSCADTessellations(const std::vector<OpenSCADFacets>& facets)
+{
+  std::vector<TessellationOptions> tessellations;
+  for (const OpenSCADFacets& f : facets)
+  {
+    TessellationOptions own;
+    own.OpenSCADFragments = true;
+    own.Fn = f.Fn;
+    own.Fa = f.Fa;
+    own.Fs = f.Fs;
+    tessellations.push_back(own);
+  }
+  return tessellations;
+}
 }

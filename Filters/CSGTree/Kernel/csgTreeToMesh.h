@@ -5,6 +5,7 @@
 #include "csgNaryBoolean.h"
 #include "csgPrimitiveTessellation.h"
 #include "csgScene.h"
+#include "csgSceneOpenSCAD.h"
 
 #include <cstdint>
 #include <string>
@@ -51,6 +52,10 @@ struct TreeToMeshResult
  * does not cut the slivers of the last one's tessellation.
  */
 TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options);
+
+/** TreeToMeshOptions::PrimitiveTessellation from an OpenSCAD file's $fn/$fa/$fs per
+ * primitive, under OpenSCAD's rule. */
+std::vector<TessellationOptions> OpenSCADTessellations(const std::vector<OpenSCADFacets>& facets);
 }
 
 #endif

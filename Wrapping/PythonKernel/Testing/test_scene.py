@@ -1,0 +1,77 @@
+"""vtkcsg.Scene through pip's install: scene files and paper scenes meshed exactly (volumes of
+boxes exact, closed), the optimizer keeping the solid, point membership against the boxes'
+own inequalities, and the errors of bad files."""
+import numpy as np
+import pytest
+
+import vtkcsg
+from test_boolean import closed, volume
+
+BOXES = """{"format": "vtkcsg-scene", "version": 1,
+ "primitives": [{"type": "box", "min": [0, 0, 0], "max": [2, 2, 2]},
+  {"type": "box", "min": [1, 1, 1], "max": [3, 3, 3]},
+  {"type": "box", "min": [-1, 0.5, 0.5], "max": [0.5, 1.5, 1.5]}],
+ "nodes": [{"prim": 0}, {"prim": 1}, {"op": "difference", "children": [0, 1]}, {"prim": 2},
+  {"op": "union", "children": [2, 3]}],
+ "root": 4}"""
+# (2^3 - 1) plus the third box's part outside the first: 1.5 x 1 x 1 minus 0.5 x 1 x 1.
+BOXES_VOLUME = 7 + 1.0
+
+
+@pytest.fixture
+def boxes(tmp_path):
+    path = tmp_path / "boxes.csg.json"
+    path.write_text(BOXES)
+    return vtkcsg.read_scene(path)
+
+
+def test_scene_file_mesh(boxes):
+    assert boxes.primitives == 3
+    V, F, info = boxes.mesh(return_info=True)
+    assert closed(F)
+    assert abs(volume(V, F) - BOXES_VOLUME) < 1e-12
+    assert set(np.unique(info["primitive_id"])) == {0, 1, 2}
+
+
+def test_optimizer_keeps_the_solid(boxes):
+    optimized = boxes.optimize()
+    assert optimized.optimizer_stats["nodes_after"] > 0
+    assert abs(volume(*optimized.mesh()) - BOXES_VOLUME) < 1e-12
+
+
+def test_contains_against_the_inequalities(boxes):
+    rng = np.random.default_rng(5)
+    points = rng.uniform(-1.5, 3.5, size=(20000, 3))
+
+    def inside(lo, hi):
+        return np.all((points > lo) & (points < hi), axis=1)
+
+    want = (inside(0, 2) & ~inside(1, 3)) | inside(np.array([-1, 0.5, 0.5]), np.array([0.5, 1.5, 1.5]))
+    got = boxes.contains(points)
+    assert got.dtype == bool and np.array_equal(got, want)
+    assert not boxes.contains(np.array([[np.nan, 1.0, 1.0]]))[0]
+
+
+def test_openscad_file_and_paper_scenes(tmp_path):
+    path = tmp_path / "difference.csg"
+    path.write_text("difference() {\n  cube(size = [2, 2, 2], center = true);\n"
+                    "  multmatrix([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [0, 0, 0, 1]]) {\n"
+                    "    sphere($fn = 16, $fa = 12, $fs = 2, r = 1.2);\n  }\n}\n")
+    V, F = vtkcsg.read_scene(path).mesh()
+    assert closed(F) and 0 < volume(V, F) < 8
+    for name, size in (("city", 40), ("cheese", 20), ("satellites", 4)):
+        scene = vtkcsg.paper_scene(name, size)
+        V, F = scene.mesh()
+        assert closed(F) and volume(V, F) > 0
+        assert abs(volume(*scene.optimize().mesh()) - volume(V, F)) <= 1e-9 * volume(V, F)
+
+
+def test_bad_files_raise(tmp_path):
+    broken = tmp_path / "broken.csg.json"
+    broken.write_text('{"format": "vtkcsg-scene", "version": 1, "primitives": [')
+    with pytest.raises(ValueError):
+        vtkcsg.read_scene(broken)
+    with pytest.raises(ValueError, match="unknown extension"):
+        vtkcsg.read_scene(tmp_path / "model.stl")
+    with pytest.raises(ValueError, match="unknown paper scene"):
+        vtkcsg.paper_scene("village", 10)

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkcsg._kernel.Scene: CSG trees of primitives from scene files (.csg.json, OpenSCAD's .csg)
+// or the tree layout paper's generators; the optimizer, point membership and the exact mesh.
+#include "csgPaperScenes.h"
+#include "csgPointMembership.h"
+#include "csgPythonArrays.h"
+#include "csgSceneJSON.h"
+#include "csgSceneOpenSCAD.h"
+#include "csgTreeOptimizer.h"
+#include "csgTreeToMesh.h"
+
+#include <nanobind/stl/string.h>
+
+#include <string>
+#include <vector>
+
+namespace csgpython
+{
+namespace
+{
+/** A finalized scene, with the $fn/$fa/$fs of each primitive where an OpenSCAD file gave them. */
+struct PythonScene
+{
+  csg::Scene Tree;
+  std::vector<csg::OpenSCADFacets> Facets;
+};
+
+bool EndsWith(const std::string& s, const std::string& end)
+{
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+PythonScene ReadScene(const std::string& path)
+{
+  PythonScene scene;
+  std::string error;
+  bool ok = false;
+  if (EndsWith(path, ".json"))
+  {
+    ok = csg::ReadSceneJSONFile(path, scene.Tree, &error);
+  }
+  else if (EndsWith(path, ".csg"))
+  {
+    ok = csg::ReadSceneOpenSCADFile(path, scene.Tree, &error, &scene.Facets);
+  }
+  else
+  {
+    error = path + ": unknown extension (use .csg.json or OpenSCAD's .csg)";
+  }
+  if (!ok)
+  {
+    throw nb::value_error(error.c_str());
+  }
+  return scene;
+}
+
+PythonScene PaperScene(const std::string& name, int size, uint64_t seed)
+{
+  if (size < 1)
+  {
+    throw nb::value_error("size must be 1 or more");
+  }
+  PythonScene scene;
+  if (name == "city")
+  {
+    scene.Tree = csg::MakeCity(size, seed);
+  }
+  else if (name == "cheese")
+  {
+    scene.Tree = csg::MakeCheese(size, seed);
+  }
+  else if (name == "satellites")
+  {
+    scene.Tree = csg::MakeSatellites(size, seed).Flatten();
+  }
+  else
+  {
+    throw nb::value_error(
+      ("unknown paper scene '" + name + "' (city, cheese, satellites)").c_str());
+  }
+  return scene;
+}
+
+nb::tuple Optimize(const PythonScene& scene)
+{
+  csg::TreeOptimizerStatistics s;
+  PythonScene optimized;
+  {
+    nb::gil_scoped_release released;
+    optimized.Tree = csg::OptimizeTree(scene.Tree, csg::TreeOptimizerOptions(), &s);
+  }
+  optimized.Facets = scene.Facets; // the primitives and their ids are the input's
+  nb::dict stats;
+  stats["nodes_before"] = s.NodesBefore;
+  stats["nodes_after"] = s.NodesAfter;
+  stats["height_before"] = s.HeightBefore;
+  stats["height_after"] = s.HeightAfter;
+  stats["sah_before"] = s.SAHBefore;
+  stats["sah_after"] = s.SAHAfter;
+  stats["seconds"] = s.Seconds;
+  return nb::make_tuple(std::move(optimized), stats);
+}
+
+nb::ndarray<nb::numpy, uint8_t> Contains(
+  const PythonScene& scene, const PointArray& points, int threads)
+{
+  if (points.shape(1) != 3)
+  {
+    throw nb::value_error("points must be N x 3");
+  }
+  std::vector<csg::Vec3> at(points.shape(0));
+  for (size_t i = 0; i < at.size(); ++i)
+  {
+    at[i] = csg::Vec3(points(i, 0), points(i, 1), points(i, 2));
+  }
+  csg::MembershipOptions options;
+  options.NumberOfThreads = threads;
+  std::vector<csg::PointClass> classes;
+  csg::MembershipCounts counts;
+  {
+    nb::gil_scoped_release released;
+    csg::ClassifyPoints(scene.Tree, at, options, classes, counts);
+  }
+  std::vector<uint8_t> inside(classes.size());
+  for (size_t i = 0; i < inside.size(); ++i)
+  {
+    inside[i] = classes[i] == csg::PointClass::Inside;
+  }
+  return ToNumpy(inside, inside.size(), 0);
+}
+
+/** The exact mesh, its polygons (convex: primitive faces, or the boolean's triangles) as
+ * triangle fans, each triangle with its polygon's ids. */
+nb::dict Mesh(const PythonScene& scene, int resolution, double chordTolerance, int grouping,
+  bool openscadFacets, int threads)
+{
+  if (resolution < 3 || chordTolerance < 0 || grouping < 0 || threads < 0)
+  {
+    throw nb::value_error("resolution >= 3, chord_tolerance >= 0, grouping >= 0, threads >= 0");
+  }
+  csg::TreeToMeshOptions options;
+  options.Tessellation.Resolution = resolution;
+  options.Tessellation.ChordTolerance = chordTolerance;
+  if (openscadFacets)
+  {
+    options.PrimitiveTessellation = csg::OpenSCADTessellations(scene.Facets);
+  }
+  options.GroupingFactor = grouping;
+  options.Boolean.NumberOfThreads = threads;
+  csg::TreeToMeshResult r;
+  {
+    nb::gil_scoped_release released;
+    r = csg::TreeToMesh(scene.Tree, options);
+  }
+  if (!r.Ok)
+  {
+    throw nb::value_error(r.ErrorMessage.c_str());
+  }
+  std::vector<int64_t> triangles;
+  std::vector<int32_t> primitiveId, faceId;
+  std::vector<uint8_t> flipped;
+  const csg::Mesh& m = r.Surface;
+  for (int64_t f = 0; f < m.GetNumberOfFacets(); ++f)
+  {
+    const int64_t first = m.FacetOffsets[f], count = m.FacetOffsets[f + 1] - first;
+    for (int64_t k = 1; k + 1 < count; ++k)
+    {
+      triangles.insert(triangles.end(),
+        { m.FacetVertices[first], m.FacetVertices[first + k], m.FacetVertices[first + k + 1] });
+      primitiveId.push_back(r.PrimitiveId[f]);
+      faceId.push_back(r.FaceId[f]);
+      flipped.push_back(r.Flipped[f]);
+    }
+  }
+  nb::dict result;
+  result["points"] = ToNumpy(m.Points, m.Points.size() / 3, 3);
+  result["faces"] = ToNumpy(triangles, triangles.size() / 3, 3);
+  result["primitive_id"] = ToNumpy(primitiveId, primitiveId.size(), 0);
+  result["face_id"] = ToNumpy(faceId, faceId.size(), 0);
+  result["flipped"] = ToNumpy(flipped, flipped.size(), 0);
+  result["booleans"] = r.Booleans;
+  result["seconds"] = r.Seconds;
+  return result;
+}
+}
+
+void BindScene(nb::module_& m)
+{
+  nb::class_<PythonScene>(m, "Scene", "A finalized CSG tree of primitives")
+    .def_prop_ro("primitives",
+      [](const PythonScene& s) { return static_cast<int64_t>(s.Tree.Primitives.size()); })
+    .def_prop_ro("height", [](const PythonScene& s) { return s.Tree.Height(); })
+    .def("to_json", [](const PythonScene& s) { return csg::WriteSceneJSON(s.Tree); })
+    .def("optimize", &Optimize)
+    .def("contains", &Contains, nb::arg("points"), nb::arg("threads") = 0)
+    .def("mesh", &Mesh, nb::arg("resolution") = 32, nb::arg("chord_tolerance") = 0.0,
+      nb::arg("grouping") = 8, nb::arg("openscad_facets") = true, nb::arg("threads") = 0);
+  m.def("read_scene", &ReadScene, nb::arg("path"));
+  m.def("paper_scene", &PaperScene, nb::arg("name"), nb::arg("size"), nb::arg("seed") = 1);
+}
+}

@@ -1,0 +1,75 @@
+"""vtkcsg.Scene: CSG trees of primitives, their optimizer, point membership and exact mesh."""
+from __future__ import annotations
+
+import os
+from typing import Any, Dict
+
+import numpy as np
+
+from . import _kernel
+
+
+class Scene:
+    """A CSG tree of primitives (boxes, spheres, cylinders, cones, tori, ...), as
+    ``read_scene`` or ``paper_scene`` make it: what the ray tracer previews and ``mesh``
+    turns into its exact boundary."""
+
+    def __init__(self, kernel_scene: Any, optimizer_stats: Dict[str, Any] | None = None):
+        self._scene = kernel_scene
+        #: The optimizer's figures (nodes, height and SAH cost before and after) of an
+        #: optimized scene, else None.
+        self.optimizer_stats = optimizer_stats
+
+    @property
+    def primitives(self) -> int:
+        """The number of primitives."""
+        return self._scene.primitives
+
+    @property
+    def height(self) -> int:
+        """The longest root-to-leaf path, in edges."""
+        return self._scene.height
+
+    def to_json(self) -> str:
+        """The scene in vtkCSG's .csg.json format."""
+        return self._scene.to_json()
+
+    def optimize(self) -> "Scene":
+        """An equivalent tree for fast ray traversal (positive form, SAH treelets, height
+        minimisation): the same solid and primitive ids."""
+        optimized, stats = self._scene.optimize()
+        return Scene(optimized, stats)
+
+    def contains(self, points, threads: int = 0) -> np.ndarray:
+        """Whether each point (N x 3) lies in the solid: a bool array; NaN points are False."""
+        points = np.ascontiguousarray(points, dtype=np.float64)
+        if points.ndim != 2:
+            raise ValueError("points must be N x 3")
+        return self._scene.contains(points, int(threads)).astype(bool)
+
+    def mesh(self, resolution: int = 32, chord_tolerance: float = 0.0, grouping: int = 8,
+             openscad_facets: bool = True, threads: int = 0, return_info: bool = False):
+        """The exact boundary mesh ``(V, F)``: each primitive tessellated (``resolution``
+        segments per circle, or ``chord_tolerance`` in world units; an OpenSCAD file's
+        $fn/$fa/$fs where it gave them) and the tree evaluated by n-ary booleans of
+        ``grouping`` meshes at a time. With ``return_info`` also a dict of per-triangle
+        ``primitive_id``, ``face_id`` (the ray tracer's ids) and ``flipped``."""
+        r = self._scene.mesh(int(resolution), float(chord_tolerance), int(grouping),
+                             bool(openscad_facets), int(threads))
+        if return_info:
+            info = {"primitive_id": r["primitive_id"], "face_id": r["face_id"],
+                    "flipped": r["flipped"].astype(bool),
+                    "stats": {"booleans": r["booleans"], "seconds": r["seconds"]}}
+            return r["points"], r["faces"], info
+        return r["points"], r["faces"]
+
+
+def read_scene(path: str | os.PathLike) -> Scene:
+    """A scene file: .csg.json (vtkCSG's format) or .csg (the tree OpenSCAD exports)."""
+    return Scene(_kernel.read_scene(os.fspath(path)))
+
+
+def paper_scene(name: str, size: int, seed: int = 1) -> Scene:
+    """A procedural scene of the CSG tree layout paper: ``"city"`` (``size`` primitives),
+    ``"cheese"`` (``size`` holes) or ``"satellites"`` (``size`` satellites)."""
+    return Scene(_kernel.paper_scene(name.lower(), int(size), int(seed)))
