@@ -4,11 +4,13 @@
 #include "csgPaperScenes.h"
 #include "csgPointMembership.h"
 #include "csgPythonArrays.h"
+#include "csgReferenceRender.h"
 #include "csgSceneJSON.h"
 #include "csgSceneOpenSCAD.h"
 #include "csgTreeOptimizer.h"
 #include "csgTreeToMesh.h"
 
+#include <nanobind/stl/array.h>
 #include <nanobind/stl/string.h>
 
 #include <string>
@@ -182,6 +184,77 @@ nb::dict Mesh(const PythonScene& scene, int resolution, double chordTolerance, i
   result["seconds"] = r.Seconds;
   return result;
 }
+
+/** A kernel buffer of `components` per pixel as an image array, row 0 the top row. */
+template <typename T>
+nb::ndarray<nb::numpy, T> ImageArray(
+  const std::vector<T>& values, int width, int height, size_t components)
+{
+  std::vector<T> flipped(values.size());
+  const size_t row = static_cast<size_t>(width) * components;
+  for (int j = 0; j < height; ++j)
+  {
+    std::copy(values.begin() + static_cast<std::ptrdiff_t>(j * row),
+      values.begin() + static_cast<std::ptrdiff_t>((j + 1) * row),
+      flipped.begin() + static_cast<std::ptrdiff_t>((height - 1 - j) * row));
+  }
+  auto* data = new std::vector<T>(std::move(flipped));
+  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
+  const size_t h = static_cast<size_t>(height), w = static_cast<size_t>(width);
+  if (components == 1)
+  {
+    return nb::ndarray<nb::numpy, T>(data->data(), { h, w }, owner);
+  }
+  return nb::ndarray<nb::numpy, T>(data->data(), { h, w, components }, owner);
+}
+
+nb::dict Render(const PythonScene& scene, int width, int height,
+  const std::array<double, 3>& position, const std::array<double, 3>& focalPoint,
+  const std::array<double, 3>& viewUp, double viewAngle, bool resetCamera,
+  const std::array<double, 3>& background, int threads)
+{
+  if (width < 1 || height < 1 || width > 32768 || height > 32768 || threads < 0 ||
+    !(viewAngle > 0 && viewAngle < 180))
+  {
+    throw nb::value_error("width and height in [1, 32768], 0 < view_angle < 180, threads >= 0");
+  }
+  csg::ReferenceRenderOptions options;
+  options.Width = width;
+  options.Height = height;
+  options.Camera.Position = csg::Vec3(position.data());
+  options.Camera.FocalPoint = csg::Vec3(focalPoint.data());
+  options.Camera.ViewUp = csg::Vec3(viewUp.data());
+  options.Camera.ViewAngle = viewAngle;
+  options.Camera.ResetCamera = resetCamera;
+  options.Background = background;
+  options.NumberOfThreads = threads;
+  csg::ReferenceImage image;
+  {
+    nb::gil_scoped_release released;
+    image = csg::RenderReference(scene.Tree, options);
+  }
+  if (!image.Ok)
+  {
+    throw nb::value_error(image.ErrorMessage.c_str());
+  }
+  nb::dict result;
+  result["primitive_id"] = ImageArray(image.PrimitiveId, width, height, 1);
+  result["face_id"] = ImageArray(image.FaceId, width, height, 1);
+  result["depth"] = ImageArray(image.Depth, width, height, 1);
+  result["normal"] = ImageArray(image.Normal, width, height, 3);
+  result["rgb"] = ImageArray(image.RGB, width, height, 3);
+  result["steps"] = ImageArray(image.Steps, width, height, 1);
+  const csg::RenderCamera& c = image.Camera;
+  nb::dict camera;
+  camera["position"] = nb::make_tuple(c.Position.x, c.Position.y, c.Position.z);
+  camera["focal_point"] = nb::make_tuple(c.FocalPoint.x, c.FocalPoint.y, c.FocalPoint.z);
+  camera["view_up"] = nb::make_tuple(c.ViewUp.x, c.ViewUp.y, c.ViewUp.z);
+  camera["view_angle"] = c.ViewAngle;
+  result["camera"] = camera;
+  result["milliseconds"] = image.Milliseconds;
+  result["warning"] = image.Warning;
+  return result;
+}
 }
 
 void BindScene(nb::module_& m)
@@ -194,7 +267,10 @@ void BindScene(nb::module_& m)
     .def("optimize", &Optimize)
     .def("contains", &Contains, nb::arg("points"), nb::arg("threads") = 0)
     .def("mesh", &Mesh, nb::arg("resolution") = 32, nb::arg("chord_tolerance") = 0.0,
-      nb::arg("grouping") = 8, nb::arg("openscad_facets") = true, nb::arg("threads") = 0);
+      nb::arg("grouping") = 8, nb::arg("openscad_facets") = true, nb::arg("threads") = 0)
+    .def("render", &Render, nb::arg("width"), nb::arg("height"), nb::arg("position"),
+      nb::arg("focal_point"), nb::arg("view_up"), nb::arg("view_angle"), nb::arg("reset_camera"),
+      nb::arg("background"), nb::arg("threads"));
   m.def("read_scene", &ReadScene, nb::arg("path"));
   m.def("paper_scene", &PaperScene, nb::arg("name"), nb::arg("size"), nb::arg("seed") = 1);
 }

@@ -75,3 +75,26 @@ def test_bad_files_raise(tmp_path):
         vtkcsg.read_scene(tmp_path / "model.stl")
     with pytest.raises(ValueError, match="unknown paper scene"):
         vtkcsg.paper_scene("village", 10)
+
+
+def test_render_buffers(tmp_path):
+    path = tmp_path / "box.csg.json"
+    path.write_text('{"format": "vtkcsg-scene", "version": 1, "primitives": '
+                    '[{"type": "box", "min": [0, 0, 0], "max": [2, 2, 2]}], '
+                    '"nodes": [{"prim": 0}], "root": 0}')
+    scene = vtkcsg.read_scene(path)
+    image = scene.render(64, 48, position=(1, 1, 10), focal_point=(1, 1, 1), reset_camera=False)
+    ids, depth = image["primitive_id"], image["depth"]
+    assert ids.shape == (48, 64) and ids.dtype == np.int32 and image["rgb"].shape == (48, 64, 3)
+    # The central rays meet the top face z = 2 at a distance of 8 (over the cosine of their
+    # small angle); the corners miss (the view is 2 x 8 tan 15 deg = 4.3 high, the box 2).
+    centre = depth[23:25, 31:33]
+    assert np.all(ids[23:25, 31:33] == 0) and np.all(np.abs(centre - 8) < 0.01)
+    assert ids[0, 0] == -1 and np.isinf(depth[0, 0])
+    # Row 0 is the top: the up direction (+y) appears at small row indices.
+    rows = np.nonzero((ids == 0).any(axis=1))[0]
+    top = scene.render(64, 48, position=(1, 1.5, 10), focal_point=(1, 1.5, 1), reset_camera=False)
+    rows_lower_view = np.nonzero((top["primitive_id"] == 0).any(axis=1))[0]
+    assert rows_lower_view.min() > rows.min()  # the camera moved up: the box moves down
+    with pytest.raises(ValueError, match="coincide"):
+        scene.render(8, 8, position=(1, 1, 1), focal_point=(1, 1, 1))

@@ -63,6 +63,21 @@ class Scene:
             return r["points"], r["faces"], info
         return r["points"], r["faces"]
 
+    def render(self, width: int = 300, height: int = 300, position=(0, 0, 1),
+               focal_point=(0, 0, 0), view_up=(0, 1, 0), view_angle: float = 30,
+               reset_camera: bool = True, background=(0, 0, 0), threads: int = 0
+               ) -> Dict[str, Any]:
+        """The CPU reference of the GPU ray tracer: one ray per pixel through the tree's
+        single-hit traversal, the camera in vtkCamera's meaning (``reset_camera`` frames
+        the scene along the view direction first). A dict of images, row 0 the top:
+        ``primitive_id`` and ``face_id`` (int32, -1 where the ray misses), ``depth``
+        (float32 distance from the camera, inf where it misses), ``normal`` (H x W x 3),
+        ``rgb`` (uint8 H x W x 3, headlight shading), ``steps``; and the ``camera`` used."""
+        return self._scene.render(int(width), int(height), tuple(map(float, position)),
+                                  tuple(map(float, focal_point)), tuple(map(float, view_up)),
+                                  float(view_angle), bool(reset_camera),
+                                  tuple(map(float, background)), int(threads))
+
 
 def read_scene(path: str | os.PathLike) -> Scene:
     """A scene file: .csg.json (vtkCSG's format) or .csg (the tree OpenSCAD exports)."""

@@ -10,6 +10,7 @@
 #include "vtkCSGReferenceRenderer.h"
 #include "vtkCSGTreeTestUtilities.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -384,6 +385,22 @@ bool TestOutputArrays()
   laterPiece->UpdatePiece(1, 2, 0);
   ok &= Check(laterObserver->Errors.empty() && laterPiece->GetOutput()->GetNumberOfPoints() == 0,
     "an empty tree in piece 1 of 2 is no error");
+
+  // Progress from 0 up, and an abort: an empty image, no error.
+  vtkNew<vtkCSGReferenceRenderer> aborted;
+  vtkNew<vtkCSGTreeTest::ErrorObserver> abortObserver;
+  aborted->AddObserver(vtkCommand::ErrorEvent, abortObserver);
+  vtkNew<vtkCallbackCommand> stop;
+  stop->SetCallback([](vtkObject* caller, unsigned long, void*, void*) {
+    static_cast<vtkAlgorithm*>(caller)->AbortExecuteOn();
+  });
+  aborted->AddObserver(vtkCommand::ProgressEvent, stop);
+  aborted->SetInputData(vtkCSGTreeTest::MakeTree(vtkCSGTreeTest::SmallScene()));
+  aborted->SetWidth(64);
+  aborted->SetHeight(64);
+  aborted->Update();
+  ok &= Check(aborted->GetOutput()->GetNumberOfPoints() == 0 && abortObserver->Errors.empty(),
+    "abort: an empty image, no error");
   return ok;
 }
 }
