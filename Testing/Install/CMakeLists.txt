@@ -14,11 +14,19 @@ set_tests_properties(Install.FindPackage PROPERTIES LABELS install)
 # and its pytest suite passes there against manifold3d (and with PyVista where pip gets it).
 find_program(VTKCSG_PIP_PYTHON python3 NAMES_PER_DIR)
 if (VTKCSG_PIP_PYTHON)
+  get_filename_component(vtkcsg_pip_path "${VTKCSG_PIP_PYTHON}" DIRECTORY)
   add_test(NAME Install.PipPackage
     COMMAND "${CMAKE_COMMAND}" "-DPYTHON=${VTKCSG_PIP_PYTHON}" "-DSOURCE=${PROJECT_SOURCE_DIR}"
       "-DVENV=${CMAKE_CURRENT_BINARY_DIR}/pip-venv"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/PipPackage.cmake")
   set_tests_properties(Install.PipPackage PROPERTIES LABELS install)
+  # The self-contained wheel (Scripts/build-wheel.sh, auditwheel) alone in a fresh venv.
+  add_test(NAME Install.Wheel
+    COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${PROJECT_SOURCE_DIR}"
+      "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/wheel" -P "${CMAKE_CURRENT_SOURCE_DIR}/Wheel.cmake")
+  set_tests_properties(Install.Wheel PROPERTIES LABELS install ENVIRONMENT
+    "PATH=${vtkcsg_pip_path}:$ENV{PATH}")
 else ()
   vtkcsg_add_skipped_test(Install.PipPackage "no python3 on PATH")
+  vtkcsg_add_skipped_test(Install.Wheel "no python3 on PATH")
 endif ()

@@ -1,12 +1,6 @@
 # cmake -DBUILD=<build dir> -DPREFIX=<prefix> -DWORK=<consumer build dir> -DSOURCE=<Consumer>
 #   -DGENERATOR=<generator> -DCOMPILER=<c++> -P FindPackage.cmake
-function (run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if (NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
-  endif ()
-  set(out "${out}" PARENT_SCOPE)
-endfunction ()
+include("${CMAKE_CURRENT_LIST_DIR}/RunStep.cmake")
 
 file(REMOVE_RECURSE "${PREFIX}" "${WORK}")
 run("cmake --install" "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}")

@@ -1,11 +1,5 @@
 # cmake -DPYTHON=<python3> -DSOURCE=<checkout> -DVENV=<new venv> -P PipPackage.cmake
-function (run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if (NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
-  endif ()
-  message(STATUS "${what}:\n${out}")
-endfunction ()
+include("${CMAKE_CURRENT_LIST_DIR}/RunStep.cmake")
 
 file(REMOVE_RECURSE "${VENV}")
 run("venv" "${PYTHON}" -m venv "${VENV}")
@@ -18,3 +12,4 @@ run("pip install of the checkout" ${pip} install --quiet "${SOURCE}")
 # From the venv, not the checkout: the installed package is the one imported.
 run("pytest" "${CMAKE_COMMAND}" -E chdir "${VENV}" "${VENV}/bin/python" -m pytest -q
   -p no:cacheprovider "${SOURCE}/Wrapping/PythonKernel/Testing")
+message(STATUS "${out}")
