@@ -5,6 +5,7 @@
 // crash; the kernel runs without the GIL.
 #include "csgBooleanFunction.h"
 #include "csgNaryBoolean.h"
+#include "csgPaperCases.h"
 
 #include "csgPythonArrays.h"
 
@@ -127,8 +128,48 @@ nb::dict Boolean(const std::vector<PointArray>& points, const std::vector<FaceAr
 }
 }
 
+/** A QuickCSG paper case as numpy meshes, each facet fanned into triangles (the same
+ * triangles then go to any peer). */
+nb::dict PaperCase(const std::string& name, uint64_t seed)
+{
+  const csg::PaperCase c = csg::MakePaperCase(name, seed);
+  if (c.Inputs.empty())
+  {
+    std::string names;
+    for (const std::string& known : csg::PaperCaseNames())
+    {
+      names += (names.empty() ? "" : ", ") + known;
+    }
+    throw nb::value_error(("unknown paper case '" + name + "' (" + names + ")").c_str());
+  }
+  nb::list meshes;
+  for (const csg::Mesh& mesh : c.Inputs)
+  {
+    std::vector<int64_t> triangles;
+    for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
+    {
+      const int64_t first = mesh.FacetOffsets[f], count = mesh.FacetOffsets[f + 1] - first;
+      for (int64_t k = 1; k + 1 < count; ++k)
+      {
+        triangles.insert(triangles.end(),
+          { mesh.FacetVertices[first], mesh.FacetVertices[first + k],
+            mesh.FacetVertices[first + k + 1] });
+      }
+    }
+    meshes.append(nb::make_tuple(ToNumpy(mesh.Points, mesh.Points.size() / 3, 3),
+      ToNumpy(triangles, triangles.size() / 3, 3)));
+  }
+  nb::dict result;
+  result["meshes"] = meshes;
+  result["expression"] = c.Expression;
+  result["description"] = c.Description;
+  return result;
+}
+
 void BindBoolean(nb::module_& m)
 {
+  m.def("paper_case", &PaperCase, nb::arg("name"), nb::arg("seed") = 1,
+    "A benchmark case of the QuickCSG paper: meshes (triangles) and the expression over them.");
   m.def("boolean", &Boolean, nb::arg("points"), nb::arg("faces"), nb::arg("expression"),
     nb::arg("threads") = 0,
     "The boolean function `expression` of the meshes (points N x 3 float64, faces M x k "

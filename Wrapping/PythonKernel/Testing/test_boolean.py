@@ -99,3 +99,12 @@ def test_pyvista_in_and_out():
     assert isinstance(output, pyvista.PolyData)
     assert abs(output.volume - volume(V, F)) <= 1e-9 * volume(V, F)
     assert set(output.cell_data.keys()) >= {"InputIndex", "InputCellId", "Flipped"}
+
+
+def test_paper_case():
+    meshes, expression = vtkcsg.paper_case("sphere-sphere")
+    assert len(meshes) == 2 and all(f.shape[1] == 3 for _, f in meshes)
+    V, F = vtkcsg.boolean(meshes, expression)
+    assert closed(F) and 0 < volume(V, F) < volume(*meshes[0])  # a difference
+    with pytest.raises(ValueError, match="unknown paper case"):
+        vtkcsg.paper_case("t0")

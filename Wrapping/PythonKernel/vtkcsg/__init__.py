@@ -8,7 +8,7 @@ VTK and PyVista are installed, since the kernel never touches VTK.
 >>> V, F = vtkcsg.boolean([(V0, F0), (V1, F1)], "0 - 1")
 >>> V, F = vtkcsg.read_scene("model.csg").mesh()
 """
-from ._boolean import BooleanStatistics, boolean
+from ._boolean import BooleanStatistics, boolean, paper_case
 from ._scene import Scene, paper_scene, read_scene
 
-__all__ = ["boolean", "BooleanStatistics", "Scene", "paper_scene", "read_scene"]
+__all__ = ["boolean", "BooleanStatistics", "paper_case", "Scene", "paper_scene", "read_scene"]

@@ -73,3 +73,11 @@ def boolean(meshes: Sequence[Union[MeshArrays, Any]], expression: str, threads: 
     if return_info:
         return result["points"], result["faces"], info
     return result["points"], result["faces"]
+
+
+def paper_case(name: str, seed: int = 1) -> Tuple[List[MeshArrays], str]:
+    """A benchmark case of the QuickCSG paper (``"t1"``, ``"t2"``, ``"sphere-sphere"``,
+    ``"cubes30"``, ``"t1-100k"``, ``"t1-1m"``): its meshes as ``(V, F)`` triangle pairs and
+    the expression over them, for ``boolean(meshes, expression)``."""
+    case = _kernel.paper_case(name, int(seed))
+    return list(case["meshes"]), case["expression"]
