@@ -27,6 +27,7 @@
 #include <pcl/io/lzf.h>
 #include <pcl/io/pcd_io.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -392,8 +393,7 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
   {
     vtkDataArray* array = data->GetArray(a);
     if (!array || !array->GetName() || PCLType(array->GetDataType()) == 0 ||
-      array->GetNumberOfTuples() != static_cast<vtkIdType>(count) ||
-      std::string(array->GetName()) == "_")
+      array->GetNumberOfTuples() != static_cast<vtkIdType>(count))
     {
       continue;
     }
@@ -401,7 +401,15 @@ void WritePCD(vtkPolyData* cloud, const std::string& path)
     field.name = array->GetName();
     for (char& c : field.name)
     {
-      c = std::isspace(static_cast<unsigned char>(c)) ? '_' : c; // a header word
+      c = std::isgraph(static_cast<unsigned char>(c)) ? c : '_'; // a header word
+    }
+    if (field.name.empty() || field.name == "_" || field.name == "x" || field.name == "y" ||
+      field.name == "z")
+    {
+      // No header word, PCL's padding or the coordinates' own: PCL would misread the fields.
+      vtkGenericWarningMacro("'" << path << "': the point array '" << field.name
+                                 << "' has no name a PCD field can take: left out");
+      continue;
     }
     field.offset = pcd.point_step;
     field.datatype = PCLType(array->GetDataType());

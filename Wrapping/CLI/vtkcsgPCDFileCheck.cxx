@@ -4,6 +4,7 @@
 #include "vtkcsgMeshFileCheck.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -82,6 +83,18 @@ std::string ReadHeaderLine(int keyword, const std::vector<std::string>& words, H
         return "FIELDS names " + std::to_string(values) + " fields";
       }
       h.Fields.assign(words.begin() + 1, words.end());
+      // A name is one header word: a control byte (a NUL would cut it short in VTK's array
+      // name, and the cloud would be written back with a field missing) is malformed.
+      for (size_t k = 0; k < h.Fields.size(); ++k)
+      {
+        for (const char c : h.Fields[k])
+        {
+          if (std::iscntrl(static_cast<unsigned char>(c)))
+          {
+            return "the name of field " + std::to_string(k + 1) + " holds a control byte";
+          }
+        }
+      }
       h.Counts.assign(values, 1);
       return std::string();
     case 2: // SIZE
