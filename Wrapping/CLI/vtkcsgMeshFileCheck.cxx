@@ -426,7 +426,13 @@ std::string CheckPLYHeader(std::istream& in, PLYFormat& format, std::vector<PLYE
       }
       continue;
     }
-    if (keyword == "comment" || keyword == "obj_info" || keyword.empty())
+    if (keyword.empty())
+    {
+      // VTK 9.1's header parser reads the words of the line before on an empty one (with an
+      // empty vertex element it then crashed in find_element).
+      return where + "empty, which VTK's PLY reader cannot take";
+    }
+    if (keyword == "comment" || keyword == "obj_info")
     {
       continue;
     }
