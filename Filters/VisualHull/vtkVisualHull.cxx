@@ -2,11 +2,13 @@
 #include "vtkVisualHull.h"
 
 #include "vtkCSGDataConversion.h"
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -150,6 +152,9 @@ int vtkVisualHull::RequestData(
 
   vtkCSGDataConversion::SetPolygons(
     result.Hull.Points, result.Hull.FacetOffsets, result.Hull.FacetVertices, output);
+  // Which view carved each facet (the box's facets: the number of views).
+  vtkCSGDataConversion::AddCellArray<vtkIntArray>(
+    output->GetCellData(), "ConeIndex", result.ConeIndex);
   using vtkCSGDataConversion::AddFieldArray;
   const csg::VisualHullStatistics& s = result.Statistics;
   vtkFieldData* fieldData = output->GetFieldData();

@@ -19,10 +19,11 @@
  *     from vtkSilhouetteConeSource); when any is connected, the files are not
  *     read.
  *
- * The output is a closed mesh (triangles unless OutputTriangles is off). Its
- * field data holds `Cones`, `ConeFacets`, `SilhouetteSeconds` (reading and
- * contouring images), `ConeSeconds`, `BooleanSeconds`, `TotalSeconds`, the
- * boolean's stage times `TopologySeconds`, `KdVerticesSeconds`,
+ * The output is a closed mesh (triangles unless OutputTriangles is off), its
+ * cell data `ConeIndex` the view whose cone each facet lies on (the input port's
+ * cone, or, for the Bounds' box, the number of views). Its field data holds `Cones`, `ConeFacets`,
+ * `SilhouetteSeconds` (reading and contouring images), `ConeSeconds`, `BooleanSeconds`,
+ * `TotalSeconds`, the boolean's stage times `TopologySeconds`, `KdVerticesSeconds`,
  * `FacetsSeconds`, and `Errors` (inconsistencies the boolean met). Bad inputs
  * (unreadable or malformed files, an empty silhouette, an open cone) are
  * reported with vtkErrorMacro and leave the output empty. Progress runs over

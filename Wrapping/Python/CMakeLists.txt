@@ -23,15 +23,19 @@ vtk_module_wrap_python(
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/vtkCSG"
   BUILD_STATIC        OFF)
 
-# The package's __init__.py imports every wrapped module's classes.
+# _vtk_classes.py imports every wrapped module's classes; __init__.py is the pip package's
+# (Wrapping/PythonKernel), which imports them where present, so that both packages named vtkcsg
+# share one name: either alone, or both on sys.path as one package.
 set(vtkcsg_python_imports "")
 foreach (module IN LISTS vtkcsg_wrapped_modules)
   vtk_module_get_property("${module}" PROPERTY INTERFACE_vtk_module_library_name VARIABLE name)
   string(APPEND vtkcsg_python_imports "from .${name} import *\n")
 endforeach ()
-set(vtkcsg_init "${CMAKE_BINARY_DIR}/${vtkcsg_python_destination}/vtkcsg/__init__.py")
-configure_file(vtkcsg/__init__.py.in "${vtkcsg_init}" @ONLY)
-install(FILES "${vtkcsg_init}"
+set(vtkcsg_package "${CMAKE_BINARY_DIR}/${vtkcsg_python_destination}/vtkcsg")
+configure_file(vtkcsg/_vtk_classes.py.in "${vtkcsg_package}/_vtk_classes.py" @ONLY)
+configure_file("${PROJECT_SOURCE_DIR}/Wrapping/PythonKernel/vtkcsg/__init__.py"
+  "${vtkcsg_package}/__init__.py" COPYONLY)
+install(FILES "${vtkcsg_package}/__init__.py" "${vtkcsg_package}/_vtk_classes.py"
   DESTINATION "${vtkcsg_python_destination}/vtkcsg"
   COMPONENT   python)
 

@@ -54,28 +54,6 @@ csg::Mesh ToMesh(const PointArray& points, const FaceArray& faces, size_t index)
   return mesh;
 }
 
-nb::dict Statistics(const csg::NaryBooleanStatistics& s)
-{
-  nb::dict stats;
-  stats["topology_s"] = s.TopologySeconds;
-  stats["kd_vertices_s"] = s.KdVerticesSeconds;
-  stats["facets_s"] = s.FacetsSeconds;
-  stats["kernel_s"] = s.TotalSeconds;
-  stats["input_facets"] = s.InputFacets;
-  stats["kd_nodes"] = s.KdNodes;
-  stats["kd_leaves"] = s.KdLeaves;
-  stats["kd_pruned_cells"] = s.KdPrunedCells;
-  stats["kd_max_depth"] = s.KdMaxDepth;
-  stats["vertices_by_order"] =
-    nb::make_tuple(s.VerticesByOrder[0], s.VerticesByOrder[1], s.VerticesByOrder[2]);
-  stats["looplets"] = s.Looplets;
-  stats["collapsed_facets"] = s.CollapsedFacets;
-  stats["predicates_filtered"] = s.PredicatesFiltered;
-  stats["predicates_exact"] = s.PredicatesExact;
-  stats["threads"] = s.Threads;
-  return stats;
-}
-
 nb::dict Boolean(const std::vector<PointArray>& points, const std::vector<FaceArray>& faces,
   const std::string& expression, int threads)
 {
@@ -118,21 +96,61 @@ nb::dict Boolean(const std::vector<PointArray>& points, const std::vector<FaceAr
     throw std::runtime_error("the kernel's output is not triangles");
   }
   nb::dict result;
-  result["points"] = ToNumpy(r.Points, r.Points.size() / 3, 3);
-  result["faces"] = ToNumpy(r.PolygonVertices, triangles, 3);
-  result["input_index"] = ToNumpy(r.InputIndex, triangles, 0);
-  result["input_cell_id"] = ToNumpy(r.InputCellId, triangles, 0);
-  result["flipped"] = ToNumpy(r.Flipped, triangles, 0);
-  result["stats"] = Statistics(r.Statistics);
+  const size_t outputPoints = r.Points.size() / 3;
+  result["points"] = OwningArray(std::move(r.Points), { outputPoints, 3 });
+  result["faces"] = OwningArray(std::move(r.PolygonVertices), { triangles, 3 });
+  result["input_index"] = OwningArray(std::move(r.InputIndex), { triangles });
+  result["input_cell_id"] = OwningArray(std::move(r.InputCellId), { triangles });
+  result["flipped"] = OwningArray(std::move(r.Flipped), { triangles });
+  result["stats"] = BooleanStatistics(r.Statistics);
   return result;
 }
+}
+
+nb::dict BooleanStatistics(const csg::NaryBooleanStatistics& s)
+{
+  nb::dict stats;
+  stats["topology_s"] = s.TopologySeconds;
+  stats["kd_vertices_s"] = s.KdVerticesSeconds;
+  stats["facets_s"] = s.FacetsSeconds;
+  stats["kernel_s"] = s.TotalSeconds;
+  stats["input_facets"] = s.InputFacets;
+  stats["kd_nodes"] = s.KdNodes;
+  stats["kd_leaves"] = s.KdLeaves;
+  stats["kd_pruned_cells"] = s.KdPrunedCells;
+  stats["kd_max_depth"] = s.KdMaxDepth;
+  stats["vertices_by_order"] =
+    nb::make_tuple(s.VerticesByOrder[0], s.VerticesByOrder[1], s.VerticesByOrder[2]);
+  stats["looplets"] = s.Looplets;
+  stats["collapsed_facets"] = s.CollapsedFacets;
+  stats["predicates_filtered"] = s.PredicatesFiltered;
+  stats["predicates_exact"] = s.PredicatesExact;
+  stats["threads"] = s.Threads;
+  return stats;
+}
+
+TriangleFans FanTriangulate(const csg::Mesh& mesh)
+{
+  TriangleFans fans;
+  for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
+  {
+    const int64_t first = mesh.FacetOffsets[f], count = mesh.FacetOffsets[f + 1] - first;
+    for (int64_t k = 1; k + 1 < count; ++k)
+    {
+      fans.Triangles.insert(fans.Triangles.end(),
+        { mesh.FacetVertices[first], mesh.FacetVertices[first + k],
+          mesh.FacetVertices[first + k + 1] });
+      fans.FacetOfTriangle.push_back(f);
+    }
+  }
+  return fans;
 }
 
 /** A QuickCSG paper case as numpy meshes, each facet fanned into triangles (the same
  * triangles then go to any peer). */
 nb::dict PaperCase(const std::string& name, uint64_t seed)
 {
-  const csg::PaperCase c = csg::MakePaperCase(name, seed);
+  csg::PaperCase c = csg::MakePaperCase(name, seed);
   if (c.Inputs.empty())
   {
     std::string names;
@@ -143,21 +161,12 @@ nb::dict PaperCase(const std::string& name, uint64_t seed)
     throw nb::value_error(("unknown paper case '" + name + "' (" + names + ")").c_str());
   }
   nb::list meshes;
-  for (const csg::Mesh& mesh : c.Inputs)
+  for (csg::Mesh& mesh : c.Inputs)
   {
-    std::vector<int64_t> triangles;
-    for (int64_t f = 0; f < mesh.GetNumberOfFacets(); ++f)
-    {
-      const int64_t first = mesh.FacetOffsets[f], count = mesh.FacetOffsets[f + 1] - first;
-      for (int64_t k = 1; k + 1 < count; ++k)
-      {
-        triangles.insert(triangles.end(),
-          { mesh.FacetVertices[first], mesh.FacetVertices[first + k],
-            mesh.FacetVertices[first + k + 1] });
-      }
-    }
-    meshes.append(nb::make_tuple(ToNumpy(mesh.Points, mesh.Points.size() / 3, 3),
-      ToNumpy(triangles, triangles.size() / 3, 3)));
+    TriangleFans fans = FanTriangulate(mesh);
+    const size_t points = mesh.Points.size() / 3, triangles = fans.FacetOfTriangle.size();
+    meshes.append(nb::make_tuple(OwningArray(std::move(mesh.Points), { points, 3 }),
+      OwningArray(std::move(fans.Triangles), { triangles, 3 })));
   }
   nb::dict result;
   result["meshes"] = meshes;
@@ -180,7 +189,9 @@ void BindBoolean(nb::module_& m)
 
 NB_MODULE(_kernel, m)
 {
-  m.doc() = "vtkCSG's VTK-free kernels (exact n-ary booleans, CSG scenes) on numpy arrays";
+  m.doc() =
+    "vtkCSG's VTK-free kernels (exact n-ary booleans, CSG scenes, visual hulls) on numpy arrays";
   csgpython::BindBoolean(m);
   csgpython::BindScene(m);
+  csgpython::BindVisualHull(m);
 }

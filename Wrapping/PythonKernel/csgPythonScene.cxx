@@ -128,7 +128,8 @@ nb::ndarray<nb::numpy, uint8_t> Contains(
   {
     inside[i] = classes[i] == csg::PointClass::Inside;
   }
-  return ToNumpy(inside, inside.size(), 0);
+  const size_t n = inside.size();
+  return OwningArray(std::move(inside), { n });
 }
 
 /** The exact mesh, its polygons (convex: primitive faces, or the boolean's triangles) as
@@ -158,28 +159,25 @@ nb::dict Mesh(const PythonScene& scene, int resolution, double chordTolerance, i
   {
     throw nb::value_error(r.ErrorMessage.c_str());
   }
-  std::vector<int64_t> triangles;
-  std::vector<int32_t> primitiveId, faceId;
-  std::vector<uint8_t> flipped;
-  const csg::Mesh& m = r.Surface;
-  for (int64_t f = 0; f < m.GetNumberOfFacets(); ++f)
+  csg::Mesh& m = r.Surface;
+  TriangleFans fans = FanTriangulate(m);
+  const size_t triangles = fans.FacetOfTriangle.size();
+  std::vector<int32_t> primitiveId(triangles), faceId(triangles);
+  std::vector<uint8_t> flipped(triangles);
+  for (size_t t = 0; t < triangles; ++t)
   {
-    const int64_t first = m.FacetOffsets[f], count = m.FacetOffsets[f + 1] - first;
-    for (int64_t k = 1; k + 1 < count; ++k)
-    {
-      triangles.insert(triangles.end(),
-        { m.FacetVertices[first], m.FacetVertices[first + k], m.FacetVertices[first + k + 1] });
-      primitiveId.push_back(r.PrimitiveId[f]);
-      faceId.push_back(r.FaceId[f]);
-      flipped.push_back(r.Flipped[f]);
-    }
+    const int64_t f = fans.FacetOfTriangle[t];
+    primitiveId[t] = r.PrimitiveId[f];
+    faceId[t] = r.FaceId[f];
+    flipped[t] = r.Flipped[f];
   }
   nb::dict result;
-  result["points"] = ToNumpy(m.Points, m.Points.size() / 3, 3);
-  result["faces"] = ToNumpy(triangles, triangles.size() / 3, 3);
-  result["primitive_id"] = ToNumpy(primitiveId, primitiveId.size(), 0);
-  result["face_id"] = ToNumpy(faceId, faceId.size(), 0);
-  result["flipped"] = ToNumpy(flipped, flipped.size(), 0);
+  const size_t points = m.Points.size() / 3;
+  result["points"] = OwningArray(std::move(m.Points), { points, 3 });
+  result["faces"] = OwningArray(std::move(fans.Triangles), { triangles, 3 });
+  result["primitive_id"] = OwningArray(std::move(primitiveId), { triangles });
+  result["face_id"] = OwningArray(std::move(faceId), { triangles });
+  result["flipped"] = OwningArray(std::move(flipped), { triangles });
   result["booleans"] = r.Booleans;
   result["seconds"] = r.Seconds;
   return result;
@@ -198,14 +196,9 @@ nb::ndarray<nb::numpy, T> ImageArray(
       values.begin() + static_cast<std::ptrdiff_t>((j + 1) * row),
       flipped.begin() + static_cast<std::ptrdiff_t>((height - 1 - j) * row));
   }
-  auto* data = new std::vector<T>(std::move(flipped));
-  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
   const size_t h = static_cast<size_t>(height), w = static_cast<size_t>(width);
-  if (components == 1)
-  {
-    return nb::ndarray<nb::numpy, T>(data->data(), { h, w }, owner);
-  }
-  return nb::ndarray<nb::numpy, T>(data->data(), { h, w, components }, owner);
+  return components == 1 ? OwningArray(std::move(flipped), { h, w })
+                         : OwningArray(std::move(flipped), { h, w, components });
 }
 
 nb::dict Render(const PythonScene& scene, int width, int height,

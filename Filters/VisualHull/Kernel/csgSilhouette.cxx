@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgSilhouette.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 namespace csg
 {
@@ -329,33 +327,5 @@ bool ExtractSilhouette(
         error);
     }
   }
-}
-
-bool ReadSilhouette(const std::string& imagePath, const std::string& backgroundPath,
-  const SilhouetteOptions& options, Silhouette& silhouette, std::string* error)
-{
-  // imread would also warn on stderr about a missing file.
-  if (!std::filesystem::is_regular_file(imagePath))
-  {
-    return Fail(imagePath + ": cannot read the image", error);
-  }
-  const cv::Mat image = cv::imread(imagePath, cv::IMREAD_COLOR);
-  if (image.empty())
-  {
-    return Fail(imagePath + ": cannot read the image", error);
-  }
-  cv::Mat background;
-  if (!backgroundPath.empty())
-  {
-    background = cv::imread(backgroundPath, cv::IMREAD_COLOR);
-    if (background.size() != image.size())
-    {
-      return Fail(backgroundPath + ": cannot read it, or not the size of " + imagePath, error);
-    }
-  }
-  std::string problem;
-  return ExtractSilhouette(
-           SilhouetteMask(image, background, options), options, silhouette, &problem) ||
-    Fail(imagePath + ": " + problem, error);
 }
 }

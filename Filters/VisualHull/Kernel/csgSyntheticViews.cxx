@@ -1,11 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgSyntheticViews.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace csg
 {
@@ -138,27 +135,5 @@ bool RasterizeMask(const Mesh& mesh, const Camera& camera, cv::Mat& mask, std::s
     }
   }
   return true;
-}
-
-bool WriteSyntheticViews(
-  const Mesh& mesh, std::vector<Camera>& cameras, const std::string& folder, std::string* error)
-{
-  for (size_t i = 0; i < cameras.size(); ++i)
-  {
-    char name[32];
-    std::snprintf(name, sizeof(name), "view%03zu.png", i);
-    cameras[i].Image = name;
-    cv::Mat mask;
-    std::string problem;
-    if (!RasterizeMask(mesh, cameras[i], mask, &problem))
-    {
-      return Fail(std::string(name) + ": " + problem, error);
-    }
-    if (!cv::imwrite(folder + "/" + name, mask))
-    {
-      return Fail(folder + "/" + name + ": cannot write", error);
-    }
-  }
-  return WriteCamerasJSONFile(folder + "/cameras.json", cameras, error);
 }
 }

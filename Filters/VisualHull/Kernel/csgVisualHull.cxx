@@ -45,6 +45,7 @@ VisualHullResult IntersectCones(const std::vector<Mesh>& cones, const NaryBoolea
   result.Hull.Points = std::move(hull.Points);
   result.Hull.FacetOffsets = std::move(hull.PolygonOffsets);
   result.Hull.FacetVertices = std::move(hull.PolygonVertices);
+  result.ConeIndex = std::move(hull.InputIndex);
   result.Ok = true;
   return result;
 }

@@ -35,8 +35,9 @@ struct VisualHullStatistics
 struct VisualHullResult
 {
   bool Ok = false;
-  std::string ErrorMessage; // set when Ok is false, naming the view
-  Mesh Hull;                // triangles unless options.Boolean.OutputTriangles is false
+  std::string ErrorMessage;       // set when Ok is false, naming the view
+  Mesh Hull;                      // triangles unless options.Boolean.OutputTriangles is false
+  std::vector<int32_t> ConeIndex; // per hull facet: the view whose cone it lies on (the box: last)
   VisualHullStatistics Statistics;
 };
 

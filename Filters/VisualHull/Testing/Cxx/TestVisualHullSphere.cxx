@@ -4,6 +4,7 @@
 // and is not much larger; the two ways in give the same hull.
 #include "vtkVisualHullTestUtilities.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkSilhouetteConeSource.h"
@@ -11,7 +12,9 @@
 
 #include "csgTestSolid.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace
 {
@@ -93,5 +96,34 @@ int TestVisualHullSphere(int, char*[])
   ok &= Check(CountOpenEdges(boxed->GetOutput()) == 0, "the boxed hull is not closed");
   ok &= Check(boxedVolume > 0.5 * volume && boxedVolume < 0.9 * volume,
     "boxed volume " + std::to_string(boxedVolume) + " of " + std::to_string(volume));
+
+  // ConeIndex: every view carves the boxed hull, and the box's facets (index Views) lie on
+  // the one box face that cuts the sphere, z = -0.5.
+  vtkPolyData* boxedOutput = boxed->GetOutput();
+  vtkDataArray* coneIndex = boxedOutput->GetCellData()->GetArray("ConeIndex");
+  ok &= Check(coneIndex && coneIndex->GetNumberOfTuples() == boxedOutput->GetNumberOfCells(),
+    "no ConeIndex per cell");
+  std::vector<int> facetsOfCone(Views + 1, 0);
+  bool offTheBoxFace = false;
+  for (vtkIdType c = 0; coneIndex && c < boxedOutput->GetNumberOfCells(); ++c)
+  {
+    const int cone = static_cast<int>(coneIndex->GetComponent(c, 0));
+    if (cone < 0 || cone > Views)
+    {
+      ok &= Check(false, "ConeIndex " + std::to_string(cone));
+      break;
+    }
+    ++facetsOfCone[cone];
+    vtkIdType n;
+    const vtkIdType* ids;
+    boxedOutput->GetCellPoints(c, n, ids);
+    for (vtkIdType k = 0; cone == Views && k < n; ++k)
+    {
+      offTheBoxFace |= boxedOutput->GetPoint(ids[k])[2] != -0.5;
+    }
+  }
+  ok &= Check(std::count(facetsOfCone.begin(), facetsOfCone.end(), 0) == 0,
+    "a view or the box carves nothing");
+  ok &= Check(!offTheBoxFace, "a facet of the box off its face z = -0.5");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
