@@ -15,7 +15,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
 add_library(vtkcsgFiles STATIC
   vtkcsgCloudIO.cxx vtkcsgMeshFileCheck.cxx vtkcsgMeshIO.cxx vtkcsgMessages.cxx
-  vtkcsgPCDFileCheck.cxx vtkcsgVTPFileCheck.cxx)
+  vtkcsgPCDFileCheck.cxx vtkcsgPLYFileCheck.cxx vtkcsgVTPFileCheck.cxx)
 target_include_directories(vtkcsgFiles PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(vtkcsgFiles SYSTEM PRIVATE "${PCL_INCLUDE_DIR}")
 target_link_libraries(vtkcsgFiles
