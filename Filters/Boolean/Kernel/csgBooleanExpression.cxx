@@ -239,6 +239,16 @@ private:
       "unexpected character " + Quote(c) + ": expected an input index, '(', '~' or a function");
   }
 
+  // The n-ary function of a name: union, intersection, xor or atleast; Kind::Input if none.
+  static Kind FunctionKind(const std::string& name)
+  {
+    return name == "union"     ? Kind::Union
+      : name == "intersection" ? Kind::Intersection
+      : name == "xor"          ? Kind::MutualExclusion
+      : name == "atleast"      ? Kind::MinK
+                               : Kind::Input;
+  }
+
   // A bare function name: the function over all inputs.
   int ParseShorthand(const std::string& name, size_t start)
   {
@@ -246,19 +256,12 @@ private:
     node.Position = static_cast<int>(start);
     const bool isMinK = name.size() > 3 && name.compare(0, 3, "min") == 0 &&
       std::all_of(name.begin() + 3, name.end(), IsDigit);
-    if (name == "union")
+    node.Type = FunctionKind(name);
+    if (node.Type == Kind::MinK)
     {
-      node.Type = Kind::Union;
+      throw Error(start, "atleast needs arguments: atleast(k, inputs...)");
     }
-    else if (name == "intersection")
-    {
-      node.Type = Kind::Intersection;
-    }
-    else if (name == "xor")
-    {
-      node.Type = Kind::MutualExclusion;
-    }
-    else if (isMinK)
+    if (isMinK)
     {
       node.Type = Kind::MinK;
       const size_t end = this->Pos;
@@ -272,11 +275,7 @@ private:
             " (the number of inputs)");
       }
     }
-    else if (name == "atleast")
-    {
-      throw Error(start, "atleast needs arguments: atleast(k, inputs...)");
-    }
-    else
+    else if (node.Type == Kind::Input)
     {
       throw Error(start, "unknown name '" + name + "'");
     }
@@ -291,23 +290,8 @@ private:
   {
     Node node;
     node.Position = static_cast<int>(start);
-    if (name == "union")
-    {
-      node.Type = Kind::Union;
-    }
-    else if (name == "intersection")
-    {
-      node.Type = Kind::Intersection;
-    }
-    else if (name == "xor")
-    {
-      node.Type = Kind::MutualExclusion;
-    }
-    else if (name == "atleast")
-    {
-      node.Type = Kind::MinK;
-    }
-    else
+    node.Type = FunctionKind(name);
+    if (node.Type == Kind::Input)
     {
       throw Error(start, "unknown function '" + name + "'");
     }
