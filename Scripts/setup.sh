@@ -17,6 +17,7 @@ packages=(
   libopencsg-dev libglew-dev           # the OpenCSG peer of csgRayTracingBenchmark
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the sanitizer build and its fuzz targets
   clang-format-14                      # Scripts/format.sh, the Style.Format test
+  openscad                             # evaluates .scad programs (vtkCSGTreeReader); benchmark peer
 )
 
 missing=()

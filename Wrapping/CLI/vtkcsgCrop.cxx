@@ -32,8 +32,8 @@ void PrintUsage(std::ostream& os)
 {
   os << "usage: vtkcsg crop SOLID --points IN -o OUT [options]\n"
         "\n"
-        "Keeps the points of a cloud that lie inside a solid: a CSG scene (.csg.json or\n"
-        "OpenSCAD .csg; its primitives decide, the tree pruned per block of points) or a\n"
+        "Keeps the points of a cloud that lie inside a solid: a CSG scene (.csg.json,\n"
+        "OpenSCAD .csg or .scad; its primitives decide, the tree pruned per block of points) or a\n"
         "closed mesh (.ply .stl .obj .vtp .off; its exact winding number decides). Points\n"
         "with a NaN coordinate are skipped. Clouds are .pcd (ascii, binary or\n"
         "binary_compressed, every field kept; written back as read), .ply (coordinates,\n"

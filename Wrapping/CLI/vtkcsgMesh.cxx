@@ -34,8 +34,9 @@ void PrintUsage(std::ostream& os)
 {
   os << "usage: vtkcsg mesh SCENE -o OUT.stl [options]\n"
         "\n"
-        "Meshes a CSG scene (.csg.json or OpenSCAD .csg): every primitive tessellated\n"
-        "into a closed polyhedron, the tree evaluated with n-ary booleans. OpenSCAD\n"
+        "Meshes a CSG scene (.csg.json, OpenSCAD .csg, or .scad through openscad): every\n"
+        "primitive tessellated into a closed polyhedron, the tree evaluated with n-ary\n"
+        "booleans. OpenSCAD\n"
         "files are tessellated with their $fn/$fa/$fs unless --resolution is given.\n"
         "OUT is .stl, .ply, .obj, .vtp or .off. Prints the figures.\n"
         "\n"

@@ -29,7 +29,7 @@ void PrintUsage(std::ostream& os)
         "\n"
         "Restructures a CSG tree for fast ray traversal (positive form, SAH treelets,\n"
         "height minimisation, back to general form); point membership is unchanged.\n"
-        "SCENE is a .csg.json or an OpenSCAD .csg file. Prints the figures.\n"
+        "SCENE is a .csg.json, an OpenSCAD .csg or a .scad file. Prints the figures.\n"
         "\n"
         "  -o, --output OUT.csg.json  the optimized scene\n"
         "  --stats FILE.json          write the figures as JSON\n"

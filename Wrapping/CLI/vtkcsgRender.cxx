@@ -44,8 +44,8 @@ void PrintUsage(std::ostream& os)
 {
   os << "usage: vtkcsg render SCENE -o IMAGE.png [options]\n"
         "\n"
-        "Ray traces a CSG scene (.csg.json or OpenSCAD .csg), one ray per pixel, with the\n"
-        "single-hit traversal. Prints the figures.\n"
+        "Ray traces a CSG scene (.csg.json, OpenSCAD .csg or .scad), one ray per pixel,\n"
+        "with the single-hit traversal. Prints the figures.\n"
         "\n"
         "  -o, --output IMAGE.png  the shaded image\n"
         "  --backend gl|cpu        gl (default): the GLSL traversal of vtkOpenGLCSGMapper in\n"

@@ -19,7 +19,9 @@ vtkSmartPointer<vtkCSGTree> ReadScene(const std::string& path, MessageWindow* me
 {
   if (!vtkCSGTreeReader::CanReadFileName(path))
   {
-    throw UsageError("'" + path + "': unknown scene extension (use .csg.json or OpenSCAD's .csg)");
+    throw UsageError("'" + path +
+      "': unknown scene extension (use .csg.json, OpenSCAD's .csg, or a .scad for openscad to "
+      "evaluate)");
   }
   vtkNew<vtkCSGTreeReader> reader;
   reader->SetFileName(path.c_str());

@@ -33,7 +33,7 @@ void PrintUsage(std::ostream& os)
 {
   os << "usage: vtkcsg view SCENE [options]\n"
         "\n"
-        "Opens a window on a CSG scene (.csg.json or OpenSCAD .csg), ray traced per pixel\n"
+        "Opens a window on a CSG scene (.csg.json, OpenSCAD .csg or .scad), ray traced per pixel\n"
         "by vtkOpenGLCSGMapper: drag to rotate (trackball camera), right-drag or wheel to\n"
         "zoom, middle-drag to pan, 'r' to reset the camera, 'q' to quit.\n"
         "\n"

@@ -7,19 +7,20 @@
        hint the render view to show it with CSGTreeRepresentation, the GPU ray tracer. -->
   <ProxyGroup name="sources">
     <SourceProxy name="CSGSceneReader" class="vtkCSGTreeReader" label="CSG Scene Reader">
-      <Documentation short_help="Reads a CSG tree (.csg.json, OpenSCAD .csg)."
+      <Documentation short_help="Reads a CSG tree (.csg.json, OpenSCAD .csg or .scad)."
                      long_help="Reads a CSG tree of primitives from a scene file.">
-        The format follows the extension: .csg.json (vtkCSG's scene format) or .csg, the CSG
-        tree OpenSCAD exports (its $fn, $fa and $fs are kept for CSG To Mesh). The output is a
+        The format follows the extension: .csg.json (vtkCSG's scene format), .csg, the CSG
+        tree OpenSCAD exports (its $fn, $fa and $fs are kept for CSG To Mesh), or .scad, an
+        OpenSCAD program, evaluated into that tree by the installed openscad. The output is a
         vtkCSGTree; CSG To Mesh turns it into its exact boundary mesh.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>
-        <Documentation>The scene file (.csg.json or .csg).</Documentation>
+        <Documentation>The scene file (.csg.json, .csg or .scad).</Documentation>
       </StringVectorProperty>
       <Hints>
-        <ReaderFactory extensions="csg.json csg" file_description="vtkCSG Scene Files"/>
+        <ReaderFactory extensions="csg.json csg scad" file_description="vtkCSG Scene Files"/>
         <Representation view="RenderView" type="CSGTreeRepresentation"/>
         <ShowInMenu category="vtkCSG"/>
       </Hints>

@@ -56,6 +56,18 @@ PythonScene ReadScene(const std::string& path)
   return scene;
 }
 
+/** The CSG tree OpenSCAD exported for the program `source` (its standard output). */
+PythonScene ReadOpenSCADTree(const std::string& tree, const std::string& source)
+{
+  PythonScene scene;
+  std::string error;
+  if (!csg::ReadSceneOpenSCAD(tree, scene.Tree, &error, &scene.Facets))
+  {
+    throw nb::value_error((source + ": its CSG tree as OpenSCAD exports it, " + error).c_str());
+  }
+  return scene;
+}
+
 PythonScene PaperScene(const std::string& name, int size, uint64_t seed)
 {
   if (size < 1)
@@ -265,6 +277,7 @@ void BindScene(nb::module_& m)
       nb::arg("focal_point"), nb::arg("view_up"), nb::arg("view_angle"), nb::arg("reset_camera"),
       nb::arg("background"), nb::arg("threads"));
   m.def("read_scene", &ReadScene, nb::arg("path"));
+  m.def("read_openscad_tree", &ReadOpenSCADTree, nb::arg("tree"), nb::arg("source"));
   m.def("paper_scene", &PaperScene, nb::arg("name"), nb::arg("size"), nb::arg("seed") = 1);
 }
 }

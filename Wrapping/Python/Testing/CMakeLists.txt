@@ -6,6 +6,14 @@ foreach (test IN ITEMS TestNaryBooleanSpheres TestSceneToMesh TestReferenceRende
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(Python.${test} PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}")
 endforeach ()
+# .scad programs through the installed openscad (skipped without it; the shared model when
+# the shared data is there).
+add_test(NAME Python.TestReadSCAD
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReadSCAD.py"
+    "${PROJECT_SOURCE_DIR}/../shared/data"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(Python.TestReadSCAD PROPERTIES ENVIRONMENT "PYTHONPATH=${vtkcsg_pythonpath}"
+  SKIP_RETURN_CODE 125)
 # The GPU ray tracer needs an OpenGL context: its own X server, a small window.
 find_program(XVFB_RUN xvfb-run)
 if (XVFB_RUN)

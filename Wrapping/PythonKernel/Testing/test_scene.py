@@ -1,6 +1,8 @@
 """vtkcsg.Scene through pip's install: scene files and paper scenes meshed exactly (volumes of
 boxes exact, closed), the optimizer keeping the solid, point membership against the boxes'
 own inequalities, and the errors of bad files."""
+import shutil
+
 import numpy as np
 import pytest
 
@@ -98,3 +100,21 @@ def test_render_buffers(tmp_path):
     assert rows_lower_view.min() > rows.min()  # the camera moved up: the box moves down
     with pytest.raises(ValueError, match="coincide"):
         scene.render(8, 8, position=(1, 1, 1), focal_point=(1, 1, 1))
+
+
+def test_scad_through_openscad(tmp_path):
+    openscad = shutil.which("openscad")
+    if openscad is None:
+        pytest.skip("openscad is not installed")
+    model = tmp_path / "box.scad"
+    model.write_text("difference() { cube([2, 2, 2]); translate([1, 1, 1]) cube([2, 2, 2]); }\n")
+    V, F = vtkcsg.read_scene(model).mesh()
+    assert closed(F) and abs(volume(V, F) - 7) < 1e-12
+    (tmp_path / "syntax.scad").write_text("cube(2\n")
+    with pytest.raises(ValueError, match="syntax.scad: .*Parser error"):
+        vtkcsg.read_scene(tmp_path / "syntax.scad")
+    (tmp_path / "extrude.scad").write_text("linear_extrude(2) square(1);\n")
+    with pytest.raises(ValueError, match="extrude.scad: .*unsupported construct 'linear_extrude'"):
+        vtkcsg.read_scene(tmp_path / "extrude.scad")
+    with pytest.raises(ValueError, match="'no-such-openscad' not found"):
+        vtkcsg.read_scene(model, openscad="no-such-openscad")

@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import os
+import shutil
+import subprocess
 from typing import Any, Dict
 
 import numpy as np
@@ -79,9 +81,27 @@ class Scene:
                                   tuple(map(float, background)), int(threads))
 
 
-def read_scene(path: str | os.PathLike) -> Scene:
-    """A scene file: .csg.json (vtkCSG's format) or .csg (the tree OpenSCAD exports)."""
-    return Scene(_kernel.read_scene(os.fspath(path)))
+def read_scene(path: str | os.PathLike, openscad: str = "openscad",
+               timeout: float = 300) -> Scene:
+    """A scene file: .csg.json (vtkCSG's format), .csg (the tree OpenSCAD exports) or .scad,
+    an OpenSCAD program, which the ``openscad`` program (OpenSCAD's own evaluator, found on
+    PATH) turns into that tree within ``timeout`` seconds. Errors are ``ValueError``."""
+    path = os.fspath(path)
+    if not path.endswith(".scad"):
+        return Scene(_kernel.read_scene(path))
+    program = shutil.which(openscad)
+    if program is None:
+        raise ValueError(f"{path}: cannot evaluate it: '{openscad}' not found (install OpenSCAD, "
+                         "e.g. apt-get install openscad)")
+    try:
+        run = subprocess.run([program, "-o", "-", "--export-format", "csg", path],
+                             capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise ValueError(f"{path}: {program} took longer than {timeout} s") from None
+    if run.returncode != 0:
+        said = "; ".join(line for line in run.stderr.splitlines() if line.startswith("ERROR"))
+        raise ValueError(f"{path}: {program} failed: {said or run.stderr.strip()}")
+    return Scene(_kernel.read_openscad_tree(run.stdout, path))
 
 
 def paper_scene(name: str, size: int, seed: int = 1) -> Scene:

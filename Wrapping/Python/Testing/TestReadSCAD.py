@@ -1,0 +1,90 @@
+"""OpenSCAD programs through vtkCSGTreeReader: a .scad is evaluated by the installed openscad
+into its CSG tree, which meshes to the volume of OpenSCAD's own STL (float32: 1e-4); a syntax
+error, an unsupported construct and a missing openscad are one clear error each and an empty
+tree. Skips (exit 125) without openscad.
+    python3 TestReadSCAD.py [shared-data folder]"""
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkFiltersCore import vtkMassProperties, vtkTriangleFilter
+from vtkmodules.vtkIOGeometry import vtkSTLReader
+
+from vtkcsg import vtkCSGTreeReader, vtkCSGTreeToPolyData
+
+if not shutil.which("openscad"):
+    print("SKIPPED: openscad is not installed")
+    sys.exit(125)
+
+failures = []
+Path("drilled.scad").write_text(
+    "difference() {\n  cube(2, center = true);\n  sphere(r = 1.2, $fn = 24);\n"
+    "  rotate([90, 0, 0]) cylinder(h = 3, r = 0.3, center = true, $fn = 12);\n}\n")
+Path("syntax.scad").write_text("cube(2\n")
+Path("extrude.scad").write_text("linear_extrude(2) square(1);\n")
+models = [Path("drilled.scad")]
+shared = Path(sys.argv[1]) / "scad/openscad-examples/Basics/CSG.scad" if len(sys.argv) > 1 else None
+if shared and shared.is_file():
+    models.append(shared)
+
+
+def errors_of(algorithm):
+    """The messages of the algorithm's vtkErrorMacro, as they come."""
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        messages.append(message)
+
+    algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
+    return messages
+
+
+def volume(port):
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(port)
+    mass = vtkMassProperties()
+    mass.SetInputConnection(triangles.GetOutputPort())
+    mass.Update()
+    return mass.GetVolume()
+
+
+for model in models:
+    reader = vtkCSGTreeReader()
+    reader.SetFileName(str(model))
+    errors = errors_of(reader)
+    mesher = vtkCSGTreeToPolyData()
+    mesher.SetInputConnection(reader.GetOutputPort())
+    ours = volume(mesher.GetOutputPort())
+    stl = Path(model.stem + "-openscad.stl")
+    subprocess.run(["openscad", "-o", str(stl), str(model)], check=True, capture_output=True)
+    stl_reader = vtkSTLReader()
+    stl_reader.SetFileName(str(stl))
+    theirs = volume(stl_reader.GetOutputPort())
+    print(f"{model.name}: vtkcsg {ours:.8f}, openscad {theirs:.8f}")
+    if errors or not abs(ours - theirs) < 1e-4 * theirs:
+        failures.append(f"{model.name}: volume {ours} against OpenSCAD's {theirs} {errors}")
+
+for name, executable, expected in (
+        ("syntax.scad", "openscad", "Parser error"),
+        ("extrude.scad", "openscad", "unsupported construct 'linear_extrude'"),
+        ("drilled.scad", "no-such-openscad", "'no-such-openscad' not found")):
+    reader = vtkCSGTreeReader()
+    reader.SetFileName(name)
+    reader.SetOpenSCADExecutable(executable)
+    errors = errors_of(reader)
+    reader.Update()
+    primitives = reader.GetOutput().GetNumberOfPrimitives()
+    print(f"{name} with {executable}: {errors}")
+    if len(errors) != 1 or expected not in errors[0] or \
+            name not in errors[0] or primitives != 0:
+        failures.append(f"{name}: expected one error with '{expected}', got {errors}, "
+                        f"{primitives} primitives")
+
+for failure in failures:
+    print("FAILED:", failure)
+sys.exit(1 if failures else 0)
