@@ -11,7 +11,7 @@ packages=(
   libopencv-dev
   libopenvdb-dev libboost-iostreams-dev  # Debian's FindOpenVDB.cmake also asks for Boost.Iostreams
   libpcl-dev                           # point clouds: PCD I/O (vtkcsg crop)
-  python3-numpy
+  python3-numpy python3-venv           # Install.Coexist: a venv of Debian's python3
   xvfb xauth
   libegl-dev libopengl-dev libx11-dev  # csgEglBenchmark (headless EGL), vtkcsg's display check
   libopencsg-dev libglew-dev           # the OpenCSG peer of csgRayTracingBenchmark
