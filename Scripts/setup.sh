@@ -7,6 +7,7 @@ packages=(
   libvtk9-dev python3-vtk9
   libtbb-dev libglu1-mesa-dev
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
+  libpolyclipping-dev                  # Clipper: OpenSCAD's 2D shapes, as OpenSCAD does them
   nlohmann-json3-dev
   libopencv-dev
   libopenvdb-dev libboost-iostreams-dev  # Debian's FindOpenVDB.cmake also asks for Boost.Iostreams

@@ -150,7 +150,9 @@ int vtkCSGTreeReader::RequestData(
   {
     std::string tree, problem;
     ok = this->EvaluateOpenSCAD(tree, problem);
-    if (ok && !(ok = csg::ReadSceneOpenSCAD(tree, scene, &problem, &facets)))
+    // import() files are relative to the program's folder, as in OpenSCAD.
+    const std::string directory = vtksys::SystemTools::GetFilenamePath(this->FileName);
+    if (ok && !(ok = csg::ReadSceneOpenSCAD(tree, scene, &problem, &facets, &directory)))
     {
       problem = "its CSG tree as OpenSCAD exports it, " + problem;
     }

@@ -420,6 +420,17 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
     {
       layout = csg::FlattenForGpu(tree->GetScene());
     }
+    if (layout.HasMesh)
+    {
+      if (impl.ReportedTreeTime != sourceTime)
+      {
+        impl.ReportedTreeTime = sourceTime;
+        vtkErrorMacro("The CSG tree has mesh leaves (polyhedron, import, hull, extrusions), "
+                      "which the GPU traversal does not trace yet: not drawn. Mesh it "
+                      "(vtkCSGTreeToPolyData, vtkcsg mesh) to see it.");
+      }
+      return nullptr;
+    }
     if (!impl.Nodes.Upload(context, layout.Nodes, VTK_INT, GL_RGBA32I) ||
       !impl.Bounds.Upload(context, layout.Bounds, VTK_FLOAT, GL_RGBA32F) ||
       !impl.Primitives.Upload(context, layout.Primitives, VTK_FLOAT, GL_RGBA32F))

@@ -8,7 +8,7 @@ A program, not a test: for each plate it writes plate.scad, exports OpenSCAD's C
 CGAL path) and vtkCSG's (`vtkcsg mesh plate.csg`, the stats' time_s, file I/O excluded), checks
 the two volumes against each other and prints time ratios and peak memory of each child.
 Then the same for every `.csg` under --models (default /work/shared/data/scad; skipped when
-absent) that vtkcsg imports (files with constructs it rejects, such as hull or extrusions, are
+absent) that vtkcsg imports (files with constructs it rejects, such as minkowski or text, are
 counted and skipped); OpenSCAD reads the .csg directly and runs under --model-timeout.
 Usage: openscad_benchmark.py [--vtkcsg build/bin/vtkcsg] [--timeout S] [--models DIR]
                              [--model-timeout S] [HOLES...]

@@ -8,6 +8,8 @@
 #include "csgFuzzCheck.h"
 #include "csgGridBoxCheck.h"
 
+#include <tbb/global_control.h>
+
 #include <cstddef>
 #include <cstdint>
 
@@ -58,6 +60,9 @@ std::string Expression(Bytes& bytes, int boxes, int depth)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
+  // One thread: on small inputs TBB's workers would spend most of the time waiting for work
+  // (-fork=N runs N processes for throughput).
+  static const tbb::global_control serial(tbb::global_control::max_allowed_parallelism, 1);
   Bytes bytes(data, size);
   const bool exact = bytes.Next() % 2;
   const int boxes = 2 + bytes.Next() % (MaxBoxes - 1);

@@ -13,6 +13,7 @@
 #include <nanobind/stl/array.h>
 #include <nanobind/stl/string.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,9 @@ PythonScene ReadOpenSCADTree(const std::string& tree, const std::string& source)
 {
   PythonScene scene;
   std::string error;
-  if (!csg::ReadSceneOpenSCAD(tree, scene.Tree, &error, &scene.Facets))
+  // import() files are relative to the program's folder, as in OpenSCAD.
+  const std::string directory = std::filesystem::path(source).parent_path().string();
+  if (!csg::ReadSceneOpenSCAD(tree, scene.Tree, &error, &scene.Facets, &directory))
   {
     throw nb::value_error((source + ": its CSG tree as OpenSCAD exports it, " + error).c_str());
   }

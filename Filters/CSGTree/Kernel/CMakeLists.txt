@@ -3,8 +3,14 @@
 file(GLOB csg_tree_kernel_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/csg*.cxx")
 vtkcsg_add_kernel(csgTreeKernel CSGTreeKernel ${csg_tree_kernel_sources})
 find_package(nlohmann_json 3.10 REQUIRED)
+# OpenSCAD's hull() is CGAL's convex_hull_3 (header-only; exact predicates with GMP).
+find_package(CGAL REQUIRED)
+# OpenSCAD's 2D shapes go through Clipper, the library OpenSCAD itself uses (libpolyclipping-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(polyclipping REQUIRED IMPORTED_TARGET polyclipping)
 # csgTreeToMesh runs the n-ary boolean kernel on the tessellated leaves.
-target_link_libraries(csgTreeKernel PUBLIC csgKernel PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(csgTreeKernel PUBLIC csgKernel PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL
+  PkgConfig::polyclipping)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -359,6 +359,92 @@ Arguments ParseArguments(Lexer& lexer, const Token& module)
 }
 
 /** A colour name or hex string into rgba; false when unknown. */
+/** 3x4 row-major affine maps, as in Primitive::Transform; the result is a * b. */
+void Compose(const double a[12], const double b[12], double out[12])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      out[4 * i + j] = a[4 * i] * b[j] + a[4 * i + 1] * b[4 + j] + a[4 * i + 2] * b[8 + j] +
+        (j == 3 ? a[4 * i + 3] : 0);
+    }
+  }
+}
+
+bool ColorArgument(const Arguments& args, double rgba[4])
+{
+  const Value* c = args.Get("c", 0);
+  if (c && c->Type == Value::Kind::Vector)
+  {
+    if (c->Items.size() != 3 && c->Items.size() != 4)
+    {
+      args.Wrong(*c, "c", "[r, g, b] or [r, g, b, a]");
+    }
+    rgba[3] = 1;
+    for (size_t i = 0; i < c->Items.size(); ++i)
+    {
+      if (c->Items[i].Type != Value::Kind::Number)
+      {
+        args.Wrong(c->Items[i], "c", "[r, g, b] or [r, g, b, a] of numbers");
+      }
+      rgba[i] = c->Items[i].Number;
+    }
+  }
+  else if (c && c->Type == Value::Kind::String)
+  {
+    if (!NamedColor(c->String, rgba))
+    {
+      Fail(c->Line, c->Column, "color: unknown colour '" + c->String + "'");
+    }
+  }
+  else if (c)
+  {
+    args.Wrong(*c, "c", "a colour vector or name");
+  }
+  else
+  {
+    return false; // color() without a colour leaves the inherited one
+  }
+  rgba[3] = args.Number("alpha", 1, rgba[3]);
+  return true;
+}
+
+void AffineMatrix(const Arguments& args, double local[12])
+{
+  const Value* m = args.Get("m", 0);
+  double full[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  if (m)
+  {
+    // As OpenSCAD: the given rows and columns replace those of the identity.
+    if (m->Type != Value::Kind::Vector || m->Items.size() > 4)
+    {
+      args.Wrong(*m, "m", "a 4x4 matrix");
+    }
+    for (size_t i = 0; i < m->Items.size(); ++i)
+    {
+      const Value& row = m->Items[i];
+      if (row.Type != Value::Kind::Vector || row.Items.size() > 4)
+      {
+        args.Wrong(row, "m", "a 4x4 matrix");
+      }
+      for (size_t j = 0; j < row.Items.size(); ++j)
+      {
+        if (row.Items[j].Type != Value::Kind::Number)
+        {
+          args.Wrong(row.Items[j], "m", "a 4x4 matrix of numbers");
+        }
+        full[4 * i + j] = row.Items[j].Number;
+      }
+    }
+    if (full[12] != 0 || full[13] != 0 || full[14] != 0 || full[15] != 1)
+    {
+      args.Wrong(*m, "m", "affine (last row 0 0 0 1): projective transforms are not supported");
+    }
+  }
+  std::copy(full, full + 12, local);
+}
+
 bool NamedColor(std::string name, double rgba[4])
 {
   if (!name.empty() && name[0] == '#')

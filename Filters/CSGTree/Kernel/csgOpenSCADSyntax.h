@@ -154,6 +154,17 @@ struct Arguments
 /** The parenthesized arguments after the module name `module`. */
 Arguments ParseArguments(Lexer& lexer, const Token& module);
 
+/** 3x4 row-major affine maps, as in Primitive::Transform; out = a * b. */
+void Compose(const double a[12], const double b[12], double out[12]);
+
+/** color(c, alpha) into rgba: [r, g, b(, a)], a CSS/SVG name or hex; false (rgba as it was)
+ * without c, which leaves the inherited colour. */
+bool ColorArgument(const Arguments& args, double rgba[4]);
+
+/** multmatrix's m (rows and columns given replace the identity's) as a 3x4 affine map; fails
+ * on a projective matrix. */
+void AffineMatrix(const Arguments& args, double local[12]);
+
 /** A colour name or hex string into rgba; false when unknown. */
 bool NamedColor(std::string name, double rgba[4]);
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgPrimitiveIntersection.h"
 
+#include "csgMeshLeaf.h"
+
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -407,6 +409,8 @@ int IntersectPrimitive(
     case PrimitiveType::Halfspace:
       n = IntersectHalfspace(primitive, o, d, out);
       break;
+    case PrimitiveType::Mesh:
+      break; // FirstCrossing
   }
   if (primitive.HasTransform)
   {
@@ -419,5 +423,40 @@ int IntersectPrimitive(
     }
   }
   return n;
+}
+
+bool FirstCrossing(
+  const Primitive& primitive, const Ray& ray, double tMin, Crossing& crossing, bool& enter)
+{
+  if (primitive.Type != PrimitiveType::Mesh)
+  {
+    Interval intervals[MaxPrimitiveIntervals];
+    const int n = IntersectPrimitive(primitive, ray, intervals);
+    for (int i = 0; i < n; ++i)
+    {
+      enter = intervals[i].Entry.T > tMin;
+      if (enter || intervals[i].Exit.T > tMin)
+      {
+        crossing = enter ? intervals[i].Entry : intervals[i].Exit;
+        return true;
+      }
+    }
+    return false;
+  }
+  const Vec3 o =
+    primitive.HasTransform ? TransformPoint(primitive.Inverse, ray.Origin) : ray.Origin;
+  const Vec3 d =
+    primitive.HasTransform ? TransformVector(primitive.Inverse, ray.Direction) : ray.Direction;
+  MeshLeaf::Crossing c;
+  if (!primitive.Mesh->FirstCrossing(o, d, tMin, c))
+  {
+    return false;
+  }
+  crossing.T = c.T;
+  crossing.Normal =
+    primitive.HasTransform ? Normalized(TransformNormal(primitive.Inverse, c.Normal)) : c.Normal;
+  crossing.Face = c.Facet;
+  enter = c.Enter;
+  return true;
 }
 }

@@ -36,10 +36,19 @@ constexpr int MaxPrimitiveIntervals = 2;
  * The intervals of the whole line (all t, not only t > 0) inside the primitive, in
  * increasing t; returns how many (0 to MaxPrimitiveIntervals). Computed in object space
  * through the inverse transform, which leaves t unchanged; normals go back through the
- * inverse transpose. Tangent contacts give no interval.
+ * inverse transpose. Tangent contacts give no interval. A mesh leaf, whose crossings are
+ * not bounded in number, gives none here: FirstCrossing serves every type.
  */
 int IntersectPrimitive(
   const Primitive& primitive, const Ray& ray, Interval out[MaxPrimitiveIntervals]);
+
+/**
+ * The first crossing of the surface with t > tMin, and whether the ray enters the solid there
+ * (Kensler's classification of a leaf hit); false when there is none. A halfspace's
+ * never-ending inside gives an exit at t = +inf.
+ */
+bool FirstCrossing(
+  const Primitive& primitive, const Ray& ray, double tMin, Crossing& crossing, bool& enter);
 }
 
 #endif

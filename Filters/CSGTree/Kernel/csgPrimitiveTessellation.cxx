@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgPrimitiveTessellation.h"
 
+#include "csgMeshLeaf.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -245,6 +247,13 @@ Mesh TessellatePrimitive(const Primitive& p, const TessellationOptions& options,
       HalfspaceFacets(b, p.HasTransform ? TransformPoint(p.Transform, p.A) : p.A,
         p.HasTransform ? TransformNormal(p.Inverse, p.B) : p.B, bounds);
       return std::move(b.M);
+    case PrimitiveType::Mesh:
+      b.M = p.Mesh->Polygons();
+      for (int32_t f = 0; f < b.M.GetNumberOfFacets(); ++f)
+      {
+        faceIds.push_back(f);
+      }
+      break;
   }
   if (p.HasTransform)
   {

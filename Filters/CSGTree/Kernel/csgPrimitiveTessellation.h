@@ -27,9 +27,10 @@ int CircleSegments(double radius, const TessellationOptions& options);
 /**
  * A primitive as a closed, outward-oriented polyhedron in world space, with the ray tracer's
  * face id of every facet (box 0..5 = -x, +x, -y, +y, -z, +z; cylinder and cone 0 side, 1 cap
- * at p0, 2 cap at p1; others 0). Spheres follow OpenSCAD's layout (rings at half steps, flat
- * polar caps), cylinders and cones its circle vertices, so meshes match OpenSCAD's.
- * A halfspace has no finite mesh: it is cut to a box around `bounds` (the scene's finite part).
+ * at p0, 2 cap at p1; mesh leaf its facet; others 0). Spheres follow OpenSCAD's layout (rings at
+ * half steps, flat polar caps), cylinders and cones its circle vertices, so meshes match
+ * OpenSCAD's. A halfspace has no finite mesh: it is cut to a box around `bounds` (the scene's
+ * finite part).
  */
 Mesh TessellatePrimitive(const Primitive& primitive, const TessellationOptions& options,
   const Box& bounds, std::vector<int32_t>& faceIds);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgScene.h"
 
+#include "csgMeshLeaf.h"
+
 #include <cmath>
 #include <limits>
 
@@ -72,6 +74,9 @@ Box ObjectBounds(const Primitive& prim)
       break;
     case PrimitiveType::Halfspace:
       break; // handled in world space by PrimitiveBounds
+    case PrimitiveType::Mesh:
+      box = prim.Mesh->Bounds();
+      break;
   }
   return box;
 }
@@ -108,6 +113,8 @@ const char* PrimitiveTypeName(PrimitiveType type)
       return "torus";
     case PrimitiveType::Halfspace:
       return "halfspace";
+    case PrimitiveType::Mesh:
+      return "mesh";
   }
   return "";
 }
@@ -181,6 +188,14 @@ Primitive MakeHalfspace(const Vec3& point, const Vec3& normal)
   p.Type = PrimitiveType::Halfspace;
   p.A = point;
   p.B = normal;
+  return p;
+}
+
+Primitive MakeMesh(std::shared_ptr<const MeshLeaf> mesh)
+{
+  Primitive p;
+  p.Type = PrimitiveType::Mesh;
+  p.Mesh = std::move(mesh);
   return p;
 }
 
@@ -293,6 +308,10 @@ std::string CheckPrimitive(const Primitive& p)
       if (!(Finite(p.B) && Norm(p.B) > 0))
         return "normal: must be a finite non-zero vector";
       break;
+    case PrimitiveType::Mesh:
+      if (!p.Mesh)
+        return "mesh: missing"; // MeshLeaf::Make checked the rest
+      break;
   }
   return {};
 }
@@ -323,6 +342,8 @@ bool PrimitiveContains(const Primitive& prim, const Vec3& p)
     }
     case PrimitiveType::Halfspace:
       return Dot(q - prim.A, prim.B) < 0;
+    case PrimitiveType::Mesh:
+      return prim.Mesh->Contains(q);
   }
   return false;
 }
@@ -357,6 +378,17 @@ Box PrimitiveBounds(const Primitive& prim)
       const double e = prim.R0 * Norm(Vec3(m[4 * i], m[4 * i + 1], m[4 * i + 2]));
       box.lo[i] = c[i] - e;
       box.hi[i] = c[i] + e;
+    }
+    return box;
+  }
+  if (prim.Type == PrimitiveType::Mesh && prim.HasTransform)
+  {
+    // Tight: the box of the transformed points, not the transformed box.
+    const std::vector<double>& points = prim.Mesh->Polygons().Points;
+    Box box;
+    for (size_t i = 0; i < points.size(); i += 3)
+    {
+      box.Add(TransformPoint(prim.Transform, Vec3(&points[i])));
     }
     return box;
   }

@@ -5,6 +5,7 @@
 #include "csgGeometry.h" // Vec3, Box: shared with the boolean kernel
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,8 +19,11 @@ enum class PrimitiveType : uint8_t
   Cylinder,
   Cone,
   Torus,
-  Halfspace
+  Halfspace,
+  Mesh
 };
+
+class MeshLeaf;
 
 /** Name used in scene files ("sphere", "box", ...). */
 const char* PrimitiveTypeName(PrimitiveType type);
@@ -36,16 +40,18 @@ const char* PrimitiveTypeName(PrimitiveType type);
  *   cone       p0       p1       r0       r1      (frustum: radius r0 at p0, r1 at p1)
  *   torus      center   axis     major    minor
  *   halfspace  point    normal   -        -       (inside: (x - point) . normal < 0)
+ *   mesh       -        -        -        -       (the polyhedron in Mesh, csgMeshLeaf.h)
  *
  * Axis and normal need not be unit vectors: they are stored as given so that files round
  * trip bit for bit. Face ids: box 0..5 = -x, +x, -y, +y, -z, +z; cylinder and cone
- * 0 = side, 1 = cap at p0, 2 = cap at p1; the others 0.
+ * 0 = side, 1 = cap at p0, 2 = cap at p1; mesh: the facet; the others 0.
  */
 struct Primitive
 {
   PrimitiveType Type = PrimitiveType::Sphere;
   Vec3 A, B;
   double R0 = 0, R1 = 0;
+  std::shared_ptr<const MeshLeaf> Mesh; // PrimitiveType::Mesh only, shared by copies
 
   // World from object (Transform) and object from world (Inverse), 3x4 row-major; the
   // last row of the affine 4x4 is 0 0 0 1. Identity when HasTransform is false.
@@ -64,6 +70,7 @@ Primitive MakeCylinder(const Vec3& p0, const Vec3& p1, double radius);
 Primitive MakeCone(const Vec3& p0, const Vec3& p1, double r0, double r1);
 Primitive MakeTorus(const Vec3& center, const Vec3& axis, double major, double minor);
 Primitive MakeHalfspace(const Vec3& point, const Vec3& normal);
+Primitive MakeMesh(std::shared_ptr<const MeshLeaf> mesh);
 
 /**
  * Sets the world-from-object transform from a row-major affine 4x4 and stores its inverse.

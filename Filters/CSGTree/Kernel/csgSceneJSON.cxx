@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgSceneJSON.h"
 
+#include "csgMeshLeaf.h"
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -85,6 +87,49 @@ const json& ArrayField(const json& object, const char* key, const std::string& p
   return v;
 }
 
+/** A "mesh" primitive's "points" ([x, y, z] each) and "faces" (point ids, counter-clockwise). */
+Primitive ReadMesh(const json& v, const std::string& path)
+{
+  Mesh polygons;
+  const json& points = ArrayField(v, "points", path);
+  polygons.Points.reserve(3 * points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const std::string at = path + "/points/" + std::to_string(i);
+    if (!points[i].is_array() || points[i].size() != 3)
+    {
+      throw FileError{ at, "expected an array of 3 numbers" };
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      polygons.Points.push_back(Number(points[i][k], at + "/" + std::to_string(k)));
+    }
+  }
+  const json& faces = ArrayField(v, "faces", path);
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    const std::string at = path + "/faces/" + std::to_string(f);
+    if (!faces[f].is_array())
+    {
+      throw FileError{ at,
+        std::string("expected an array of point ids, got ") + TypeName(faces[f]) };
+    }
+    for (size_t k = 0; k < faces[f].size(); ++k)
+    {
+      polygons.FacetVertices.push_back(Index(
+        faces[f][k], static_cast<int64_t>(points.size()), "point", at + "/" + std::to_string(k)));
+    }
+    polygons.FacetOffsets.push_back(static_cast<int64_t>(polygons.FacetVertices.size()));
+  }
+  std::string problem;
+  auto leaf = MeshLeaf::Make(std::move(polygons), &problem);
+  if (!leaf)
+  {
+    throw FileError{ path, problem };
+  }
+  return MakeMesh(std::move(leaf));
+}
+
 Primitive ReadPrimitive(const json& v, const std::string& path)
 {
   if (!v.is_object())
@@ -125,11 +170,15 @@ Primitive ReadPrimitive(const json& v, const std::string& path)
   {
     p = MakeHalfspace(VectorField(v, "point", path), VectorField(v, "normal", path));
   }
+  else if (name == "mesh")
+  {
+    p = ReadMesh(v, path);
+  }
   else
   {
     throw FileError{ path + "/type",
       "unknown primitive type \"" + name +
-        "\" (expected sphere, box, cylinder, cone, torus or halfspace)" };
+        "\" (expected sphere, box, cylinder, cone, torus, halfspace or mesh)" };
   }
   const std::string problem = CheckPrimitive(p);
   if (!problem.empty())
@@ -384,6 +433,24 @@ std::string WriteSceneJSON(const Scene& scene)
         v["point"] = vec(p.A);
         v["normal"] = vec(p.B);
         break;
+      case PrimitiveType::Mesh:
+      {
+        const Mesh& m = p.Mesh->Polygons();
+        OrderedJson points = OrderedJson::array(), faces = OrderedJson::array();
+        for (int64_t k = 0; k < m.GetNumberOfPoints(); ++k)
+        {
+          points.push_back(vec(Vec3(&m.Points[3 * k])));
+        }
+        for (int64_t f = 0; f < m.GetNumberOfFacets(); ++f)
+        {
+          faces.push_back(
+            OrderedJson(std::vector<int64_t>(m.FacetVertices.begin() + m.FacetOffsets[f],
+              m.FacetVertices.begin() + m.FacetOffsets[f + 1])));
+        }
+        v["points"] = std::move(points);
+        v["faces"] = std::move(faces);
+        break;
+      }
     }
     if (p.HasTransform)
     {

@@ -18,7 +18,8 @@ namespace csg
  *    "root": k}
  *
  * Primitive fields: sphere center/radius; box min/max; cylinder p0/p1/radius; cone
- * p0/p1/r0/r1; torus center/axis/major/minor; halfspace point/normal; each optionally
+ * p0/p1/r0/r1; torus center/axis/major/minor; halfspace point/normal; mesh points ([x, y, z]
+ * each) and faces (point ids counter-clockwise seen from outside; closed); each optionally
  * "transform" (16 numbers, row-major affine 4x4, world from object) and "color" (3 or 4
  * numbers in [0, 1]). Operations are union, intersection, difference with two or more
  * children, folded left: difference [a, b, c] is (a - b) - c.

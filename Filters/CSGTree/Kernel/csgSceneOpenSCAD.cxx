@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgSceneOpenSCAD.h"
 
+#include "csgOpenSCADExtrusion.h"
+#include "csgOpenSCADMeshNodes.h"
+#include "csgOpenSCADPlanar.h"
+#include "csgOpenSCADSolids.h"
 #include "csgOpenSCADSyntax.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -14,20 +21,6 @@ namespace csg
 namespace
 {
 using namespace openscad;
-constexpr double Inf = std::numeric_limits<double>::infinity();
-
-/** 3x4 row-major affine maps, as in Primitive::Transform; the result is a * b. */
-void Compose(const double a[12], const double b[12], double out[12])
-{
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      out[4 * i + j] = a[4 * i] * b[j] + a[4 * i + 1] * b[4 + j] + a[4 * i + 2] * b[8 + j] +
-        (j == 3 ? a[4 * i + 3] : 0);
-    }
-  }
-}
 
 enum class Module : uint8_t
 {
@@ -38,7 +31,17 @@ enum class Module : uint8_t
   Color,
   Sphere,
   Cube,
-  Cylinder
+  Cylinder,
+  Polyhedron,
+  Import,
+  Hull,
+  Minkowski,
+  Square,
+  Circle,
+  Polygon,
+  LinearExtrude,
+  RotateExtrude,
+  Offset
 };
 
 /** The supported module, or an error naming the construct. */
@@ -48,7 +51,11 @@ Module Classify(const Token& name)
     { "group", Module::Union }, { "render", Module::Union },
     { "intersection", Module::Intersection }, { "difference", Module::Difference },
     { "multmatrix", Module::Multmatrix }, { "color", Module::Color }, { "sphere", Module::Sphere },
-    { "cube", Module::Cube }, { "cylinder", Module::Cylinder } };
+    { "cube", Module::Cube }, { "cylinder", Module::Cylinder },
+    { "polyhedron", Module::Polyhedron }, { "import", Module::Import }, { "hull", Module::Hull },
+    { "minkowski", Module::Minkowski }, { "square", Module::Square }, { "circle", Module::Circle },
+    { "polygon", Module::Polygon }, { "linear_extrude", Module::LinearExtrude },
+    { "rotate_extrude", Module::RotateExtrude }, { "offset", Module::Offset } };
   for (const auto& [text, module] : known)
   {
     if (name.Text == text)
@@ -60,8 +67,10 @@ Module Classify(const Token& name)
   static const char* const source[] = { "module", "function", "for", "if", "else", "let", "include",
     "use", "each", "echo", "assert", "intersection_for", "translate", "rotate", "scale", "mirror",
     "children" };
-  std::string hint = " (supported: union, difference, intersection, group, render, multmatrix, "
-                     "color, sphere, cube, cylinder)";
+  std::string hint =
+    " (supported: union, difference, intersection, group, render, multmatrix, "
+    "color, hull, minkowski, sphere, cube, cylinder, polyhedron, import, square, circle, polygon, "
+    "offset, linear_extrude, rotate_extrude)";
   for (const char* s : source)
   {
     if (name.Text == s)
@@ -82,20 +91,48 @@ struct Frame
   double Transform[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
   bool HasColor = false;
   double Color[4] = { 1, 1, 1, 1 };
-  std::vector<int32_t> Children; // node ids; Empty for an empty solid
+  std::vector<int32_t> Children; // node ids, 2D shape ids (ShapeId) or Empty
   std::string Name;
   int Line = 1, Column = 1;
+  // Of a frame that works in its own plane (extrusions, offset): its arguments, and where
+  // its result goes, the children being read in its own coordinates.
+  Arguments Args;
+  double Placement[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
 };
 
 constexpr int32_t Empty = -1;
 
+/** 2D shapes are numbered below Empty: shape k is -2 - k. */
+int32_t ShapeId(size_t k)
+{
+  return -2 - static_cast<int32_t>(k);
+}
+bool IsShape(int32_t id)
+{
+  return id < Empty;
+}
+const double Identity[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
+
+bool Finite(const double m[12])
+{
+  return std::all_of(m, m + 12, [](double x) { return std::isfinite(x); });
+}
+
+double Determinant(const double m[12])
+{
+  return m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+}
+
 class Importer
 {
 public:
-  Importer(const std::string& text, Scene& scene, std::vector<OpenSCADFacets>& facets)
+  Importer(const std::string& text, Scene& scene, std::vector<OpenSCADFacets>& facets,
+    const std::string* importDirectory)
     : Lex(text)
     , Out(scene)
     , Facets(facets)
+    , ImportDirectory(importDirectory)
   {
   }
 
@@ -141,7 +178,12 @@ public:
           : "expected a child statement after '" + open.Name + "' at line " +
             std::to_string(open.Line));
     }
-    return this->HasRoot ? this->RootResult : this->Fold(this->Frames.front());
+    const int32_t model = this->HasRoot ? this->RootResult : this->Fold(this->Frames.front());
+    if (IsShape(model))
+    {
+      Fail(1, 1, "the model is 2D (no solid to mesh: OpenSCAD exports it as DXF or SVG)");
+    }
+    return model;
   }
 
 private:
@@ -177,7 +219,9 @@ private:
     frame.HasColor = parent.HasColor;
     std::copy(parent.Color, parent.Color + 4, frame.Color);
 
-    if (module == Module::Sphere || module == Module::Cube || module == Module::Cylinder)
+    if (module == Module::Sphere || module == Module::Cube || module == Module::Cylinder ||
+      module == Module::Polyhedron || module == Module::Import || module == Module::Square ||
+      module == Module::Circle || module == Module::Polygon)
     {
       this->Lex.Expect(
         ';', ("after '" + name.Text + "(...)' (a primitive has no children)").c_str());
@@ -187,14 +231,21 @@ private:
     if (module == Module::Multmatrix)
     {
       double local[12];
-      this->Matrix(args, local);
+      AffineMatrix(args, local);
       double composed[12];
       Compose(frame.Transform, local, composed);
       std::copy(composed, composed + 12, frame.Transform);
     }
     else if (module == Module::Color)
     {
-      this->SetColor(args, frame);
+      frame.HasColor |= ColorArgument(args, frame.Color);
+    }
+    else if (module == Module::LinearExtrude || module == Module::RotateExtrude ||
+      module == Module::Offset)
+    {
+      frame.Args = args;
+      std::copy(frame.Transform, frame.Transform + 12, frame.Placement);
+      std::copy(Identity, Identity + 12, frame.Transform);
     }
     if (this->Lex.Peek().Is(';'))
     {
@@ -253,7 +304,28 @@ private:
   /** OpenSCAD's empty-solid rules, then a left fold into binary nodes. */
   int32_t Fold(const Frame& frame)
   {
-    const std::vector<int32_t>& c = frame.Children;
+    // As OpenSCAD's evaluator: the first child with geometry sets the operation's dimension
+    // (an extrusion's and offset's are 2D), children of the other one are ignored (with
+    // OpenSCAD's warning "Mixing 2D and 3D objects is not supported").
+    const auto first = std::find_if(
+      frame.Children.begin(), frame.Children.end(), [](int32_t c) { return c != Empty; });
+    const bool planar = frame.Op == Module::LinearExtrude || frame.Op == Module::RotateExtrude ||
+      frame.Op == Module::Offset || (first != frame.Children.end() && IsShape(*first));
+    std::vector<int32_t> c;
+    std::copy_if(frame.Children.begin(), frame.Children.end(), std::back_inserter(c),
+      [planar](int32_t child) { return child == Empty || IsShape(child) == planar; });
+    if (frame.Op == Module::Hull)
+    {
+      return planar ? this->AddShape(ConvexHull2(this->ShapesOf(c))) : this->Hull(frame, c);
+    }
+    if (frame.Op == Module::Minkowski)
+    {
+      return this->Minkowski(frame, c, planar);
+    }
+    if (planar)
+    {
+      return this->Planar(frame, c);
+    }
     NodeType type = NodeType::Union;
     if (frame.Op == Module::Intersection)
     {
@@ -285,192 +357,151 @@ private:
     return result;
   }
 
-  void Matrix(const Arguments& args, double local[12])
+  /** The 2D shapes of children (shape ids or Empty). */
+  std::vector<const openscad::Planar*> ShapesOf(const std::vector<int32_t>& children) const
   {
-    const Value* m = args.Get("m", 0);
-    double full[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-    if (m)
+    static const openscad::Planar none;
+    std::vector<const openscad::Planar*> shapes;
+    for (const int32_t child : children)
     {
-      // As OpenSCAD: the given rows and columns replace those of the identity.
-      if (m->Type != Value::Kind::Vector || m->Items.size() > 4)
-      {
-        args.Wrong(*m, "m", "a 4x4 matrix");
-      }
-      for (size_t i = 0; i < m->Items.size(); ++i)
-      {
-        const Value& row = m->Items[i];
-        if (row.Type != Value::Kind::Vector || row.Items.size() > 4)
-        {
-          args.Wrong(row, "m", "a 4x4 matrix");
-        }
-        for (size_t j = 0; j < row.Items.size(); ++j)
-        {
-          if (row.Items[j].Type != Value::Kind::Number)
-          {
-            args.Wrong(row.Items[j], "m", "a 4x4 matrix of numbers");
-          }
-          full[4 * i + j] = row.Items[j].Number;
-        }
-      }
-      if (full[12] != 0 || full[13] != 0 || full[14] != 0 || full[15] != 1)
-      {
-        args.Wrong(*m, "m", "affine (last row 0 0 0 1): projective transforms are not supported");
-      }
+      shapes.push_back(child == Empty ? &none : &this->Shapes[-2 - child]);
     }
-    std::copy(full, full + 12, local);
+    return shapes;
   }
 
-  void SetColor(const Arguments& args, Frame& frame)
+  /** A frame of 2D children: their combination, or what an extrusion makes of it. */
+  int32_t Planar(const Frame& frame, const std::vector<int32_t>& children)
   {
-    const Value* c = args.Get("c", 0);
-    if (c && c->Type == Value::Kind::Vector)
+    const PlanarOperation operation = frame.Op == Module::Intersection
+      ? PlanarOperation::Intersection
+      : frame.Op == Module::Difference ? PlanarOperation::Difference
+                                       : PlanarOperation::Union;
+    openscad::Planar shape = Combine(operation, this->ShapesOf(children));
+    if (frame.Op == Module::Offset)
     {
-      if (c->Items.size() != 3 && c->Items.size() != 4)
+      shape = Transformed(Offset(shape, frame.Args, FacetControls(frame.Args)), frame.Placement);
+    }
+    else if (frame.Op == Module::LinearExtrude || frame.Op == Module::RotateExtrude)
+    {
+      if (!Finite(frame.Placement) || Determinant(frame.Placement) == 0)
       {
-        args.Wrong(*c, "c", "[r, g, b] or [r, g, b, a]");
+        return Empty; // flattened to no volume
       }
-      frame.Color[3] = 1;
-      for (size_t i = 0; i < c->Items.size(); ++i)
-      {
-        if (c->Items[i].Type != Value::Kind::Number)
-        {
-          args.Wrong(c->Items[i], "c", "[r, g, b] or [r, g, b, a] of numbers");
-        }
-        frame.Color[i] = c->Items[i].Number;
-      }
+      auto solid = (frame.Op == Module::LinearExtrude ? LinearExtrude : RotateExtrude)(
+        shape, frame.Args, FacetControls(frame.Args), frame.Placement, frame.Line, frame.Column);
+      return solid ? this->AddLeaf(MakeMesh(std::move(solid)), frame, OpenSCADFacets()) : Empty;
     }
-    else if (c && c->Type == Value::Kind::String)
-    {
-      if (!NamedColor(c->String, frame.Color))
-      {
-        Fail(c->Line, c->Column, "color: unknown colour '" + c->String + "'");
-      }
-    }
-    else if (c)
-    {
-      args.Wrong(*c, "c", "a colour vector or name");
-    }
-    else
-    {
-      return; // color() without a colour leaves the inherited one
-    }
-    frame.HasColor = true;
-    frame.Color[3] = args.Number("alpha", 1, frame.Color[3]);
+    return this->AddShape(std::move(shape));
   }
 
-  /** r or d/2 (d wins, as in OpenSCAD); NaN when neither is given. */
-  static double Radius(const Arguments& args, const char* r, const char* d, int position)
+  int32_t AddShape(openscad::Planar shape)
   {
-    const double diameter = args.Number(d, -1, std::numeric_limits<double>::quiet_NaN());
-    return std::isnan(diameter) ? args.Number(r, position, std::numeric_limits<double>::quiet_NaN())
-                                : diameter / 2;
+    if (shape.Empty())
+    {
+      return Empty;
+    }
+    this->Shapes.push_back(std::move(shape));
+    return ShapeId(this->Shapes.size() - 1);
   }
 
-  /** The primitive's leaf, or Empty when it has no volume. */
-  int32_t AddPrimitive(Module module, const Arguments& args, const Frame& context)
+  /** minkowski() of solid children, each convex, as one mesh leaf; one child is itself. */
+  int32_t Minkowski(const Frame& frame, const std::vector<int32_t>& children, bool planar)
   {
-    OpenSCADFacets facets;
-    facets.Fn = args.Number("$fn", -1, facets.Fn);
-    facets.Fa = args.Number("$fa", -1, facets.Fa);
-    facets.Fs = args.Number("$fs", -1, facets.Fs);
-    const auto positive = [](double x) { return x > 0 && x < Inf; };
-    Primitive prim;
-    if (module == Module::Sphere)
+    std::vector<int32_t> solids;
+    std::copy_if(children.begin(), children.end(), std::back_inserter(solids),
+      [](int32_t c) { return c != Empty; });
+    if (solids.size() < 2)
     {
-      const double r = Radius(args, "r", "d", 0);
-      const double radius = std::isnan(r) ? 1 : r;
-      if (!positive(radius))
-      {
-        return Empty;
-      }
-      prim = MakeSphere(Vec3(), radius);
+      return solids.empty() ? Empty : solids[0];
     }
-    else if (module == Module::Cube)
+    if (planar)
     {
-      Vec3 size(1, 1, 1);
-      if (const Value* s = args.Get("size", 0))
-      {
-        if (s->Type == Value::Kind::Number)
-        {
-          size = Vec3(s->Number, s->Number, s->Number);
-        }
-        else if (s->Type == Value::Kind::Vector && s->Items.size() == 3 &&
-          s->Items[0].Type == Value::Kind::Number && s->Items[1].Type == Value::Kind::Number &&
-          s->Items[2].Type == Value::Kind::Number)
-        {
-          size = Vec3(s->Items[0].Number, s->Items[1].Number, s->Items[2].Number);
-        }
-        else
-        {
-          args.Wrong(*s, "size", "a number or [x, y, z]");
-        }
-      }
-      if (!(positive(size.x) && positive(size.y) && positive(size.z)))
-      {
-        return Empty;
-      }
-      const Vec3 lo = args.Flag("center", 1) ? -0.5 * size : Vec3();
-      prim = MakeBox(lo, lo + size);
+      Fail(frame.Line, frame.Column, "minkowski of 2D shapes is not supported yet");
     }
-    else
+    std::string error;
+    auto sum = openscad::Minkowski(this->Out, this->Facets, solids, error);
+    if (!error.empty())
     {
-      const double h = args.Number("h", 0, 1);
-      const double r = Radius(args, "r", "d", -1);
-      const double r1 = Radius(args, "r1", "d1", 1), r2 = Radius(args, "r2", "d2", 2);
-      const double bottom = !std::isnan(r1) ? r1 : !std::isnan(r) ? r : 1;
-      const double top = !std::isnan(r2) ? r2 : !std::isnan(r) ? r : 1;
-      if (!positive(h) || !(bottom >= 0 && top >= 0 && bottom < Inf && top < Inf) ||
-        bottom + top == 0)
-      {
-        return Empty;
-      }
-      const double z0 = args.Flag("center", 3) ? -h / 2 : 0;
-      const Vec3 p0(0, 0, z0), p1(0, 0, z0 + h);
-      prim = bottom == top ? MakeCylinder(p0, p1, bottom) : MakeCone(p0, p1, bottom, top);
+      Fail(frame.Line, frame.Column, "minkowski: " + error);
     }
+    return sum ? this->AddLeaf(MakeMesh(std::move(sum)), frame, OpenSCADFacets()) : Empty;
+  }
 
-    const double* m = context.Transform;
-    for (int i = 0; i < 12; ++i)
+  /** hull() of the children's points as one mesh leaf; Empty when they span no volume. */
+  int32_t Hull(const Frame& frame, const std::vector<int32_t>& children)
+  {
+    std::vector<double> points;
+    std::string error;
+    for (const int32_t child : children)
     {
-      if (!std::isfinite(m[i]))
+      if (child != Empty && !SolidPoints(this->Out, this->Facets, child, points, error))
       {
-        return Empty; // OpenSCAD does not render under a NaN or infinite transform
+        Fail(frame.Line, frame.Column, "hull: " + error);
       }
     }
-    if (m[0] == 1 && m[1] == 0 && m[2] == 0 && m[4] == 0 && m[5] == 1 && m[6] == 0 && m[8] == 0 &&
-      m[9] == 0 && m[10] == 1)
-    {
-      // A pure translation is baked into the parameters: no per-ray transform cost.
-      const Vec3 t(m[3], m[7], m[11]);
-      prim.A = prim.A + t;
-      if (module != Module::Sphere)
-      {
-        prim.B = prim.B + t;
-      }
-    }
-    else
-    {
-      const double full[16] = { m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10],
-        m[11], 0, 0, 0, 1 };
-      if (!SetTransform(prim, full))
-      {
-        return Empty; // singular: flattened to no volume
-      }
-    }
-    const std::string problem = CheckPrimitive(prim);
-    if (!problem.empty())
-    {
-      Fail(context.Line, context.Column, context.Name + ": " + problem);
-    }
+    auto hull = ConvexHull(points);
+    return hull ? this->AddLeaf(MakeMesh(std::move(hull)), frame, OpenSCADFacets()) : Empty;
+  }
+
+  /** The leaf of a checked primitive, with the context's colour and its facet controls. */
+  int32_t AddLeaf(Primitive prim, const Frame& context, const OpenSCADFacets& facets)
+  {
     prim.HasColor = context.HasColor;
     std::copy(context.Color, context.Color + 4, prim.Color);
     this->Facets.push_back(facets);
     return this->Out.AddLeaf(this->Out.AddPrimitive(prim));
   }
 
+  /** The primitive's leaf, or Empty when it has no volume. */
+  int32_t AddPrimitive(Module module, const Arguments& args, const Frame& context)
+  {
+    const OpenSCADFacets facets = FacetControls(args);
+    const double* m = context.Transform;
+    if (!Finite(m))
+    {
+      return Empty; // OpenSCAD does not render under a NaN or infinite transform
+    }
+    if (module == Module::Square || module == Module::Circle || module == Module::Polygon)
+    {
+      return this->AddShape(module == Module::Square ? Square(args, m)
+          : module == Module::Circle                 ? Circle(args, facets, m)
+                                                     : Polygon(args, m));
+    }
+    if (module == Module::Import)
+    {
+      if (!this->ImportDirectory)
+      {
+        Fail(context.Line, context.Column, "import: only in a model read from a file");
+      }
+      return Determinant(m) == 0
+        ? Empty
+        : this->AddLeaf(
+            MakeMesh(Import(args, *this->ImportDirectory, m, context.Line, context.Column)),
+            context, facets);
+    }
+    if (module == Module::Polyhedron)
+    {
+      auto mesh = Determinant(m) == 0 ? nullptr : Polyhedron(args, m, context.Line, context.Column);
+      return mesh ? this->AddLeaf(MakeMesh(std::move(mesh)), context, facets) : Empty;
+    }
+    Primitive prim;
+    if (!Solid(context.Name, args, m, prim))
+    {
+      return Empty;
+    }
+    const std::string problem = CheckPrimitive(prim);
+    if (!problem.empty())
+    {
+      Fail(context.Line, context.Column, context.Name + ": " + problem);
+    }
+    return this->AddLeaf(prim, context, facets);
+  }
+
   Lexer Lex;
   Scene& Out;
   std::vector<OpenSCADFacets>& Facets;
+  const std::string* ImportDirectory;
+  std::vector<openscad::Planar> Shapes;
   std::vector<Frame> Frames;
   bool HasRoot = false;
   int32_t RootResult = Empty;
@@ -528,15 +559,15 @@ void Compact(Scene& scene, std::vector<OpenSCADFacets>& facets, int32_t root)
 }
 }
 
-bool ReadSceneOpenSCAD(
-  const std::string& text, Scene& scene, std::string* error, std::vector<OpenSCADFacets>* facets)
+bool ReadSceneOpenSCAD(const std::string& text, Scene& scene, std::string* error,
+  std::vector<OpenSCADFacets>* facets, const std::string* importDirectory)
 {
   Scene result;
   std::vector<OpenSCADFacets> hints;
   int32_t root = Empty;
   try
   {
-    Importer importer(text, result, hints);
+    Importer importer(text, result, hints, importDirectory);
     root = importer.Run();
   }
   catch (const LocatedError& e)
@@ -588,7 +619,8 @@ bool ReadSceneOpenSCADFile(
   }
   std::ostringstream text;
   text << in.rdbuf();
-  if (!ReadSceneOpenSCAD(text.str(), scene, error, facets))
+  const std::string directory = std::filesystem::path(path).parent_path().string();
+  if (!ReadSceneOpenSCAD(text.str(), scene, error, facets, &directory))
   {
     if (error)
     {

@@ -30,6 +30,20 @@ struct OpenSCADFacets
  *     the innermost colour is stored on the primitives (Primitive::Color).
  *   - sphere(r | d), cube(size, center), cylinder(h, r | r1, r2 | d | d1, d2, center):
  *     r1 != r2 gives a cone (frustum). $fn/$fa/$fs are returned in *facets.
+ *   - polyhedron(points, faces): a mesh leaf (csgMeshLeaf.h), refused when not closed.
+ *   - import(file): a closed mesh file (STL, OFF, OBJ, PLY) relative to `importDirectory`, a
+ *     mesh leaf; an error without a directory (a text not read from a file).
+ *   - hull(): the convex hull of the children's points (their exact mesh's where they hold
+ *     more than unions), a mesh leaf; the children's primitives tessellated by their $fn.
+ *     Of 2D children, their convex polygon.
+ *   - minkowski(): of convex solids, the hull of their points' sums (a mesh leaf); a child
+ *     that is not convex, or 2D children, are an error naming the node.
+ *   - 2D: square, circle, polygon(points, paths), 2D union, difference, intersection and
+ *     multmatrix (its 2D part), offset(r | delta, chamfer), with Clipper (csgOpenSCADPlanar.h);
+ *     linear_extrude(height, center, twist, slices, scale) and rotate_extrude(angle, start)
+ *     make mesh leaves of them (csgOpenSCADExtrusion.h). An operation takes the dimension of
+ *     its first child with geometry and ignores children of the other one, as OpenSCAD does;
+ *     a model that is 2D as a whole is an error.
  *   - Modifiers: '#' keeps the subtree; '%' and '*' drop it (removed from the parent's
  *     children, as OpenSCAD's evaluator does); '!' makes the first marked subtree the
  *     whole model, without its enclosing transforms and colours.
@@ -41,9 +55,9 @@ struct OpenSCADFacets
  * empty, an operation without children is empty. A model that is empty as a whole is an
  * error, since a Scene has at least one primitive.
  *
- * Any other construct (polyhedron, linear_extrude, rotate_extrude, minkowski, hull,
- * import, surface, text, 2D shapes, .scad language statements, ...) is an error naming the
- * construct. Unknown named arguments are ignored, as OpenSCAD does with a warning.
+ * Any other construct (surface, projection, resize, text, .scad language
+ * statements, ...) is an error naming the construct. Unknown named arguments are ignored, as
+ * OpenSCAD does with a warning.
  *
  * Parsing is iterative: nesting depth is limited by memory only (vector literals, which
  * are parsed recursively, by a fixed depth). n-ary operations fold left, as in the JSON
@@ -53,9 +67,10 @@ struct OpenSCADFacets
  * facets, when given, receives one entry per primitive of the scene.
  */
 bool ReadSceneOpenSCAD(const std::string& text, Scene& scene, std::string* error,
-  std::vector<OpenSCADFacets>* facets = nullptr);
+  std::vector<OpenSCADFacets>* facets = nullptr, const std::string* importDirectory = nullptr);
 
-/** The same on a file; errors are prefixed by the path ("model.csg: line 3, ..."). */
+/** The same on a file, whose folder import() files are relative to; errors are prefixed by
+ * the path ("model.csg: line 3, ..."). */
 bool ReadSceneOpenSCADFile(const std::string& path, Scene& scene, std::string* error,
   std::vector<OpenSCADFacets>* facets = nullptr);
 }

@@ -55,22 +55,16 @@ bool IntersectBox(const Box& box, const Ray& ray, double tMin)
 Hit IntersectLeaf(const Scene& scene, int32_t leaf, const Ray& ray, double tMin)
 {
   const int32_t primitive = scene.Nodes[leaf].Primitive;
-  Interval intervals[MaxPrimitiveIntervals];
-  const int n = IntersectPrimitive(scene.Primitives[primitive], ray, intervals);
+  Crossing c;
+  bool enter = false;
   Hit hit;
-  for (int i = 0; i < n; ++i)
+  if (FirstCrossing(scene.Primitives[primitive], ray, tMin, c, enter))
   {
-    const bool enter = intervals[i].Entry.T > tMin;
-    if (enter || intervals[i].Exit.T > tMin)
-    {
-      const Crossing& c = enter ? intervals[i].Entry : intervals[i].Exit;
-      hit.T = c.T;
-      hit.Normal = c.Normal;
-      hit.Primitive = primitive;
-      hit.Face = c.Face;
-      hit.State = enter ? HitState::Enter : HitState::Exit;
-      break;
-    }
+    hit.T = c.T;
+    hit.Normal = c.Normal;
+    hit.Primitive = primitive;
+    hit.Face = c.Face;
+    hit.State = enter ? HitState::Enter : HitState::Exit;
   }
   return hit;
 }

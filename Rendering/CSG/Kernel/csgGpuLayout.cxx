@@ -63,6 +63,7 @@ void AppendScene(GpuLayout& layout, const Scene& scene)
   for (const Primitive& p : scene.Primitives)
   {
     layout.HasTorus |= p.Type == PrimitiveType::Torus;
+    layout.HasMesh |= p.Type == PrimitiveType::Mesh;
     AppendTexel(layout.Primitives, static_cast<double>(p.Type), p.R0, p.R1, p.HasColor ? 1 : 0);
     AppendTexel(layout.Primitives, p.A.x, p.A.y, p.A.z, 0);
     AppendTexel(layout.Primitives, p.B.x, p.B.y, p.B.z, 0);

@@ -57,6 +57,8 @@ struct GpuLayout
   int64_t GlobalPrimitiveCount = 0; // the scene's, or over all instances
   /** Whether a primitive is a torus: the shader compiles its quartic in only then. */
   bool HasTorus = false;
+  /** Whether a primitive is a mesh leaf, which the shader does not trace yet. */
+  bool HasMesh = false;
 
   // Satellites only; InstanceCount 0 otherwise.
   int32_t InstanceCount = 0;

@@ -149,7 +149,7 @@ file(WRITE "${vtkcsg_cli_work}/tiny.csg"
   "difference() {\n  cube(size = [1, 1, 1], center = false);\n"
   "  multmatrix([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [0, 0, 0, 1]]) sphere(r = 0.6);\n}\n")
 file(WRITE "${vtkcsg_cli_work}/broken.csg.json" "{\"format\": \"vtkcsg-scene\", \"version\": 1, \"primitives\": [")
-file(WRITE "${vtkcsg_cli_work}/extrude.csg" "linear_extrude(height = 1) square(1);\n")
+file(WRITE "${vtkcsg_cli_work}/text.csg" "linear_extrude(height = 1) text(text = \"A\");\n")
 
 vtkcsg_add_cli_test(OptimizeHelp ARGS optimize --help)
 vtkcsg_add_cli_test(RenderHelp ARGS render --help)
@@ -185,7 +185,7 @@ vtkcsg_add_cli_test(RenderNotPNG ARGS render tiny.csg.json -o bad.jpg FAIL ".png
 vtkcsg_add_cli_test(RenderMissingScene ARGS render missing.csg.json -o bad.png FAIL "missing.csg.json")
 vtkcsg_add_cli_test(RenderBrokenScene ARGS render broken.csg.json -o bad.png FAIL "broken.csg.json")
 vtkcsg_add_cli_test(RenderUnsupportedOpenSCAD
-  ARGS render extrude.csg -o bad.png FAIL "linear_extrude")
+  ARGS render text.csg -o bad.png FAIL "unsupported construct 'text'")
 vtkcsg_add_cli_test(RenderUnknownSceneType ARGS render tiny.off -o bad.png FAIL "unknown scene extension")
 
 vtkcsg_add_cli_test(SceneHelp ARGS scene --help)
@@ -267,7 +267,7 @@ vtkcsg_add_cli_test(MeshNoOutput ARGS mesh tiny.csg.json FAIL "-o OUT.stl")
 vtkcsg_add_cli_test(MeshBadOutput ARGS mesh tiny.csg.json -o tiny.png FAIL "unknown mesh extension")
 vtkcsg_add_cli_test(MeshBadGrouping
   ARGS mesh tiny.csg.json -o bad.stl --grouping -1 FAIL "--grouping needs an integer")
-vtkcsg_add_cli_test(MeshUnsupportedOpenSCAD ARGS mesh extrude.csg -o bad.stl FAIL "linear_extrude")
+vtkcsg_add_cli_test(MeshUnsupportedOpenSCAD ARGS mesh text.csg -o bad.stl FAIL "unsupported construct 'text'")
 
 # Visual hulls: a dataset written by `vtkcsg views`, and the committed ones in Data/.
 set(visual_hull_keys cones cone_facets time_s stages output_triangles output_points volume errors)

@@ -25,11 +25,14 @@ Path("drilled.scad").write_text(
     "difference() {\n  cube(2, center = true);\n  sphere(r = 1.2, $fn = 24);\n"
     "  rotate([90, 0, 0]) cylinder(h = 3, r = 0.3, center = true, $fn = 12);\n}\n")
 Path("syntax.scad").write_text("cube(2\n")
-Path("extrude.scad").write_text("linear_extrude(2) square(1);\n")
+Path("text.scad").write_text("linear_extrude(1) text(\"A\");\n")
 models = [Path("drilled.scad")]
-shared = Path(sys.argv[1]) / "scad/openscad-examples/Basics/CSG.scad" if len(sys.argv) > 1 else None
-if shared and shared.is_file():
-    models.append(shared)
+# CSG.scad, and example016.scad, which imports example016.stl from its own folder, not from the
+# working directory.
+for shared in ("Basics/CSG.scad", "Old/example016.scad"):
+    path = Path(sys.argv[1]) / "scad/openscad-examples" / shared if len(sys.argv) > 1 else None
+    if path and path.is_file():
+        models.append(path)
 
 
 def errors_of(algorithm):
@@ -71,7 +74,7 @@ for model in models:
 
 for name, executable, expected in (
         ("syntax.scad", "openscad", "Parser error"),
-        ("extrude.scad", "openscad", "unsupported construct 'linear_extrude'"),
+        ("text.scad", "openscad", "unsupported construct 'text'"),
         ("drilled.scad", "no-such-openscad", "'no-such-openscad' not found")):
     reader = vtkCSGTreeReader()
     reader.SetFileName(name)

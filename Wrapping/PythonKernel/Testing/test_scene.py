@@ -113,8 +113,11 @@ def test_scad_through_openscad(tmp_path):
     (tmp_path / "syntax.scad").write_text("cube(2\n")
     with pytest.raises(ValueError, match="syntax.scad: .*Parser error"):
         vtkcsg.read_scene(tmp_path / "syntax.scad")
-    (tmp_path / "extrude.scad").write_text("linear_extrude(2) square(1);\n")
-    with pytest.raises(ValueError, match="extrude.scad: .*unsupported construct 'linear_extrude'"):
-        vtkcsg.read_scene(tmp_path / "extrude.scad")
+    (tmp_path / "extrude.scad").write_text("linear_extrude(2) difference() { square(2); square(1); }\n")
+    V, F = vtkcsg.read_scene(tmp_path / "extrude.scad").mesh()
+    assert closed(F) and abs(volume(V, F) - 6) < 1e-12
+    (tmp_path / "text.scad").write_text("linear_extrude(1) text(\"A\");\n")
+    with pytest.raises(ValueError, match="text.scad: .*unsupported construct 'text'"):
+        vtkcsg.read_scene(tmp_path / "text.scad")
     with pytest.raises(ValueError, match="'no-such-openscad' not found"):
         vtkcsg.read_scene(model, openscad="no-such-openscad")

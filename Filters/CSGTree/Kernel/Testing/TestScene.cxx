@@ -102,11 +102,13 @@ void TestPrimitiveMembership()
 /** Every sampled point inside a primitive lies in its bounds, and the bounds are not loose. */
 void TestPrimitiveBounds(std::mt19937_64& rng)
 {
-  for (int type = 0; type < 5; ++type)
+  for (const auto type :
+    { csg::PrimitiveType::Sphere, csg::PrimitiveType::Box, csg::PrimitiveType::Cylinder,
+      csg::PrimitiveType::Cone, csg::PrimitiveType::Torus, csg::PrimitiveType::Mesh })
   {
     for (int i = 0; i < 40; ++i)
     {
-      const auto p = csgtest::RandomPrimitive(rng, static_cast<csg::PrimitiveType>(type));
+      const auto p = csgtest::RandomPrimitive(rng, type);
       const csg::Box b = csg::PrimitiveBounds(p);
       const Vec3 c = b.Center(), e = 0.5 * (b.hi - b.lo);
       csg::Box reached;
@@ -123,10 +125,12 @@ void TestPrimitiveBounds(std::mt19937_64& rng)
       }
       CSG_CHECK(outside == 0, "%s: %d inside points out of bounds", csg::PrimitiveTypeName(p.Type),
         outside);
-      const bool pointed = p.Type == csg::PrimitiveType::Cone && (p.R0 == 0 || p.R1 == 0);
+      // Cone and octahedron tips hold too few samples.
+      const bool pointed = (p.Type == csg::PrimitiveType::Cone && (p.R0 == 0 || p.R1 == 0)) ||
+        p.Type == csg::PrimitiveType::Mesh;
       if ((!p.HasTransform || p.Type == csg::PrimitiveType::Sphere) && !pointed)
       {
-        // Exact bounds: samples come close to every face (a cone's tip holds too few).
+        // Exact bounds: samples come close to every face.
         for (int a = 0; a < 3; ++a)
         {
           CSG_CHECK(reached.lo[a] < b.lo[a] + 0.3 * e[a] && reached.hi[a] > b.hi[a] - 0.3 * e[a],

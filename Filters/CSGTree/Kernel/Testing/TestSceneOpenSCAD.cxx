@@ -287,16 +287,16 @@ void ExpectError(const std::string& text, int line, int column, const char* what
 void TestErrors()
 {
   // Each unsupported construct, inside a valid tree, named at its own line and column.
-  const char* unsupported[] = { "polyhedron", "linear_extrude", "rotate_extrude", "minkowski",
-    "hull", "import", "surface", "text", "square", "circle", "polygon", "projection", "offset",
-    "resize", "translate", "module", "frobnicate" };
+  const char* unsupported[] = { "surface", "text", "projection", "resize", "translate", "module",
+    "frobnicate" };
   for (const char* name : unsupported)
   {
     ExpectError(
       std::string("union() {\n\tcube(1);\n\t\t") + name + "(points = [[0, 0], [1, 0]]);\n}\n", 3, 3,
       (std::string("unsupported construct '") + name + "'").c_str());
   }
-  ExpectError("difference() {\n  cube(1);\n  %  hull() { cube(1); }\n}", 3, 6, "'hull'");
+  ExpectError(
+    "difference() {\n  cube(1);\n  %  resize([1, 1, 1]) { cube(1); }\n}", 3, 6, "'resize'");
 
   // Malformed syntax.
   ExpectError("cube(1)\nsphere(1);", 2, 1, "expected ';'");
@@ -412,7 +412,9 @@ bool TestSharedData()
     std::printf("shared data not found under %s: SKIPPED\n", data.c_str());
     return false;
   }
-  // Real exports either import or stop at a construct outside the primitive set; a
+  // Real exports either import or stop at a construct or argument outside the supported set,
+  // at a polyhedron that is not closed (OpenSCAD's tests of broken ones), at a 2D model, at
+  // an import() of a file not there or not a mesh or at a minkowski() of non-convex solids; a
   // syntax error would mean the parser misreads OpenSCAD's export.
   int imported = 0, unsupported = 0;
   for (const std::string& path : files)
@@ -428,12 +430,17 @@ bool TestSharedData()
     {
       ++unsupported;
       CSG_CHECK(error.find("unsupported construct") != std::string::npos ||
-          error.find("the model is empty") != std::string::npos,
+          error.find("the model is empty") != std::string::npos ||
+          error.find("polyhedron: not closed") != std::string::npos ||
+          error.find("the model is 2D") != std::string::npos ||
+          error.find("is not supported") != std::string::npos ||
+          error.find("import: '") != std::string::npos ||
+          error.find("is not convex") != std::string::npos,
         "%s", error.c_str());
     }
   }
-  std::printf("shared .csg files: %zu, imported %d, stopped at an unsupported construct %d\n",
-    files.size(), imported, unsupported);
+  std::printf(
+    "shared .csg files: %zu, imported %d, refused %d\n", files.size(), imported, unsupported);
   // Pure CSG models of the snapshot, which must import.
   const char* pure[] = { "/scad/openscad-csg/examples/CSG-expected.csg",
     "/scad/openscad-csg/examples/example001-expected.csg",

@@ -7,6 +7,7 @@
 #ifndef csgRandomScene_h
 #define csgRandomScene_h
 
+#include "csgMeshLeaf.h"
 #include "csgScene.h"
 #include "csgTestRandom.h"
 
@@ -124,6 +125,29 @@ inline csg::Primitive RandomPrimitive(std::mt19937_64& rng, csg::PrimitiveType t
     case csg::PrimitiveType::Halfspace:
     {
       p = csg::MakeHalfspace(c, RandomVector(rng, 0.5, 2));
+      break;
+    }
+    case csg::PrimitiveType::Mesh:
+    {
+      // An octahedron: its corners on the axes at random distances.
+      csg::Mesh m;
+      for (int k = 0; k < 6; ++k)
+      {
+        Vec3 corner = c;
+        corner[k / 2] += (k % 2 ? 1 : -1) * Uniform(rng, 0.1, 0.6);
+        m.AddPoint(corner.x, corner.y, corner.z);
+      }
+      for (int k = 0; k < 8; ++k)
+      {
+        const int x = k & 1, y = 2 + (k >> 1 & 1), z = 4 + (k >> 2 & 1);
+        // Counter-clockwise from outside: x, y, z make a right-handed turn in octant k iff
+        // an even number of the three are negative.
+        if ((x + y + z) % 2 == 1)
+          m.AddFacet({ x, y, z });
+        else
+          m.AddFacet({ x, z, y });
+      }
+      p = csg::MakeMesh(csg::MeshLeaf::Make(std::move(m), nullptr));
       break;
     }
   }

@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "csgOpenSCADExtrusion.h"
+
+#include "csgPrimitiveTessellation.h"
+#include "csgScene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace csg
+{
+namespace openscad
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+double Radians(double degrees)
+{
+  return degrees * Pi / 180;
+}
+
+int Fragments(double radius, const OpenSCADFacets& facets)
+{
+  TessellationOptions options;
+  options.OpenSCADFragments = true;
+  options.Fn = facets.Fn;
+  options.Fa = facets.Fa;
+  options.Fs = facets.Fs;
+  return CircleSegments(radius, options);
+}
+
+double SignedArea(const std::vector<Point2>& outline)
+{
+  double area = 0;
+  for (size_t i = 0; i < outline.size(); ++i)
+  {
+    const Point2& a = outline[i];
+    const Point2& b = outline[(i + 1) % outline.size()];
+    area += a[0] * b[1] - a[1] * b[0];
+  }
+  return area / 2;
+}
+
+/** Builds the mesh from point ids, dropping triangles that a weld made degenerate. */
+struct Builder
+{
+  Mesh M;
+  void Triangle(int64_t a, int64_t b, int64_t c)
+  {
+    if (a != b && b != c && c != a)
+    {
+      M.AddFacet({ a, b, c });
+    }
+  }
+  std::shared_ptr<const MeshLeaf> Finish(
+    const double placement[12], const char* module, int line, int column)
+  {
+    for (size_t i = 0; i < M.Points.size(); i += 3)
+    {
+      const Vec3 w = TransformPoint(placement, Vec3(&M.Points[i]));
+      M.Points[i] = w.x;
+      M.Points[i + 1] = w.y;
+      M.Points[i + 2] = w.z;
+    }
+    std::string problem;
+    auto leaf = MeshLeaf::Make(std::move(M), &problem);
+    if (!leaf)
+    {
+      Fail(line, column, std::string(module) + ": " + problem);
+    }
+    return leaf;
+  }
+};
+
+/** The scale argument as [sx, sy]. */
+Point2 Scale(const Arguments& args)
+{
+  const Value* s = args.Get("scale");
+  if (!s)
+  {
+    return { 1, 1 };
+  }
+  if (s->Type == Value::Kind::Number)
+  {
+    return { s->Number, s->Number };
+  }
+  if (s->Type != Value::Kind::Vector || s->Items.size() != 2 ||
+    s->Items[0].Type != Value::Kind::Number || s->Items[1].Type != Value::Kind::Number)
+  {
+    args.Wrong(*s, "scale", "a number or [x, y]");
+  }
+  return { s->Items[0].Number, s->Items[1].Number };
+}
+}
+
+std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& shape, const Arguments& args,
+  const OpenSCADFacets& facets, const double placement[12], int line, int column)
+{
+  if (const Value* v = args.Get("v"))
+  {
+    Fail(v->Line, v->Column, "linear_extrude: 'v' (an oblique direction) is not supported");
+  }
+  const double height = args.Number("height", 0, 100);
+  const double twist = args.Number("twist", -1, 0);
+  const Point2 scale = Scale(args);
+  if (shape.Empty() || !(height > 0 && height < std::numeric_limits<double>::infinity()))
+  {
+    return nullptr;
+  }
+  if (!(scale[0] > 0 && scale[1] > 0 && std::isfinite(scale[0]) && std::isfinite(scale[1])) ||
+    !std::isfinite(twist))
+  {
+    Fail(line, column, "linear_extrude: scale must be positive and twist finite");
+  }
+  int slices = 1;
+  if (args.Get("slices"))
+  {
+    slices = std::max(1, static_cast<int>(args.Number("slices", -1, 1)));
+  }
+  else if (twist != 0)
+  {
+    double reach = 0;
+    for (const auto& outline : shape.Outlines)
+    {
+      for (const Point2& p : outline)
+      {
+        reach = std::max(reach, std::hypot(p[0], p[1]));
+      }
+    }
+    slices = std::max(1, static_cast<int>(Fragments(reach, facets) * std::fabs(twist) / 360));
+  }
+  const double z0 = args.Flag("center", -1) ? -height / 2 : 0;
+
+  std::vector<int32_t> cap;
+  if (!Triangulate(shape, cap))
+  {
+    Fail(line, column, "linear_extrude: the shape does not tessellate");
+  }
+  Builder b;
+  int64_t count = 0;
+  for (const auto& outline : shape.Outlines)
+  {
+    count += static_cast<int64_t>(outline.size());
+  }
+  for (int k = 0; k <= slices; ++k)
+  {
+    const double t = double(k) / slices, angle = -Radians(twist * t);
+    const double sx = 1 + (scale[0] - 1) * t, sy = 1 + (scale[1] - 1) * t;
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (const auto& outline : shape.Outlines)
+    {
+      for (const Point2& p : outline)
+      {
+        b.M.AddPoint(sx * (c * p[0] - s * p[1]), sy * (s * p[0] + c * p[1]), z0 + height * t);
+      }
+    }
+  }
+  for (size_t i = 0; i < cap.size(); i += 3)
+  {
+    b.Triangle(cap[i + 2], cap[i + 1], cap[i]); // the bottom faces down
+    b.Triangle(slices * count + cap[i], slices * count + cap[i + 1], slices * count + cap[i + 2]);
+  }
+  // OpenSCAD's add_slice: the diagonal of each wall quad by the sign of the turn, the other
+  // one for holes.
+  const bool splitFirst = std::sin(Radians(twist / slices)) >= 0;
+  int64_t first = 0;
+  for (const auto& outline : shape.Outlines)
+  {
+    const int64_t n = static_cast<int64_t>(outline.size());
+    const bool positive = SignedArea(outline) > 0;
+    for (int k = 0; k < slices; ++k)
+    {
+      for (int64_t i = 0; i < n; ++i)
+      {
+        const int64_t prev1 = k * count + first + i, curr1 = k * count + first + (i + 1) % n;
+        const int64_t prev2 = prev1 + count, curr2 = curr1 + count;
+        if (splitFirst != !positive)
+        {
+          b.Triangle(curr1, curr2, prev1);
+          b.Triangle(prev2, prev1, curr2);
+        }
+        else
+        {
+          b.Triangle(curr1, prev2, prev1);
+          b.Triangle(curr1, curr2, prev2);
+        }
+      }
+    }
+    first += n;
+  }
+  return b.Finish(placement, "linear_extrude", line, column);
+}
+
+std::shared_ptr<const MeshLeaf> RotateExtrude(const Planar& shape, const Arguments& args,
+  const OpenSCADFacets& facets, const double placement[12], int line, int column)
+{
+  const double angle = std::clamp(args.Number("angle", -1, 360), -360.0, 360.0);
+  if (shape.Empty() || angle == 0 || !std::isfinite(angle))
+  {
+    return nullptr;
+  }
+  const bool full = std::fabs(angle) == 360;
+  // Legacy OpenSCAD starts a full turn on the -x axis, a partial one on +x.
+  const double start = args.Number("start", -1, full ? 180 : 0);
+  double lo = 0, hi = 0;
+  for (const auto& outline : shape.Outlines)
+  {
+    for (const Point2& p : outline)
+    {
+      lo = std::min(lo, p[0]);
+      hi = std::max(hi, p[0]);
+    }
+  }
+  if (lo < 0 && hi > 0)
+  {
+    Fail(line, column,
+      "rotate_extrude: all points must have the same x sign (range is " + std::to_string(lo) +
+        " to " + std::to_string(hi) + ")");
+  }
+  const double side = hi > 0 ? 1 : -1; // a profile on the -x side turns as its mirror image
+  const int steps =
+    std::max(1, static_cast<int>(Fragments(std::max(hi, -lo), facets) * std::fabs(angle) / 360));
+  const int rings = full ? steps : steps + 1;
+
+  Builder b;
+  // ids[ring][point]: points on the axis are one point for every ring.
+  std::vector<std::vector<int64_t>> ids(rings);
+  std::vector<Point2> profile;
+  for (const auto& outline : shape.Outlines)
+  {
+    for (const Point2& p : outline)
+    {
+      profile.push_back({ side * p[0], p[1] });
+    }
+  }
+  for (int j = 0; j < rings; ++j)
+  {
+    const double theta = Radians(start + angle * j / steps);
+    for (size_t i = 0; i < profile.size(); ++i)
+    {
+      const Point2& p = profile[i];
+      ids[j].push_back(j > 0 && p[0] == 0
+          ? ids[0][i]
+          : b.M.AddPoint(p[0] * std::cos(theta), p[0] * std::sin(theta), p[1]));
+    }
+  }
+  size_t first = 0;
+  for (const auto& outline : shape.Outlines)
+  {
+    const size_t n = outline.size();
+    for (int j = 0; j < steps; ++j)
+    {
+      const auto& r0 = ids[j];
+      const auto& r1 = ids[(j + 1) % rings];
+      for (size_t i = 0; i < n; ++i)
+      {
+        const size_t u = first + i, v = first + (i + 1) % n;
+        // Counter-clockwise from outside for a counter-clockwise profile turned by +angle;
+        // MeshLeaf turns the whole outward otherwise (a mirrored profile, a negative angle).
+        b.Triangle(r0[u], r1[u], r1[v]);
+        b.Triangle(r0[u], r1[v], r0[v]);
+      }
+    }
+    first += n;
+  }
+  if (!full)
+  {
+    std::vector<int32_t> cap;
+    if (!Triangulate(shape, cap))
+    {
+      Fail(line, column, "rotate_extrude: the shape does not tessellate");
+    }
+    // The start cap faces back along the turn, the end cap forward.
+    for (size_t i = 0; i < cap.size(); i += 3)
+    {
+      b.Triangle(ids[0][cap[i]], ids[0][cap[i + 1]], ids[0][cap[i + 2]]);
+      b.Triangle(ids[steps][cap[i + 2]], ids[steps][cap[i + 1]], ids[steps][cap[i]]);
+    }
+  }
+  return b.Finish(placement, "rotate_extrude", line, column);
+}
+}
+}

@@ -1,0 +1,346 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "csgOpenSCADMeshNodes.h"
+
+#include "csgTreeToMesh.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+namespace csg
+{
+namespace openscad
+{
+namespace
+{
+/** The vector literal `v` of numbers, else a failure naming `what`. */
+const std::vector<Value>& Items(
+  const Arguments& args, const Value& v, const char* name, const char* what)
+{
+  if (v.Type != Value::Kind::Vector)
+  {
+    args.Wrong(v, name, what);
+  }
+  return v.Items;
+}
+
+using Point3 = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+
+Point3 PointAt(const std::vector<double>& xyz, size_t i)
+{
+  return Point3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+}
+
+/** Whether no point lies outside the plane of any facet (fan triangles of each). */
+bool Convex(const Mesh& surface)
+{
+  const size_t count = surface.Points.size() / 3;
+  for (int64_t f = 0; f < surface.GetNumberOfFacets(); ++f)
+  {
+    const int64_t* ids = &surface.FacetVertices[surface.FacetOffsets[f]];
+    const int64_t n = surface.FacetOffsets[f + 1] - surface.FacetOffsets[f];
+    for (int64_t k = 1; k + 1 < n; ++k)
+    {
+      const Point3 a = PointAt(surface.Points, ids[0]), b = PointAt(surface.Points, ids[k]),
+                   c = PointAt(surface.Points, ids[k + 1]);
+      if (CGAL::collinear(a, b, c))
+      {
+        continue;
+      }
+      for (size_t i = 0; i < count; ++i)
+      {
+        if (CGAL::orientation(a, b, c, PointAt(surface.Points, i)) == CGAL::POSITIVE)
+        {
+          return false;
+        }
+      }
+      break; // one plane per (planar) facet
+    }
+  }
+  return true;
+}
+
+/** The surface of the solid at `node`: a leaf's tessellation, else its exact mesh. */
+bool Surface(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int32_t node,
+  Mesh& surface, std::string& error)
+{
+  const std::vector<TessellationOptions> tessellation = OpenSCADTessellations(facets);
+  if (scene.Nodes[node].Type == NodeType::Primitive)
+  {
+    std::vector<int32_t> faceIds;
+    const int32_t p = scene.Nodes[node].Primitive;
+    surface = TessellatePrimitive(scene.Primitives[p], tessellation[p], Box(), faceIds);
+    return true;
+  }
+  std::vector<double> points;
+  Scene sub;
+  TreeToMeshOptions options;
+  std::vector<int32_t> ids;
+  VisitPostOrder(
+    scene, node,
+    [&](int32_t leaf) {
+      const int32_t p = scene.Nodes[leaf].Primitive;
+      options.PrimitiveTessellation.push_back(tessellation[p]);
+      ids.push_back(sub.AddLeaf(sub.AddPrimitive(scene.Primitives[p])));
+      return true;
+    },
+    [&](int32_t n) {
+      const int32_t right = ids.back();
+      ids.pop_back();
+      ids.back() = sub.AddOperation(scene.Nodes[n].Type, ids.back(), right);
+      return true;
+    });
+  sub.Root = ids.back();
+  if (!sub.Finalize(&error))
+  {
+    return false;
+  }
+  options.GroupingFactor = 0;
+  TreeToMeshResult r = TreeToMesh(sub, options);
+  if (!r.Ok)
+  {
+    error = r.ErrorMessage;
+    return false;
+  }
+  surface = std::move(r.Surface);
+  return true;
+}
+
+/** Whether only unions lie between `node` and its leaves. */
+bool UnionOfLeaves(const Scene& scene, int32_t node)
+{
+  return VisitPostOrder(
+    scene, node, [](int32_t) { return true; },
+    [&](int32_t n) { return scene.Nodes[n].Type == NodeType::Union; });
+}
+}
+
+std::shared_ptr<const MeshLeaf> Polyhedron(
+  const Arguments& args, const double transform[12], int line, int column)
+{
+  const Value* points = args.Get("points", 0);
+  const Value* faces = args.Get("faces", 1);
+  if (!faces)
+  {
+    faces = args.Get("triangles");
+  }
+  if (!points || !faces || (faces->Type == Value::Kind::Vector && faces->Items.empty()))
+  {
+    return nullptr; // OpenSCAD renders nothing, with a warning
+  }
+  Mesh polygons;
+  for (const Value& p : Items(args, *points, "points", "a vector of [x, y, z]"))
+  {
+    const auto& xyz = Items(args, p, "points", "a vector of [x, y, z]");
+    if (xyz.size() != 3)
+    {
+      args.Wrong(p, "points", "a vector of [x, y, z]");
+    }
+    double q[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (xyz[k].Type != Value::Kind::Number || !std::isfinite(xyz[k].Number))
+      {
+        args.Wrong(xyz[k], "points", "a vector of [x, y, z] of finite numbers");
+      }
+      q[k] = xyz[k].Number;
+    }
+    const Vec3 w = TransformPoint(transform, Vec3(q));
+    polygons.AddPoint(w.x, w.y, w.z);
+  }
+  const int64_t count = polygons.GetNumberOfPoints();
+  for (const Value& f : Items(args, *faces, "faces", "a vector of faces"))
+  {
+    const auto& ids = Items(args, f, "faces", "a vector of faces, each a vector of point ids");
+    // Clockwise seen from outside in OpenSCAD: reversed into the counter-clockwise order.
+    for (auto id = ids.rbegin(); id != ids.rend(); ++id)
+    {
+      if (id->Type != Value::Kind::Number || id->Number != std::floor(id->Number) ||
+        id->Number < 0 || id->Number >= double(count))
+      {
+        args.Wrong(*id, "faces", ("point ids in 0.." + std::to_string(count - 1)).c_str());
+      }
+      polygons.FacetVertices.push_back(static_cast<int64_t>(id->Number));
+    }
+    polygons.FacetOffsets.push_back(static_cast<int64_t>(polygons.FacetVertices.size()));
+  }
+  std::string problem;
+  auto leaf = MeshLeaf::Make(std::move(polygons), &problem);
+  if (!leaf)
+  {
+    Fail(line, column, "polyhedron: " + problem);
+  }
+  return leaf;
+}
+
+std::shared_ptr<const MeshLeaf> Import(const Arguments& args, const std::string& directory,
+  const double transform[12], int line, int column)
+{
+  const Value* file = args.Get("file", 0);
+  if (!file || file->Type != Value::Kind::String)
+  {
+    Fail(line, column, "import: needs file = \"...\"");
+  }
+  const std::filesystem::path path = std::filesystem::path(directory) / file->String;
+  const std::string named = "import: '" + path.string() + "'";
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".stl" && extension != ".off" && extension != ".obj" && extension != ".ply")
+  {
+    Fail(file->Line, file->Column,
+      named + ": only closed meshes (.stl, .off, .obj, .ply) are supported");
+  }
+  std::error_code code;
+  if (!std::filesystem::is_regular_file(path, code))
+  {
+    Fail(file->Line, file->Column, named + ": not found (relative to the model's folder)");
+  }
+  std::vector<Point3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  if (!CGAL::IO::read_polygon_soup(path.string(), points, polygons) || polygons.empty())
+  {
+    Fail(file->Line, file->Column, named + ": not a readable mesh");
+  }
+  // STL repeats each corner in every triangle: merged into one point.
+  CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup(points, polygons);
+  Mesh mesh;
+  for (const Point3& p : points)
+  {
+    const Vec3 w = TransformPoint(transform, Vec3(p.x(), p.y(), p.z()));
+    mesh.AddPoint(w.x, w.y, w.z);
+  }
+  for (const auto& polygon : polygons)
+  {
+    mesh.AddFacet(polygon.begin(), polygon.end());
+  }
+  std::string problem;
+  auto leaf = MeshLeaf::Make(std::move(mesh), &problem);
+  if (!leaf)
+  {
+    Fail(file->Line, file->Column, named + ": " + problem);
+  }
+  return leaf;
+}
+
+bool SolidPoints(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int32_t node,
+  std::vector<double>& points, std::string& error)
+{
+  const std::vector<TessellationOptions> tessellation = OpenSCADTessellations(facets);
+  if (UnionOfLeaves(scene, node))
+  {
+    std::vector<int32_t> faceIds;
+    VisitPostOrder(
+      scene, node,
+      [&](int32_t leaf) {
+        const int32_t p = scene.Nodes[leaf].Primitive;
+        const Mesh m = TessellatePrimitive(scene.Primitives[p], tessellation[p], Box(), faceIds);
+        points.insert(points.end(), m.Points.begin(), m.Points.end());
+        return true;
+      },
+      [](int32_t) { return true; });
+    return true;
+  }
+  Mesh surface;
+  if (!Surface(scene, facets, node, surface, error))
+  {
+    return false;
+  }
+  points.insert(points.end(), surface.Points.begin(), surface.Points.end());
+  return true;
+}
+
+std::shared_ptr<const MeshLeaf> Minkowski(const Scene& scene,
+  const std::vector<OpenSCADFacets>& facets, const std::vector<int32_t>& children,
+  std::string& error)
+{
+  std::vector<double> sum;
+  for (size_t k = 0; k < children.size(); ++k)
+  {
+    Mesh surface;
+    if (!Surface(scene, facets, children[k], surface, error))
+    {
+      return nullptr;
+    }
+    // Sphere, cube and cylinder are convex by construction, even where rounding moved their
+    // facets' points off a common plane; anything else is checked.
+    const Node& node = scene.Nodes[children[k]];
+    const bool analytic = node.Type == NodeType::Primitive &&
+      scene.Primitives[node.Primitive].Type != PrimitiveType::Mesh;
+    if (!analytic && !Convex(surface))
+    {
+      error = "child " + std::to_string(k + 1) +
+        " is not convex (only sums of convex solids are supported yet)";
+      return nullptr;
+    }
+    if (sum.empty())
+    {
+      sum = std::move(surface.Points);
+      continue;
+    }
+    // The sum's points: its hull's vertices plus each point of the child.
+    const auto hull = ConvexHull(sum);
+    if (!hull)
+    {
+      return nullptr;
+    }
+    const std::vector<double>& corners = hull->Polygons().Points;
+    std::vector<double> next;
+    next.reserve(corners.size() * surface.Points.size() / 3);
+    for (size_t i = 0; i < corners.size(); i += 3)
+    {
+      for (size_t j = 0; j < surface.Points.size(); j += 3)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          next.push_back(corners[i + a] + surface.Points[j + a]);
+        }
+      }
+    }
+    sum = std::move(next);
+  }
+  return ConvexHull(sum);
+}
+
+std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Point = Kernel::Point_3;
+  std::vector<Point> input;
+  input.reserve(points.size() / 3);
+  for (size_t i = 0; i + 2 < points.size(); i += 3)
+  {
+    input.emplace_back(points[i], points[i + 1], points[i + 2]);
+  }
+  if (input.size() < 4)
+  {
+    return nullptr;
+  }
+  CGAL::Surface_mesh<Point> hull;
+  CGAL::convex_hull_3(input.begin(), input.end(), hull);
+  Mesh polygons;
+  for (const auto v : hull.vertices())
+  {
+    const Point& p = hull.point(v);
+    polygons.AddPoint(p.x(), p.y(), p.z());
+  }
+  for (const auto f : hull.faces())
+  {
+    for (const auto v : hull.vertices_around_face(hull.halfedge(f)))
+    {
+      polygons.FacetVertices.push_back(static_cast<int64_t>(v.idx()));
+    }
+    polygons.FacetOffsets.push_back(static_cast<int64_t>(polygons.FacetVertices.size()));
+  }
+  return MeshLeaf::Make(std::move(polygons), nullptr);
+}
+}
+}

@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "csgOpenSCADPlanar.h"
+
+#include "csgPrimitiveTessellation.h"
+#include "csgTessellation.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+#include <polyclipping/clipper.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace csg
+{
+namespace openscad
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// Clipper computes on integers: coordinates are scaled by a power of two that puts the largest
+// one near 2^ClipperBits, the grid OpenSCAD's own Clipper calls snap to being as fine (its
+// getScalePow2). Well inside Clipper's 62-bit range, so that its products stay exact.
+constexpr int ClipperBits = 40;
+
+double ClipperScale(const std::vector<const Planar*>& shapes)
+{
+  double largest = 0;
+  for (const Planar* s : shapes)
+  {
+    for (const auto& outline : s->Outlines)
+    {
+      for (const Point2& p : outline)
+      {
+        largest = std::max({ largest, std::fabs(p[0]), std::fabs(p[1]) });
+      }
+    }
+  }
+  int exponent = 0;
+  std::frexp(largest > 0 ? largest : 1, &exponent);
+  return std::ldexp(1.0, ClipperBits - exponent);
+}
+
+ClipperLib::Paths ToClipper(const Planar& shape, double scale)
+{
+  ClipperLib::Paths paths;
+  for (const auto& outline : shape.Outlines)
+  {
+    ClipperLib::Path path;
+    for (const Point2& p : outline)
+    {
+      path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p[0] * scale)),
+        static_cast<ClipperLib::cInt>(std::llround(p[1] * scale)));
+    }
+    paths.push_back(std::move(path));
+  }
+  return paths;
+}
+
+Planar FromClipper(const ClipperLib::Paths& paths, double scale)
+{
+  Planar shape;
+  for (const auto& path : paths)
+  {
+    if (path.size() < 3)
+    {
+      continue;
+    }
+    std::vector<Point2>& outline = shape.Outlines.emplace_back();
+    for (const auto& p : path)
+    {
+      outline.push_back({ double(p.X) / scale, double(p.Y) / scale });
+    }
+  }
+  return shape;
+}
+
+/** The region of `shape`'s outlines under the fill rule, as Clipper's clean outlines. */
+Planar Sanitize(const Planar& shape, ClipperLib::PolyFillType fill)
+{
+  const double scale = ClipperScale({ &shape });
+  ClipperLib::Clipper clipper;
+  clipper.AddPaths(ToClipper(shape, scale), ClipperLib::ptSubject, true);
+  ClipperLib::Paths out;
+  clipper.Execute(ClipperLib::ctUnion, out, fill, fill);
+  return FromClipper(out, scale);
+}
+
+Point2 Apply(const double m[12], double x, double y)
+{
+  return { m[0] * x + m[1] * y + m[3], m[4] * x + m[5] * y + m[7] };
+}
+}
+
+Planar Square(const Arguments& args, const double transform[12])
+{
+  double size[2] = { 1, 1 };
+  if (const Value* s = args.Get("size", 0))
+  {
+    if (s->Type == Value::Kind::Number)
+    {
+      size[0] = size[1] = s->Number;
+    }
+    else if (s->Type == Value::Kind::Vector && s->Items.size() == 2 &&
+      s->Items[0].Type == Value::Kind::Number && s->Items[1].Type == Value::Kind::Number)
+    {
+      size[0] = s->Items[0].Number;
+      size[1] = s->Items[1].Number;
+    }
+    else
+    {
+      args.Wrong(*s, "size", "a number or [x, y]");
+    }
+  }
+  Planar shape;
+  if (!(size[0] > 0 && size[1] > 0 && std::isfinite(size[0]) && std::isfinite(size[1])))
+  {
+    return shape; // OpenSCAD: empty
+  }
+  const bool center = args.Flag("center", 1);
+  const double x0 = center ? -size[0] / 2 : 0, y0 = center ? -size[1] / 2 : 0;
+  shape.Outlines.push_back({ Apply(transform, x0, y0), Apply(transform, x0 + size[0], y0),
+    Apply(transform, x0 + size[0], y0 + size[1]), Apply(transform, x0, y0 + size[1]) });
+  return Sanitize(shape, ClipperLib::pftNonZero);
+}
+
+Planar Circle(const Arguments& args, const OpenSCADFacets& facets, const double transform[12])
+{
+  const double diameter = args.Number("d", -1, std::numeric_limits<double>::quiet_NaN());
+  const double r = std::isnan(diameter) ? args.Number("r", 0, 1) : diameter / 2;
+  Planar shape;
+  if (!(r > 0 && std::isfinite(r)))
+  {
+    return shape;
+  }
+  TessellationOptions options;
+  options.OpenSCADFragments = true;
+  options.Fn = facets.Fn;
+  options.Fa = facets.Fa;
+  options.Fs = facets.Fs;
+  const int n = CircleSegments(r, options);
+  std::vector<Point2>& outline = shape.Outlines.emplace_back();
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = 2 * Pi * k / n;
+    outline.push_back(Apply(transform, r * std::cos(a), r * std::sin(a)));
+  }
+  return Sanitize(shape, ClipperLib::pftNonZero);
+}
+
+Planar Polygon(const Arguments& args, const double transform[12])
+{
+  std::vector<Point2> points;
+  const Value* given = args.Get("points", 0);
+  if (!given)
+  {
+    return {};
+  }
+  if (given->Type != Value::Kind::Vector)
+  {
+    args.Wrong(*given, "points", "a vector of [x, y]");
+  }
+  for (const Value& p : given->Items)
+  {
+    if (p.Type != Value::Kind::Vector || p.Items.size() < 2 ||
+      p.Items[0].Type != Value::Kind::Number || p.Items[1].Type != Value::Kind::Number ||
+      !std::isfinite(p.Items[0].Number) || !std::isfinite(p.Items[1].Number))
+    {
+      args.Wrong(p, "points", "a vector of [x, y] of finite numbers");
+    }
+    points.push_back(Apply(transform, p.Items[0].Number, p.Items[1].Number));
+  }
+  Planar shape;
+  if (const Value* paths = args.Get("paths", 1))
+  {
+    if (paths->Type != Value::Kind::Vector)
+    {
+      args.Wrong(*paths, "paths", "a vector of paths");
+    }
+    for (const Value& path : paths->Items)
+    {
+      if (path.Type != Value::Kind::Vector)
+      {
+        args.Wrong(path, "paths", "a vector of paths, each a vector of point ids");
+      }
+      std::vector<Point2>& outline = shape.Outlines.emplace_back();
+      for (const Value& id : path.Items)
+      {
+        if (id.Type != Value::Kind::Number || id.Number != std::floor(id.Number) || id.Number < 0 ||
+          id.Number >= double(points.size()))
+        {
+          args.Wrong(id, "paths", "point ids of 'points'");
+        }
+        outline.push_back(points[static_cast<size_t>(id.Number)]);
+      }
+    }
+  }
+  else
+  {
+    shape.Outlines.push_back(points);
+  }
+  // OpenSCAD fills a polygon's paths by the even-odd rule: inner paths are holes.
+  return Sanitize(shape, ClipperLib::pftEvenOdd);
+}
+
+Planar Combine(PlanarOperation operation, const std::vector<const Planar*>& children)
+{
+  if (children.empty() || (operation == PlanarOperation::Difference && children[0]->Empty()))
+  {
+    return {};
+  }
+  const double scale = ClipperScale(children);
+  ClipperLib::Paths result = ToClipper(*children[0], scale);
+  for (size_t i = 1; i < children.size(); ++i)
+  {
+    if (operation == PlanarOperation::Intersection && result.empty())
+    {
+      break;
+    }
+    ClipperLib::Clipper clipper;
+    clipper.AddPaths(result, ClipperLib::ptSubject, true);
+    clipper.AddPaths(ToClipper(*children[i], scale), ClipperLib::ptClip, true);
+    const ClipperLib::ClipType type = operation == PlanarOperation::Union ? ClipperLib::ctUnion
+      : operation == PlanarOperation::Intersection ? ClipperLib::ctIntersection
+                                                   : ClipperLib::ctDifference;
+    ClipperLib::Paths out;
+    clipper.Execute(type, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    result = std::move(out);
+  }
+  return FromClipper(result, scale);
+}
+
+Planar ConvexHull2(const std::vector<const Planar*>& children)
+{
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  std::vector<Point> points, hull;
+  for (const Planar* child : children)
+  {
+    for (const auto& outline : child->Outlines)
+    {
+      for (const Point2& p : outline)
+      {
+        points.emplace_back(p[0], p[1]);
+      }
+    }
+  }
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  Planar shape;
+  if (hull.size() >= 3)
+  {
+    std::vector<Point2>& outline = shape.Outlines.emplace_back();
+    for (const Point& p : hull)
+    {
+      outline.push_back({ p.x(), p.y() });
+    }
+  }
+  return shape;
+}
+
+Planar Offset(const Planar& shape, const Arguments& args, const OpenSCADFacets& facets)
+{
+  const Value* r = args.Get("r", 0);
+  const double delta = r ? args.Number("r", 0, 0) : args.Number("delta", -1, 1);
+  const bool chamfer = args.Flag("chamfer", -1);
+  if (shape.Empty() || !std::isfinite(delta))
+  {
+    return {};
+  }
+  const double scale = ClipperScale({ &shape }) / 2; // room for the growth
+  ClipperLib::ClipperOffset offset;
+  if (r)
+  {
+    // OpenSCAD: arcs of the circle of radius |r| under the facet controls.
+    TessellationOptions options;
+    options.OpenSCADFragments = true;
+    options.Fn = facets.Fn;
+    options.Fa = facets.Fa;
+    options.Fs = facets.Fs;
+    const int n = CircleSegments(std::fabs(delta), options);
+    offset.ArcTolerance = std::fabs(delta) * scale * (1 - std::cos(Pi / n));
+  }
+  offset.MiterLimit = 1e6; // OpenSCAD's: delta keeps sharp corners
+  offset.AddPaths(ToClipper(shape, scale),
+    r           ? ClipperLib::jtRound
+      : chamfer ? ClipperLib::jtSquare
+                : ClipperLib::jtMiter,
+    ClipperLib::etClosedPolygon);
+  ClipperLib::Paths out;
+  offset.Execute(out, delta * scale);
+  return Sanitize(FromClipper(out, scale), ClipperLib::pftNonZero);
+}
+
+Planar Transformed(const Planar& shape, const double transform[12])
+{
+  Planar moved = shape;
+  for (auto& outline : moved.Outlines)
+  {
+    for (Point2& p : outline)
+    {
+      p = Apply(transform, p[0], p[1]);
+    }
+  }
+  return Sanitize(moved, ClipperLib::pftNonZero);
+}
+
+bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
+{
+  std::vector<Vec3> points;
+  std::vector<int32_t> offsets{ 0 }, loops;
+  for (const auto& outline : shape.Outlines)
+  {
+    for (const Point2& p : outline)
+    {
+      loops.push_back(static_cast<int32_t>(points.size()));
+      points.emplace_back(p[0], p[1], 0);
+    }
+    offsets.push_back(static_cast<int32_t>(loops.size()));
+  }
+  triangles.clear();
+  Tessellator tessellator;
+  return tessellator.Tessellate(offsets, loops, points.data(), Vec3(0, 0, 1), triangles);
+}
+}
+}
