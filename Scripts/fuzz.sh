@@ -25,7 +25,11 @@ done
 
 # As in Scripts/test-sanitizers.sh: any UBSan report is fatal, third-party ones suppressed.
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=${root}/Testing/Sanitizers/ubsan.supp"
-export LSAN_OPTIONS="suppressions=${root}/Testing/Sanitizers/lsan.supp:fast_unwind_on_malloc=0"
+# LeakSanitizer matches its suppressions on full stacks, which need the slow unwinder at every
+# malloc (five times slower); long runs that set ASAN_OPTIONS=detect_leaks=0 keep the fast one.
+unwind=":fast_unwind_on_malloc=0"
+[[ "${ASAN_OPTIONS:-}" == *detect_leaks=0* ]] && unwind=""
+export LSAN_OPTIONS="suppressions=${root}/Testing/Sanitizers/lsan.supp${unwind}"
 status=0
 for name in "${names[@]}"; do
   target="${build}/bin/csgFuzz${name}"

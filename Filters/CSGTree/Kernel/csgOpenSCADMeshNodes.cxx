@@ -80,25 +80,13 @@ bool Surface(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int3
     surface = TessellatePrimitive(scene.Primitives[p], tessellation[p], Box(), faceIds);
     return true;
   }
-  std::vector<double> points;
-  Scene sub;
+  std::vector<int32_t> kept;
+  Scene sub = Subtree(scene, node, &kept);
   TreeToMeshOptions options;
-  std::vector<int32_t> ids;
-  VisitPostOrder(
-    scene, node,
-    [&](int32_t leaf) {
-      const int32_t p = scene.Nodes[leaf].Primitive;
-      options.PrimitiveTessellation.push_back(tessellation[p]);
-      ids.push_back(sub.AddLeaf(sub.AddPrimitive(scene.Primitives[p])));
-      return true;
-    },
-    [&](int32_t n) {
-      const int32_t right = ids.back();
-      ids.pop_back();
-      ids.back() = sub.AddOperation(scene.Nodes[n].Type, ids.back(), right);
-      return true;
-    });
-  sub.Root = ids.back();
+  for (const int32_t p : kept)
+  {
+    options.PrimitiveTessellation.push_back(tessellation[p]);
+  }
   if (!sub.Finalize(&error))
   {
     return false;

@@ -158,6 +158,13 @@ struct Scene
 };
 
 /**
+ * The subtree at `root` as a scene of its own (not finalized), nodes and primitives in their
+ * order of creation, which must put children before parents (as the OpenSCAD importer and
+ * AddOperation do); *kept, when given, receives the old id of each primitive kept.
+ */
+Scene Subtree(const Scene& scene, int32_t root, std::vector<int32_t>* kept = nullptr);
+
+/**
  * The bounds a camera frames the finalized scene by: the root's, with each unbounded side
  * (halfspaces) replaced by the finite primitives' bounds. False when nothing finite is left.
  * The CPU reference tracer and the GPU views frame alike through it.

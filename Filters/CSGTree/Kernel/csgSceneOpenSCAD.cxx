@@ -507,56 +507,6 @@ private:
   int32_t RootResult = Empty;
 };
 
-/**
- * Keeps only what is under root, in creation order: empty-solid rules, '%' and '!'
- * leave unreferenced nodes behind. Children precede parents, so order preserves ids'
- * validity and the file order of the primitives.
- */
-void Compact(Scene& scene, std::vector<OpenSCADFacets>& facets, int32_t root)
-{
-  const size_t n = scene.Nodes.size();
-  std::vector<int32_t> nodeId(n, -1), primId(scene.Primitives.size(), -1);
-  std::vector<int32_t> todo{ root };
-  while (!todo.empty())
-  {
-    const int32_t i = todo.back();
-    todo.pop_back();
-    nodeId[i] = 0;
-    const Node& node = scene.Nodes[i];
-    if (node.Type == NodeType::Primitive)
-    {
-      primId[node.Primitive] = 0;
-    }
-    else
-    {
-      todo.push_back(node.Left);
-      todo.push_back(node.Right);
-    }
-  }
-  Scene out;
-  std::vector<OpenSCADFacets> keptFacets;
-  for (size_t p = 0; p < primId.size(); ++p)
-  {
-    if (primId[p] == 0)
-    {
-      primId[p] = out.AddPrimitive(scene.Primitives[p]);
-      keptFacets.push_back(facets[p]);
-    }
-  }
-  for (size_t i = 0; i < n; ++i)
-  {
-    if (nodeId[i] == 0)
-    {
-      const Node& node = scene.Nodes[i];
-      nodeId[i] = node.Type == NodeType::Primitive
-        ? out.AddLeaf(primId[node.Primitive])
-        : out.AddOperation(node.Type, nodeId[node.Left], nodeId[node.Right]);
-    }
-  }
-  out.Root = nodeId[root];
-  scene = std::move(out);
-  facets = std::move(keptFacets);
-}
 }
 
 bool ReadSceneOpenSCAD(const std::string& text, Scene& scene, std::string* error,
@@ -587,7 +537,14 @@ bool ReadSceneOpenSCAD(const std::string& text, Scene& scene, std::string* error
     }
     return false;
   }
-  Compact(result, hints, root);
+  std::vector<int32_t> kept;
+  result = Subtree(result, root, &kept);
+  std::vector<OpenSCADFacets> keptFacets;
+  for (const int32_t p : kept)
+  {
+    keptFacets.push_back(hints[p]);
+  }
+  hints = std::move(keptFacets);
   std::string problem;
   if (!result.Finalize(&problem))
   {
