@@ -75,6 +75,91 @@ struct Builder
   }
 };
 
+constexpr double GridFine = 1e-8; // OpenSCAD's GRID_FINE: radii below it get the minimum
+
+/** The length of the Archimedean spiral r = a theta from 0 to theta. */
+double ArchimedesLength(double a, double theta)
+{
+  return 0.5 * a * (theta * std::sqrt(1 + theta * theta) + std::asinh(theta));
+}
+
+/**
+ * OpenSCAD's slices of a linear_extrude that does not give them (its Calc::get_helix_slices,
+ * get_conical_helix_slices and get_diagonal_slices): segments along the path of the farthest
+ * point as long as $fa/$fs/$fn make a circle's, at least three per turn; a twist with a
+ * non-uniform scale counts as the helix (as openscad 2021 does, measured on its volumes).
+ */
+int DefaultSlices(
+  const Planar& shape, double height, double twist, const Point2& scale, const OpenSCADFacets& f)
+{
+  double reach = 0, shift = 0; // largest |v|^2, and largest |v - scale v|^2
+  for (const auto& outline : shape.Outlines)
+  {
+    for (const Point2& v : outline)
+    {
+      reach = std::max(reach, v[0] * v[0] + v[1] * v[1]);
+      const double dx = v[0] * (1 - scale[0]), dy = v[1] * (1 - scale[1]);
+      shift = std::max(shift, dx * dx + dy * dy);
+    }
+  }
+  const bool uniform = scale[0] == scale[1];
+  const auto diagonal = [&] {
+    if (std::sqrt(shift) < GridFine || !std::isfinite(f.Fn))
+      return 1;
+    if (f.Fn > 0)
+      return std::max(static_cast<int>(f.Fn), 1);
+    return std::max(static_cast<int>(std::ceil(std::sqrt(shift + height * height) / f.Fs)), 1);
+  };
+  if (twist == 0)
+  {
+    return uniform ? 1 : diagonal();
+  }
+  const double turn = std::fabs(twist);
+  const int least = std::max(static_cast<int>(std::ceil(turn / 120)), 1);
+  const double r = std::sqrt(reach);
+  if (r < GridFine || !std::isfinite(f.Fn))
+  {
+    return least;
+  }
+  if (f.Fn > 0)
+  {
+    return std::max(static_cast<int>(std::ceil(turn / 360 * f.Fn)), least);
+  }
+  const double t = Radians(turn);
+  double length;
+  if (uniform && scale[0] != 1)
+  {
+    // A conical helix: the part of the spiral r = a theta that the scaling sweeps.
+    const double end = scale[0] > 1 ? t * scale[0] / (scale[0] - 1) : t / (1 - scale[0]);
+    const double a = r / end;
+    const double spiral = ArchimedesLength(a, end) - ArchimedesLength(a, end - t);
+    length = std::sqrt(spiral * spiral + height * height);
+  }
+  else
+  {
+    const double c = height / t; // a helix of pitch 2 pi c
+    length = t * std::sqrt(reach + c * c);
+  }
+  return std::max(
+    std::min(static_cast<int>(std::ceil(turn / f.Fa)), static_cast<int>(std::ceil(length / f.Fs))),
+    least);
+}
+
+// OpenSCAD takes two wall diagonals as equally long within this ratio (its sgn_vdiff, 10 ppm of
+// their mean), and then splits by the turn's direction: part of the volume it computes.
+constexpr double EqualDiagonals = 1e-5;
+
+/** -1, 0 or 1 as |a - b| is shorter than, as long as or longer than |c - d| (OpenSCAD's test). */
+int CompareLengths(const Point2& a, const Point2& b, const Point2& c, const Point2& d)
+{
+  const double l1 = std::hypot(a[0] - b[0], a[1] - b[1]), l2 = std::hypot(c[0] - d[0], c[1] - d[1]);
+  if (2 * std::fabs(l1 - l2) <= EqualDiagonals * (l1 + l2))
+  {
+    return 0;
+  }
+  return l1 < l2 ? -1 : 1;
+}
+
 /** The scale argument as [sx, sy]. */
 Point2 Scale(const Arguments& args)
 {
@@ -115,23 +200,9 @@ std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& shape, const Argumen
   {
     Fail(line, column, "linear_extrude: scale must be positive and twist finite");
   }
-  int slices = 1;
-  if (args.Get("slices"))
-  {
-    slices = std::max(1, static_cast<int>(args.Number("slices", -1, 1)));
-  }
-  else if (twist != 0)
-  {
-    double reach = 0;
-    for (const auto& outline : shape.Outlines)
-    {
-      for (const Point2& p : outline)
-      {
-        reach = std::max(reach, std::hypot(p[0], p[1]));
-      }
-    }
-    slices = std::max(1, static_cast<int>(Fragments(reach, facets) * std::fabs(twist) / 360));
-  }
+  const int slices = args.Get("slices")
+    ? std::max(1, static_cast<int>(args.Number("slices", -1, 1)))
+    : DefaultSlices(shape, height, twist, scale, facets);
   const double z0 = args.Flag("center", -1) ? -height / 2 : 0;
 
   std::vector<int32_t> cap;
@@ -163,21 +234,23 @@ std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& shape, const Argumen
     b.Triangle(cap[i + 2], cap[i + 1], cap[i]); // the bottom faces down
     b.Triangle(slices * count + cap[i], slices * count + cap[i + 1], slices * count + cap[i + 2]);
   }
-  // OpenSCAD's add_slice: the diagonal of each wall quad by the sign of the turn, the other
-  // one for holes.
-  const bool splitFirst = std::sin(Radians(twist / slices)) >= 0;
+  // OpenSCAD's add_slice: each wall quad split along its shorter diagonal; where both are as
+  // long, by the direction of the turn, the other way round for holes.
+  const bool backTwist = twist <= 0;
+  const auto xy = [&b](int64_t id) { return Point2{ b.M.Points[3 * id], b.M.Points[3 * id + 1] }; };
   int64_t first = 0;
   for (const auto& outline : shape.Outlines)
   {
     const int64_t n = static_cast<int64_t>(outline.size());
-    const bool positive = SignedArea(outline) > 0;
+    const bool flip = (SignedArea(outline) < 0) != backTwist;
     for (int k = 0; k < slices; ++k)
     {
       for (int64_t i = 0; i < n; ++i)
       {
         const int64_t prev1 = k * count + first + i, curr1 = k * count + first + (i + 1) % n;
         const int64_t prev2 = prev1 + count, curr2 = curr1 + count;
-        if (splitFirst != !positive)
+        const int shorter = CompareLengths(xy(prev1), xy(curr2), xy(curr1), xy(prev2));
+        if (shorter < 0 || (shorter == 0 && !flip))
         {
           b.Triangle(curr1, curr2, prev1);
           b.Triangle(prev2, prev1, curr2);

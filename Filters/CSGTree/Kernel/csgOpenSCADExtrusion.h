@@ -13,8 +13,10 @@ namespace openscad
 {
 /**
  * linear_extrude(height, center, twist, slices, scale) of `shape` as OpenSCAD builds it:
- * slices layers, each turned by -twist / slices and scaled towards `scale`, their walls split
- * into triangles along OpenSCAD's diagonals (which decide a twisted solid's volume), placed
+ * slices layers (OpenSCAD's default where not given), each turned by -twist / slices and
+ * scaled towards `scale`, their walls split
+ * into triangles along OpenSCAD's diagonals (the shorter one; they decide a twisted solid's
+ * volume), placed
  * in the world by `placement` (3x4). Null when empty (no area, height <= 0).
  */
 std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& shape, const Arguments& args,

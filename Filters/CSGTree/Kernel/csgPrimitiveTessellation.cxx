@@ -12,11 +12,12 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-/** Two unit vectors completing unit `w` to a right-handed frame (u, v, w). */
+/** Two unit vectors completing unit `w` to a right-handed frame (u, v, w); along z, u is +x,
+ * so that circles start on +x as OpenSCAD's do (their rotation shows in every boolean). */
 void Frame(const Vec3& w, Vec3& u, Vec3& v)
 {
   const Vec3 helper = std::fabs(w.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  u = Normalized(Cross(helper, w));
+  u = w.x == 0 && w.y == 0 ? Vec3(1, 0, 0) : Normalized(Cross(helper, w));
   v = Cross(w, u);
 }
 

@@ -305,15 +305,15 @@ private:
   int32_t Fold(const Frame& frame)
   {
     // As OpenSCAD's evaluator: the first child with geometry sets the operation's dimension
-    // (an extrusion's and offset's are 2D), children of the other one are ignored (with
-    // OpenSCAD's warning "Mixing 2D and 3D objects is not supported").
+    // (an extrusion's and offset's are 2D), children of the other one count as empty (with
+    // OpenSCAD's warning "Ignoring 2D child object for 3D operation").
     const auto first = std::find_if(
       frame.Children.begin(), frame.Children.end(), [](int32_t c) { return c != Empty; });
     const bool planar = frame.Op == Module::LinearExtrude || frame.Op == Module::RotateExtrude ||
       frame.Op == Module::Offset || (first != frame.Children.end() && IsShape(*first));
     std::vector<int32_t> c;
-    std::copy_if(frame.Children.begin(), frame.Children.end(), std::back_inserter(c),
-      [planar](int32_t child) { return child == Empty || IsShape(child) == planar; });
+    std::transform(frame.Children.begin(), frame.Children.end(), std::back_inserter(c),
+      [planar](int32_t child) { return IsShape(child) == planar ? child : Empty; });
     if (frame.Op == Module::Hull)
     {
       return planar ? this->AddShape(ConvexHull2(this->ShapesOf(c))) : this->Hull(frame, c);

@@ -42,8 +42,8 @@ struct OpenSCADFacets
  *     multmatrix (its 2D part), offset(r | delta, chamfer), with Clipper (csgOpenSCADPlanar.h);
  *     linear_extrude(height, center, twist, slices, scale) and rotate_extrude(angle, start)
  *     make mesh leaves of them (csgOpenSCADExtrusion.h). An operation takes the dimension of
- *     its first child with geometry and ignores children of the other one, as OpenSCAD does;
- *     a model that is 2D as a whole is an error.
+ *     its first child with geometry; children of the other one are empty ones, as in
+ *     OpenSCAD; a model that is 2D as a whole is an error.
  *   - Modifiers: '#' keeps the subtree; '%' and '*' drop it (removed from the parent's
  *     children, as OpenSCAD's evaluator does); '!' makes the first marked subtree the
  *     whole model, without its enclosing transforms and colours.

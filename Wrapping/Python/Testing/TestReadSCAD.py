@@ -24,9 +24,15 @@ failures = []
 Path("drilled.scad").write_text(
     "difference() {\n  cube(2, center = true);\n  sphere(r = 1.2, $fn = 24);\n"
     "  rotate([90, 0, 0]) cylinder(h = 3, r = 0.3, center = true, $fn = 12);\n}\n")
+# A twisted, scaled extrusion of a shape with a hole away from the axis (OpenSCAD's slices and
+# wall diagonals decide its volume) and a partial turn.
+Path("twisted.scad").write_text(
+    "linear_extrude(height = 30, twist = 140, scale = 0.7) translate([3, 0])\n"
+    "  difference() { square(10); translate([5, 4]) circle(r = 2, $fn = 12); }\n"
+    "translate([40, 0, 0]) rotate_extrude(angle = 250, $fn = 30) translate([5, 0]) circle(r = 2);\n")
 Path("syntax.scad").write_text("cube(2\n")
 Path("text.scad").write_text("linear_extrude(1) text(\"A\");\n")
-models = [Path("drilled.scad")]
+models = [Path("drilled.scad"), Path("twisted.scad")]
 # CSG.scad, and example016.scad, which imports example016.stl from its own folder, not from the
 # working directory.
 for shared in ("Basics/CSG.scad", "Old/example016.scad"):

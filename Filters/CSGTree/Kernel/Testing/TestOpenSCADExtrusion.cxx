@@ -54,8 +54,10 @@ int main()
   // The extrusion's own transform places the solid; inner 2D transforms move the shape.
   csgtest::CheckOpenSCADVolume("placed extrusion",
     Translate(0, 0, 5, "linear_extrude(height = 2) " + Translate(1, 0, 0, "square(1);")), 2, 5, 7);
-  // OpenSCAD: the first child sets an operation's dimension, the other one's are ignored.
+  // OpenSCAD: the first child sets an operation's dimension, the other one's are empty.
   csgtest::CheckOpenSCADVolume("a 3D union with a square", "union() { cube(2); square(5); }", 8);
+  csgtest::CheckOpenSCADRefused("a 3D intersection with a square",
+    "intersection() { cube(2); square(5); }", "the model is empty");
   csgtest::CheckOpenSCADVolume("extrusion under a 3D difference",
     "difference() { cube(4); linear_extrude(height = 10) " + Translate(1, 1, 0, "square(2);") +
       " }",
