@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 namespace csg
@@ -76,6 +77,8 @@ struct Builder
 };
 
 constexpr double GridFine = 1e-8; // OpenSCAD's GRID_FINE: radii below it get the minimum
+// Layers of a linear_extrude: beyond this, memory runs out before anyone needs them.
+constexpr int MaxSlices = 1 << 16;
 
 /** The length of the Archimedean spiral r = a theta from 0 to theta. */
 double ArchimedesLength(double a, double theta)
@@ -89,9 +92,10 @@ double ArchimedesLength(double a, double theta)
  * point as long as $fa/$fs/$fn make a circle's, at least three per turn; a twist with a
  * non-uniform scale counts as the helix (as openscad 2021 does, measured on its volumes).
  */
-int DefaultSlices(
+double DefaultSlices(
   const Planar& shape, double height, double twist, const Point2& scale, const OpenSCADFacets& f)
 {
+  const double fa = std::max(f.Fa, 0.01), fs = std::max(f.Fs, 0.01); // OpenSCAD's least
   double reach = 0, shift = 0; // largest |v|^2, and largest |v - scale v|^2
   for (const auto& outline : shape.Outlines)
   {
@@ -103,19 +107,17 @@ int DefaultSlices(
     }
   }
   const bool uniform = scale[0] == scale[1];
-  const auto diagonal = [&] {
-    if (std::sqrt(shift) < GridFine || !std::isfinite(f.Fn))
-      return 1;
-    if (f.Fn > 0)
-      return std::max(static_cast<int>(f.Fn), 1);
-    return std::max(static_cast<int>(std::ceil(std::sqrt(shift + height * height) / f.Fs)), 1);
-  };
   if (twist == 0)
   {
-    return uniform ? 1 : diagonal();
+    if (uniform || std::sqrt(shift) < GridFine || !std::isfinite(f.Fn))
+    {
+      return 1;
+    }
+    return std::max(
+      f.Fn > 0 ? std::floor(f.Fn) : std::ceil(std::sqrt(shift + height * height) / fs), 1.0);
   }
   const double turn = std::fabs(twist);
-  const int least = std::max(static_cast<int>(std::ceil(turn / 120)), 1);
+  const double least = std::max(std::ceil(turn / 120), 1.0);
   const double r = std::sqrt(reach);
   if (r < GridFine || !std::isfinite(f.Fn))
   {
@@ -123,7 +125,7 @@ int DefaultSlices(
   }
   if (f.Fn > 0)
   {
-    return std::max(static_cast<int>(std::ceil(turn / 360 * f.Fn)), least);
+    return std::max(std::ceil(turn / 360 * f.Fn), least);
   }
   const double t = Radians(turn);
   double length;
@@ -140,9 +142,7 @@ int DefaultSlices(
     const double c = height / t; // a helix of pitch 2 pi c
     length = t * std::sqrt(reach + c * c);
   }
-  return std::max(
-    std::min(static_cast<int>(std::ceil(turn / f.Fa)), static_cast<int>(std::ceil(length / f.Fs))),
-    least);
+  return std::max(std::min(std::ceil(turn / fa), std::ceil(length / fs)), least);
 }
 
 // OpenSCAD takes two wall diagonals as equally long within this ratio (its sgn_vdiff, 10 ppm of
@@ -200,9 +200,15 @@ std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& shape, const Argumen
   {
     Fail(line, column, "linear_extrude: scale must be positive and twist finite");
   }
-  const int slices = args.Get("slices")
-    ? std::max(1, static_cast<int>(args.Number("slices", -1, 1)))
-    : DefaultSlices(shape, height, twist, scale, facets);
+  const double layers = args.Get("slices") ? std::max(1.0, std::floor(args.Number("slices", -1, 1)))
+                                           : DefaultSlices(shape, height, twist, scale, facets);
+  if (!(layers <= MaxSlices))
+  {
+    std::ostringstream message;
+    message << "linear_extrude: " << layers << " slices (at most " << MaxSlices << ")";
+    Fail(line, column, message.str());
+  }
+  const int slices = static_cast<int>(layers);
   const double z0 = args.Flag("center", -1) ? -height / 2 : 0;
 
   std::vector<int32_t> cap;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace csg
 {
@@ -11,6 +12,9 @@ namespace openscad
 namespace
 {
 constexpr double Inf = std::numeric_limits<double>::infinity();
+// More segments than this on a circle is no model anyone means, and a sphere of them already
+// has 8 million points: refused rather than left to exhaust memory.
+constexpr double MaxFn = 4096;
 
 /** r or d/2 (d wins, as in OpenSCAD); NaN when neither is given. */
 double Radius(const Arguments& args, const char* r, const char* d, int position)
@@ -25,6 +29,10 @@ OpenSCADFacets FacetControls(const Arguments& args)
 {
   OpenSCADFacets facets;
   facets.Fn = args.Number("$fn", -1, facets.Fn);
+  if (std::isfinite(facets.Fn) && facets.Fn > MaxFn)
+  {
+    args.Wrong(*args.Get("$fn"), "$fn", ("at most " + std::to_string(int(MaxFn))).c_str());
+  }
   facets.Fa = args.Number("$fa", -1, facets.Fa);
   facets.Fs = args.Number("$fs", -1, facets.Fs);
   return facets;

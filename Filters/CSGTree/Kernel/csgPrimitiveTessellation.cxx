@@ -195,7 +195,7 @@ int CircleSegments(double radius, const TessellationOptions& o)
 {
   if (o.OpenSCADFragments)
   {
-    if (radius < 1e-8) // OpenSCAD's GRID_FINE
+    if (radius < 1e-8 || !std::isfinite(o.Fn)) // OpenSCAD's GRID_FINE, and its guard
     {
       return 3;
     }
@@ -203,8 +203,9 @@ int CircleSegments(double radius, const TessellationOptions& o)
     {
       return std::max(3, static_cast<int>(o.Fn));
     }
-    return static_cast<int>(
-      std::ceil(std::max(std::min(360.0 / o.Fa, radius * 2 * Pi / o.Fs), 5.0)));
+    // OpenSCAD raises $fa and $fs to 0.01 at the least.
+    const double fa = std::max(o.Fa, 0.01), fs = std::max(o.Fs, 0.01);
+    return static_cast<int>(std::ceil(std::max(std::min(360.0 / fa, radius * 2 * Pi / fs), 5.0)));
   }
   if (o.ChordTolerance > 0 && radius > o.ChordTolerance)
   {

@@ -84,5 +84,10 @@ int main()
   csgtest::CheckOpenSCADRefused("oblique extrusion",
     "linear_extrude(height = 1, v = [0, 1, 1]) square(1);",
     "'v' (an oblique direction) is not supported");
+  // Requests that would exhaust memory are one error, not an attempt.
+  csgtest::CheckOpenSCADRefused("a twist of a billion degrees",
+    "linear_extrude(height = 1, twist = 1e9) square(1);", "slices (at most 65536)");
+  csgtest::CheckOpenSCADRefused("a circle of a billion segments",
+    "linear_extrude(height = 1) circle(r = 1, $fn = 1e9);", "'$fn' must be at most 4096");
   return csgtest::Finish("TestOpenSCADExtrusion");
 }
