@@ -4,6 +4,7 @@
 #ifndef csgOpenSCADSyntax_h
 #define csgOpenSCADSyntax_h
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -129,6 +130,8 @@ struct Arguments
     Fail(v.Line, v.Column, this->Module + ": '" + name + "' must be " + what);
   }
 
+  /** The number, or `fallback` when absent or not finite: OpenSCAD reads inf and nan as not
+   * given (its getFiniteDouble), so cylinder(r = inf) has the default radius. */
   double Number(const char* name, int position, double fallback) const
   {
     const Value* v = this->Get(name, position);
@@ -136,7 +139,7 @@ struct Arguments
     {
       this->Wrong(*v, name, "a number");
     }
-    return v ? v->Number : fallback;
+    return v && std::isfinite(v->Number) ? v->Number : fallback;
   }
 
   /** OpenSCAD's truth of center = ...: booleans and numbers. */

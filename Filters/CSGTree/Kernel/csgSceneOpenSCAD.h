@@ -49,9 +49,10 @@ struct OpenSCADFacets
  *     whole model, without its enclosing transforms and colours.
  *   - // and block comments; a child statement without braces (`multmatrix(m) cube(1);`).
  *
- * Empty solids follow OpenSCAD: a primitive without volume (r, h or a size <= 0 or not
- * finite, a singular or non-finite composed transform) is empty; union ignores empty children,
- * intersection with an empty child is empty, difference with an empty first child is
+ * Empty solids follow OpenSCAD: a primitive without volume (r, h or a size <= 0, a singular
+ * or non-finite composed transform) is empty; a number argument that is inf or nan counts as
+ * not given, as OpenSCAD reads it (cylinder(r = inf) has the default radius); union ignores empty
+ * children, intersection with an empty child is empty, difference with an empty first child is
  * empty, an operation without children is empty. A model that is empty as a whole is an
  * error, since a Scene has at least one primitive.
  *
