@@ -2,7 +2,8 @@
 // The n-ary boolean kernel on boxes with integer corners on a small grid (faces of different
 // inputs on common planes, edges and corners: the degenerate cases) under a random
 // expression, with the jitter or the exact predicates: the result must be closed with the
-// volume of the unit cells the function holds (csgGridBoxCheck.h).
+// volume of the unit cells the function holds (csgGridBoxCheck.h), or, from the jitter only,
+// refused by the kernel's self-check.
 //
 // Input bytes: kernel, number of boxes, six corner coordinates a box, then the expression tree.
 #include "csgFuzzCheck.h"
@@ -85,8 +86,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     return 0; // true outside every input: unbounded, refused by the kernel
   }
   double seconds = 0;
+  const csgtest::Answer answer =
+    csgtest::CheckBoxes("fuzz", corners, expression, 0, false, exact, 1e-9, 1e-12, seconds);
+  // The floating-point kernel may refuse what its self-check fails; neither may answer wrong.
   csgfuzz::Require(
-    csgtest::ExactAndClosed("fuzz", corners, expression, 0, false, exact, 1e-9, 1e-12, seconds),
+    answer == csgtest::Answer::Exact || (!exact && answer == csgtest::Answer::Refused),
     "closed with the cells' volume: " + expression + (exact ? " (exact)" : " (jitter)"));
   return 0;
 }

@@ -3,6 +3,7 @@
 
 #include "csgPrimitiveTessellation.h"
 #include "csgScene.h"
+#include "csgTreeToMesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,12 +26,7 @@ double Radians(double degrees)
 
 int Fragments(double radius, const OpenSCADFacets& facets)
 {
-  TessellationOptions options;
-  options.OpenSCADFragments = true;
-  options.Fn = facets.Fn;
-  options.Fa = facets.Fa;
-  options.Fs = facets.Fs;
-  return CircleSegments(radius, options);
+  return CircleSegments(radius, OpenSCADTessellation(facets));
 }
 
 double SignedArea(const std::vector<Point2>& outline)
@@ -76,7 +72,6 @@ struct Builder
   }
 };
 
-constexpr double GridFine = 1e-8; // OpenSCAD's GRID_FINE: radii below it get the minimum
 // Layers of a linear_extrude: beyond this, memory runs out before anyone needs them.
 constexpr int MaxSlices = 1 << 16;
 
@@ -109,7 +104,7 @@ double DefaultSlices(
   const bool uniform = scale[0] == scale[1];
   if (twist == 0)
   {
-    if (uniform || std::sqrt(shift) < GridFine || !std::isfinite(f.Fn))
+    if (uniform || std::sqrt(shift) < OpenSCADGridFine || !std::isfinite(f.Fn))
     {
       return 1;
     }
@@ -119,7 +114,7 @@ double DefaultSlices(
   const double turn = std::fabs(twist);
   const double least = std::max(std::ceil(turn / 120), 1.0);
   const double r = std::sqrt(reach);
-  if (r < GridFine || !std::isfinite(f.Fn))
+  if (r < OpenSCADGridFine || !std::isfinite(f.Fn))
   {
     return least;
   }

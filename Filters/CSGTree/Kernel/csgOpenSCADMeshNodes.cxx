@@ -39,7 +39,10 @@ Point3 PointAt(const std::vector<double>& xyz, size_t i)
   return Point3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
 }
 
-/** Whether no point lies outside the plane of any facet (fan triangles of each). */
+/**
+ * Whether every facet is planar and no point lies outside its plane. A warped facet counts as
+ * not convex: its triangulation decides which side it bends to.
+ */
 bool Convex(const Mesh& surface)
 {
   const size_t count = surface.Points.size() / 3;
@@ -47,22 +50,31 @@ bool Convex(const Mesh& surface)
   {
     const int64_t* ids = &surface.FacetVertices[surface.FacetOffsets[f]];
     const int64_t n = surface.FacetOffsets[f + 1] - surface.FacetOffsets[f];
-    for (int64_t k = 1; k + 1 < n; ++k)
+    const Point3 a = PointAt(surface.Points, ids[0]);
+    int64_t k = 1;
+    while (k + 1 < n &&
+      CGAL::collinear(a, PointAt(surface.Points, ids[k]), PointAt(surface.Points, ids[k + 1])))
     {
-      const Point3 a = PointAt(surface.Points, ids[0]), b = PointAt(surface.Points, ids[k]),
-                   c = PointAt(surface.Points, ids[k + 1]);
-      if (CGAL::collinear(a, b, c))
+      ++k;
+    }
+    if (k + 1 >= n)
+    {
+      continue; // no area: bounds nothing
+    }
+    const Point3 b = PointAt(surface.Points, ids[k]), c = PointAt(surface.Points, ids[k + 1]);
+    for (int64_t j = 1; j < n; ++j)
+    {
+      if (CGAL::orientation(a, b, c, PointAt(surface.Points, ids[j])) != CGAL::COPLANAR)
       {
-        continue;
+        return false;
       }
-      for (size_t i = 0; i < count; ++i)
+    }
+    for (size_t i = 0; i < count; ++i)
+    {
+      if (CGAL::orientation(a, b, c, PointAt(surface.Points, i)) == CGAL::POSITIVE)
       {
-        if (CGAL::orientation(a, b, c, PointAt(surface.Points, i)) == CGAL::POSITIVE)
-        {
-          return false;
-        }
+        return false;
       }
-      break; // one plane per (planar) facet
     }
   }
   return true;
@@ -72,12 +84,12 @@ bool Convex(const Mesh& surface)
 bool Surface(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int32_t node,
   Mesh& surface, std::string& error)
 {
-  const std::vector<TessellationOptions> tessellation = OpenSCADTessellations(facets);
   if (scene.Nodes[node].Type == NodeType::Primitive)
   {
     std::vector<int32_t> faceIds;
     const int32_t p = scene.Nodes[node].Primitive;
-    surface = TessellatePrimitive(scene.Primitives[p], tessellation[p], Box(), faceIds);
+    surface =
+      TessellatePrimitive(scene.Primitives[p], OpenSCADTessellation(facets[p]), Box(), faceIds);
     return true;
   }
   std::vector<int32_t> kept;
@@ -85,7 +97,7 @@ bool Surface(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int3
   TreeToMeshOptions options;
   for (const int32_t p : kept)
   {
-    options.PrimitiveTessellation.push_back(tessellation[p]);
+    options.PrimitiveTessellation.push_back(OpenSCADTessellation(facets[p]));
   }
   if (!sub.Finalize(&error))
   {
@@ -222,15 +234,13 @@ std::shared_ptr<const MeshLeaf> Import(const Arguments& args, const std::string&
 bool SolidPoints(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int32_t node,
   std::vector<double>& points, std::string& error)
 {
-  const std::vector<TessellationOptions> tessellation = OpenSCADTessellations(facets);
   if (UnionOfLeaves(scene, node))
   {
-    std::vector<int32_t> faceIds;
     VisitPostOrder(
       scene, node,
       [&](int32_t leaf) {
-        const int32_t p = scene.Nodes[leaf].Primitive;
-        const Mesh m = TessellatePrimitive(scene.Primitives[p], tessellation[p], Box(), faceIds);
+        Mesh m;
+        Surface(scene, facets, leaf, m, error); // a leaf's tessellation cannot fail
         points.insert(points.end(), m.Points.begin(), m.Points.end());
         return true;
       },
@@ -300,9 +310,7 @@ std::shared_ptr<const MeshLeaf> Minkowski(const Scene& scene,
 
 std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)
 {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Point = Kernel::Point_3;
-  std::vector<Point> input;
+  std::vector<Point3> input;
   input.reserve(points.size() / 3);
   for (size_t i = 0; i + 2 < points.size(); i += 3)
   {
@@ -312,12 +320,12 @@ std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)
   {
     return nullptr;
   }
-  CGAL::Surface_mesh<Point> hull;
+  CGAL::Surface_mesh<Point3> hull;
   CGAL::convex_hull_3(input.begin(), input.end(), hull);
   Mesh polygons;
   for (const auto v : hull.vertices())
   {
-    const Point& p = hull.point(v);
+    const Point3& p = hull.point(v);
     polygons.AddPoint(p.x(), p.y(), p.z());
   }
   for (const auto f : hull.faces())

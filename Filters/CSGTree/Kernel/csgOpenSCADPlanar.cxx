@@ -3,6 +3,7 @@
 
 #include "csgPrimitiveTessellation.h"
 #include "csgTessellation.h"
+#include "csgTreeToMesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
@@ -135,12 +136,7 @@ Planar Circle(const Arguments& args, const OpenSCADFacets& facets, const double 
   {
     return shape;
   }
-  TessellationOptions options;
-  options.OpenSCADFragments = true;
-  options.Fn = facets.Fn;
-  options.Fa = facets.Fa;
-  options.Fs = facets.Fs;
-  const int n = CircleSegments(r, options);
+  const int n = CircleSegments(r, OpenSCADTessellation(facets));
   std::vector<Point2>& outline = shape.Outlines.emplace_back();
   for (int k = 0; k < n; ++k)
   {
@@ -273,12 +269,7 @@ Planar Offset(const Planar& shape, const Arguments& args, const OpenSCADFacets& 
   if (r)
   {
     // OpenSCAD: arcs of the circle of radius |r| under the facet controls.
-    TessellationOptions options;
-    options.OpenSCADFragments = true;
-    options.Fn = facets.Fn;
-    options.Fa = facets.Fa;
-    options.Fs = facets.Fs;
-    const int n = CircleSegments(std::fabs(delta), options);
+    const int n = CircleSegments(std::fabs(delta), OpenSCADTessellation(facets));
     offset.ArcTolerance = std::fabs(delta) * scale * (1 - std::cos(Pi / n));
   }
   offset.MiterLimit = 1e6; // OpenSCAD's: delta keeps sharp corners

@@ -195,7 +195,7 @@ int CircleSegments(double radius, const TessellationOptions& o)
 {
   if (o.OpenSCADFragments)
   {
-    if (radius < 1e-8 || !std::isfinite(o.Fn)) // OpenSCAD's GRID_FINE, and its guard
+    if (radius < OpenSCADGridFine || !std::isfinite(o.Fn)) // and OpenSCAD's guard
     {
       return 3;
     }

@@ -24,6 +24,9 @@ struct TessellationOptions
 /** Segments of a circle of radius r under `options`, at least 3. */
 int CircleSegments(double radius, const TessellationOptions& options);
 
+/** OpenSCAD's GRID_FINE: lengths below it count as zero in its fragment rules. */
+constexpr double OpenSCADGridFine = 1e-8;
+
 /**
  * A primitive as a closed, outward-oriented polyhedron in world space, with the ray tracer's
  * face id of every facet (box 0..5 = -x, +x, -y, +y, -z, +z; cylinder and cone 0 side, 1 cap

@@ -3,7 +3,9 @@
 
 #include "csgOpenSCADExtrusion.h"
 #include "csgOpenSCADMeshNodes.h"
+#include "csgOpenSCADModules.h"
 #include "csgOpenSCADPlanar.h"
+#include "csgOpenSCADResize.h"
 #include "csgOpenSCADSolids.h"
 #include "csgOpenSCADSyntax.h"
 
@@ -21,65 +23,6 @@ namespace csg
 namespace
 {
 using namespace openscad;
-
-enum class Module : uint8_t
-{
-  Union,
-  Intersection,
-  Difference,
-  Multmatrix,
-  Color,
-  Sphere,
-  Cube,
-  Cylinder,
-  Polyhedron,
-  Import,
-  Hull,
-  Minkowski,
-  Square,
-  Circle,
-  Polygon,
-  LinearExtrude,
-  RotateExtrude,
-  Offset
-};
-
-/** The supported module, or an error naming the construct. */
-Module Classify(const Token& name)
-{
-  static const std::pair<const char*, Module> known[] = { { "union", Module::Union },
-    { "group", Module::Union }, { "render", Module::Union },
-    { "intersection", Module::Intersection }, { "difference", Module::Difference },
-    { "multmatrix", Module::Multmatrix }, { "color", Module::Color }, { "sphere", Module::Sphere },
-    { "cube", Module::Cube }, { "cylinder", Module::Cylinder },
-    { "polyhedron", Module::Polyhedron }, { "import", Module::Import }, { "hull", Module::Hull },
-    { "minkowski", Module::Minkowski }, { "square", Module::Square }, { "circle", Module::Circle },
-    { "polygon", Module::Polygon }, { "linear_extrude", Module::LinearExtrude },
-    { "rotate_extrude", Module::RotateExtrude }, { "offset", Module::Offset } };
-  for (const auto& [text, module] : known)
-  {
-    if (name.Text == text)
-    {
-      return module;
-    }
-  }
-  // Names that only .scad source uses: the export writes transforms as multmatrix.
-  static const char* const source[] = { "module", "function", "for", "if", "else", "let", "include",
-    "use", "each", "echo", "assert", "intersection_for", "translate", "rotate", "scale", "mirror",
-    "children" };
-  std::string hint =
-    " (supported: union, difference, intersection, group, render, multmatrix, "
-    "color, hull, minkowski, sphere, cube, cylinder, polyhedron, import, square, circle, polygon, "
-    "offset, linear_extrude, rotate_extrude)";
-  for (const char* s : source)
-  {
-    if (name.Text == s)
-    {
-      hint = " (OpenSCAD source: export the CSG tree with `openscad -o model.csg model.scad`)";
-    }
-  }
-  Fail(name.Line, name.Column, "unsupported construct '" + name.Text + "'" + hint);
-}
 
 /** An open instantiation whose children are still being read. */
 struct Frame
@@ -241,7 +184,7 @@ private:
       frame.HasColor |= ColorArgument(args, frame.Color);
     }
     else if (module == Module::LinearExtrude || module == Module::RotateExtrude ||
-      module == Module::Offset)
+      module == Module::Offset || module == Module::Resize)
     {
       frame.Args = args;
       std::copy(frame.Transform, frame.Transform + 12, frame.Placement);
@@ -354,7 +297,23 @@ private:
         result = result == Empty ? child : this->Out.AddOperation(type, result, child);
       }
     }
-    return result;
+    return frame.Op == Module::Resize && result != Empty ? this->Resize(frame, result) : result;
+  }
+
+  /** resize() of the union of its children, read in its own coordinates. */
+  int32_t Resize(const Frame& frame, int32_t child)
+  {
+    std::string error;
+    switch (openscad::Resize(this->Out, this->Facets, child, frame.Args, frame.Placement, error))
+    {
+      case Resized::Placed:
+        return child;
+      case Resized::Flat:
+        return Empty;
+      case Resized::Failed:
+        break;
+    }
+    Fail(frame.Line, frame.Column, "resize: " + error);
   }
 
   /** The 2D shapes of children (shape ids or Empty). */
@@ -380,6 +339,10 @@ private:
     if (frame.Op == Module::Offset)
     {
       shape = Transformed(Offset(shape, frame.Args, FacetControls(frame.Args)), frame.Placement);
+    }
+    else if (frame.Op == Module::Resize)
+    {
+      shape = openscad::Resize(shape, frame.Args, frame.Placement);
     }
     else if (frame.Op == Module::LinearExtrude || frame.Op == Module::RotateExtrude)
     {

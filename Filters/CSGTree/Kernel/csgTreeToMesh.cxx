@@ -316,17 +316,22 @@ TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options
   return result;
 }
 
+TessellationOptions OpenSCADTessellation(const OpenSCADFacets& facets)
+{
+  TessellationOptions own;
+  own.OpenSCADFragments = true;
+  own.Fn = facets.Fn;
+  own.Fa = facets.Fa;
+  own.Fs = facets.Fs;
+  return own;
+}
+
 std::vector<TessellationOptions> OpenSCADTessellations(const std::vector<OpenSCADFacets>& facets)
 {
   std::vector<TessellationOptions> tessellations;
   for (const OpenSCADFacets& f : facets)
   {
-    TessellationOptions own;
-    own.OpenSCADFragments = true;
-    own.Fn = f.Fn;
-    own.Fa = f.Fa;
-    own.Fs = f.Fs;
-    tessellations.push_back(own);
+    tessellations.push_back(OpenSCADTessellation(f));
   }
   return tessellations;
 }

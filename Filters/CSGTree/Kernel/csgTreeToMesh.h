@@ -53,8 +53,11 @@ struct TreeToMeshResult
  */
 TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options);
 
+/** The tessellation of a primitive under OpenSCAD's $fn/$fa/$fs rule. */
+TessellationOptions OpenSCADTessellation(const OpenSCADFacets& facets);
+
 /** TreeToMeshOptions::PrimitiveTessellation from an OpenSCAD file's $fn/$fa/$fs per
- * primitive, under OpenSCAD's rule. */
+ * primitive. */
 std::vector<TessellationOptions> OpenSCADTessellations(const std::vector<OpenSCADFacets>& facets);
 }
 

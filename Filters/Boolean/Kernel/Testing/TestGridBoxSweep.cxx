@@ -7,7 +7,8 @@
 //
 //   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated|exact|rotated-exact]]]
 //
-// Without arguments: fixed regression cases, then 100 cases of 6 boxes on a 4-grid and of 8 on
+// Without arguments: fixed regression cases (the jitter may refuse one the fuzzer found, never
+// answer it wrong), then 100 cases of 6 boxes on a 4-grid and of 8 on
 // a 6-grid, once with the jitter and once with the exact predicates (`exact`).
 //
 // `rotated` turns every box by one rotation with rational entries: the faces stay coplanar
@@ -142,7 +143,23 @@ int Regressions()
       failures += !ExactAndClosed(c.Name, c.Inputs, c.Expression, seed, false, 1e-12, 0, seconds);
     }
   }
-  std::printf("%d of %zu fixed cases not exact and closed\n", failures, 8 * std::size(grid));
+  // Found by csgFuzzBoolean (inputs 4 and 5 the same box): the jitter's result fails its own
+  // check, so it must be refused, never returned; the exact predicates must get it right.
+  const Boxes fuzz = { { 0, 1, 0, 2, 2, 4 }, { 1, 0, 0, 2, 1, 4 }, { 0, 0, 0, 1, 1, 2 },
+    { 0, 1, 0, 1, 2, 4 }, { 0, 0, 0, 1, 1, 4 }, { 0, 0, 0, 1, 1, 4 } };
+  const std::string fuzzExpression =
+    "(((3 ^ (0 ^ 0)) ^ (0 | 3)) ^ (((1 ^ 3) & atleast(5, 0..5)) ^ atleast(1, 0..5)))";
+  int refused = 0;
+  for (uint64_t seed = 0; seed < 8; ++seed)
+  {
+    const csgtest::Answer answer =
+      csgtest::CheckBoxes("fuzz", fuzz, fuzzExpression, seed, false, ExactMode, 1e-12, 0, seconds);
+    refused += !ExactMode && answer == csgtest::Answer::Refused;
+    failures += answer != csgtest::Answer::Exact;
+  }
+  std::printf("%d of %zu fixed cases not exact and closed, %d of them refused by the jitter\n",
+    failures, 8 * (std::size(grid) + 1), refused);
+  failures -= refused;
   return failures;
 }
 }

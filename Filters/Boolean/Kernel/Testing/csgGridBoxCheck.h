@@ -21,13 +21,21 @@ namespace csgtest
 {
 using Boxes = std::vector<std::array<int, 6>>;
 
+/** How a kernel answered: right, refused with a message (its self-check failed), or wrong. */
+enum class Answer
+{
+  Exact,
+  Refused,
+  Wrong
+};
+
 /**
- * Whether the boolean `expression` of the boxes (integer corners; `rotated`: all turned by
- * one rotation with rational entries), computed with the exact predicates or the jitter, is
- * exact: its volume within max(absolute, relative x cells) of the unit cells inside, and
- * closed; says why not under `name`.
+ * How the boolean `expression` of the boxes (integer corners; `rotated`: all turned by one
+ * rotation with rational entries), computed with the exact predicates or the jitter, came out:
+ * Exact when its volume is within max(absolute, relative x cells) of the unit cells inside and
+ * it is closed; prints why not under `name`.
  */
-inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
+inline Answer CheckBoxes(const std::string& name, const Boxes& corners,
   const std::string& expression, uint64_t seed, bool rotated, bool exact, double absolute,
   double relative, double& seconds)
 {
@@ -86,13 +94,23 @@ inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
   if (r.Ok && r.Statistics.Errors == 0 && unmatched == 0 && flat == 0 &&
     std::fabs(volume - cells) <= std::max(absolute, relative * cells))
   {
-    return true;
+    return Answer::Exact;
   }
   std::printf("%s seed %llu %-20s volume %.12g of %g, %lld unmatched edges, %lld without area, "
               "%lld errors %s\n",
     name.c_str(), (unsigned long long)seed, expression.c_str(), volume, cells, (long long)unmatched,
     (long long)flat, (long long)r.Statistics.Errors, r.ErrorMessage.c_str());
-  return false;
+  std::fflush(stdout); // before a fuzz target aborts
+  return !r.Ok && !r.ErrorMessage.empty() ? Answer::Refused : Answer::Wrong;
+}
+
+/** Whether CheckBoxes gives Exact. */
+inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
+  const std::string& expression, uint64_t seed, bool rotated, bool exact, double absolute,
+  double relative, double& seconds)
+{
+  return CheckBoxes(name, corners, expression, seed, rotated, exact, absolute, relative, seconds) ==
+    Answer::Exact;
 }
 
 }

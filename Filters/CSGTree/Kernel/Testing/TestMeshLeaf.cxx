@@ -164,6 +164,13 @@ int main()
   csgtest::CheckOpenSCADRefused("minkowski of a notched cube",
     "minkowski() { difference() { cube(2); cube(1); } sphere(1); }",
     "line 1, column 1: minkowski: child 1 is not convex");
+  // A cube whose top corner (1, 1) is lowered: its top quad is warped, convex or not by the
+  // diagonal its triangulation takes, so it is not taken as convex.
+  csgtest::CheckOpenSCADRefused("minkowski of a warped polyhedron",
+    "minkowski() { polyhedron(points = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], "
+    "[1, 0, 1], [1, 1, 0.5], [0, 1, 1]], faces = [[0, 1, 2, 3], [5, 4, 7, 6], [0, 4, 5, 1], "
+    "[1, 5, 6, 2], [3, 2, 6, 7], [0, 3, 7, 4]]); cube(1); }",
+    "line 1, column 1: minkowski: child 1 is not convex");
   csgtest::CheckOpenSCADRefused("open polyhedron",
     "polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2], "
     "[0, 3, 1], [0, 2, 3]]);",

@@ -287,7 +287,7 @@ void ExpectError(const std::string& text, int line, int column, const char* what
 void TestErrors()
 {
   // Each unsupported construct, inside a valid tree, named at its own line and column.
-  const char* unsupported[] = { "surface", "text", "projection", "resize", "translate", "module",
+  const char* unsupported[] = { "surface", "text", "projection", "translate", "module",
     "frobnicate" };
   for (const char* name : unsupported)
   {
@@ -296,7 +296,7 @@ void TestErrors()
       (std::string("unsupported construct '") + name + "'").c_str());
   }
   ExpectError(
-    "difference() {\n  cube(1);\n  %  resize([1, 1, 1]) { cube(1); }\n}", 3, 6, "'resize'");
+    "difference() {\n  cube(1);\n  %  projection() { cube(1); }\n}", 3, 6, "'projection'");
 
   // Malformed syntax.
   ExpectError("cube(1)\nsphere(1);", 2, 1, "expected ';'");
