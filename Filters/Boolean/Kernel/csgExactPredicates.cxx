@@ -233,6 +233,43 @@ void ExactHomogeneous(const ImplicitPoint& x, Int512 (&h)[4])
 }
 }
 
+bool Collinear(const ImplicitPoint& a, const ImplicitPoint& b, const ImplicitPoint& c)
+{
+  // Rank 2 at most: every 3 x 3 minor of the rows (x, y, z, w) is zero. Products of three
+  // coordinates outgrow 512 bits, so the minors are taken in unbounded integers.
+  using Big = boost::multiprecision::cpp_int;
+  const ImplicitPoint* const points[3] = { &a, &b, &c };
+  Big rows[3][4];
+  for (int i = 0; i < 3; ++i)
+  {
+    Int512 h[4];
+    ExactHomogeneous(*points[i], h);
+    for (int j = 0; j < 4; ++j)
+    {
+      rows[i][j] = Big(h[j]);
+    }
+  }
+  for (int skip = 0; skip < 4; ++skip)
+  {
+    Big m[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0, k = 0; j < 4; ++j)
+      {
+        if (j != skip)
+        {
+          m[i][k++] = rows[i][j];
+        }
+      }
+    }
+    if (Det3(m) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 PredicateCounts& ThreadPredicateCounts()
 {
   return counts;

@@ -387,11 +387,38 @@ private:
     return Sign(u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
   }
 
+  /**
+   * Whether a, b, c are exactly on one line before rounding: the output positions are within
+   * half a lattice unit of the exact points, so a cross product of their differences beyond
+   * what that moves settles it; else the vertices' definitions decide.
+   */
+  bool CollinearBeforeRounding(int32_t a, int32_t b, int32_t c) const
+  {
+    Int128 u[3], v[3];
+    this->Differences(a, b, c, u, v);
+    const auto magnitude = [](Int128 x) { return x < 0 ? -x : x; };
+    const Int128 reach = 2 * std::max({ magnitude(u[0]), magnitude(u[1]), magnitude(u[2]) }) +
+      2 * std::max({ magnitude(v[0]), magnitude(v[1]), magnitude(v[2]) }) + 2;
+    for (int i = 0; i < 3; ++i)
+    {
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      if (magnitude(u[j] * v[k] - u[k] * v[j]) > reach)
+      {
+        return false;
+      }
+    }
+    return Collinear(ExactVertex(this->T, this->Vertices[a]),
+      ExactVertex(this->T, this->Vertices[b]), ExactVertex(this->T, this->Vertices[c]));
+  }
+
   void CutFins(FacetOutput& out)
   {
+    // A tip on one line with its neighbours after rounding, or already before it (a sliver
+    // the perturbation opened along another facet's plane).
     auto fin = [&](int32_t a, int32_t b, int32_t c) {
       bool collinear;
-      return this->Straight(a, b, c, collinear) < 0 && collinear;
+      return this->Straight(a, b, c, collinear) < 0 &&
+        (collinear || this->CollinearBeforeRounding(a, b, c));
     };
     std::vector<int32_t> offsets{ 0 }, points;
     for (size_t l = 0; l + 1 < this->LoopOffsets.size(); ++l)
@@ -448,8 +475,10 @@ private:
     }
     auto inside = [&](int32_t v, int32_t x, int32_t y) {
       bool collinear;
-      // x -> v -> y goes straight on: v between them on their line.
-      return v != x && v != y && this->Straight(x, v, y, collinear) > 0 && collinear;
+      // x -> v -> y goes straight on: v between them on their line, after rounding or
+      // already before it.
+      return v != x && v != y && this->Straight(x, v, y, collinear) > 0 &&
+        (collinear || this->CollinearBeforeRounding(x, v, y));
     };
     bool changed = false;
     for (bool again = true; again;)
@@ -555,9 +584,10 @@ private:
     if (tessellated && !this->Same.empty() &&
       !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
     {
-      // Exact mode: loops of no area in part (a fin flattened onto a line) give fewer
-      // triangles; kept as the polygons they are, and counted, never dropped.
-      ++out.Collapsed;
+      // Exact mode: loops of no area in part that no fin or touch above explains give fewer
+      // triangles. As polygons they would not be simple, which consumers triangulate wrong:
+      // an inconsistency, so that the result fails its check.
+      ++out.Errors;
       this->AddLoops(out);
       return;
     }

@@ -80,7 +80,15 @@ bool Convex(const Mesh& surface)
   return true;
 }
 
-/** The surface of the solid at `node`: a leaf's tessellation, else its exact mesh. */
+/** Whether only unions lie between `node` and its leaves. */
+bool UnionOfLeaves(const Scene& scene, int32_t node)
+{
+  return VisitPostOrder(
+    scene, node, [](int32_t) { return true; },
+    [&](int32_t n) { return scene.Nodes[n].Type == NodeType::Union; });
+}
+}
+
 bool Surface(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int32_t node,
   Mesh& surface, std::string& error)
 {
@@ -112,15 +120,6 @@ bool Surface(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int3
   }
   surface = std::move(r.Surface);
   return true;
-}
-
-/** Whether only unions lie between `node` and its leaves. */
-bool UnionOfLeaves(const Scene& scene, int32_t node)
-{
-  return VisitPostOrder(
-    scene, node, [](int32_t) { return true; },
-    [&](int32_t n) { return scene.Nodes[n].Type == NodeType::Union; });
-}
 }
 
 std::shared_ptr<const MeshLeaf> Polyhedron(

@@ -36,6 +36,14 @@ std::shared_ptr<const MeshLeaf> Import(const Arguments& args, const std::string&
   const double transform[12], int line, int column);
 
 /**
+ * The surface of the solid at `node` of `scene` in world space: a leaf's tessellation under
+ * OpenSCAD's rule (`facets` per primitive), else the subtree's exact mesh (CSG -> mesh).
+ * False, with the boolean's error, when that mesh fails.
+ */
+bool Surface(const Scene& scene, const std::vector<OpenSCADFacets>& facets, int32_t node,
+  Mesh& surface, std::string& error);
+
+/**
  * The points of the solid at `node` of `scene` in world space, tessellated under OpenSCAD's
  * rule (`facets` per primitive): the leaves' own points below unions, else the vertices of
  * the subtree's exact mesh (CSG -> mesh), appended to `points`. What hull() of the subtree

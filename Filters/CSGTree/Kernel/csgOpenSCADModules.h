@@ -31,7 +31,8 @@ enum class Module : uint8_t
   LinearExtrude,
   RotateExtrude,
   Offset,
-  Resize
+  Resize,
+  Projection
 };
 
 /** The module a name instantiates; fails naming the construct when it is not supported (with

@@ -255,6 +255,86 @@ Planar ConvexHull2(const std::vector<const Planar*>& children)
   return shape;
 }
 
+Planar MinkowskiSum2(const std::vector<const Planar*>& children)
+{
+  if (children.empty())
+  {
+    return Planar();
+  }
+  // One scale for all: the sums' coordinates stay well inside Clipper's range.
+  const double scale = ClipperScale(children);
+  ClipperLib::Paths sum = ToClipper(*children[0], scale);
+  for (size_t i = 1; i < children.size(); ++i)
+  {
+    const ClipperLib::Paths next = ToClipper(*children[i], scale);
+    ClipperLib::Paths terms;
+    for (const auto& b : next)
+    {
+      for (const auto& a : sum)
+      {
+        ClipperLib::Paths convolved;
+        ClipperLib::MinkowskiSum(a, b, convolved, true);
+        terms.insert(terms.end(), convolved.begin(), convolved.end());
+      }
+    }
+    auto fill = [&](const ClipperLib::Paths& moved, const ClipperLib::Paths& by) {
+      for (const auto& outer : by)
+      {
+        if (outer.empty() || !ClipperLib::Orientation(outer))
+        {
+          continue; // holes move nothing
+        }
+        for (const auto& path : moved)
+        {
+          terms.push_back(path);
+          for (auto& p : terms.back())
+          {
+            p.X += outer[0].X;
+            p.Y += outer[0].Y;
+          }
+        }
+      }
+    };
+    fill(sum, next);
+    fill(next, sum);
+    ClipperLib::Clipper clipper;
+    clipper.AddPaths(terms, ClipperLib::ptSubject, true);
+    sum.clear();
+    clipper.Execute(ClipperLib::ctUnion, sum, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  }
+  return FromClipper(sum, scale);
+}
+
+Planar UnionOfPolygons(const std::vector<std::vector<Point2>>& polygons)
+{
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  Planar turned;
+  for (const auto& polygon : polygons)
+  {
+    if (polygon.size() < 3)
+    {
+      continue;
+    }
+    // A simple polygon turns at its lowest-leftmost point as it runs, strictly.
+    const size_t n = polygon.size();
+    const size_t m =
+      static_cast<size_t>(std::min_element(polygon.begin(), polygon.end()) - polygon.begin());
+    const Point2 &a = polygon[(m + n - 1) % n], &b = polygon[m], &c = polygon[(m + 1) % n];
+    const CGAL::Orientation turn =
+      CGAL::orientation(Point(a[0], a[1]), Point(b[0], b[1]), Point(c[0], c[1]));
+    if (turn == CGAL::COLLINEAR)
+    {
+      continue; // seen edge-on: it bounds nothing
+    }
+    turned.Outlines.push_back(polygon);
+    if (turn == CGAL::CLOCKWISE)
+    {
+      std::reverse(turned.Outlines.back().begin(), turned.Outlines.back().end());
+    }
+  }
+  return Sanitize(turned, ClipperLib::pftNonZero);
+}
+
 Planar Offset(const Planar& shape, const Arguments& args, const OpenSCADFacets& facets)
 {
   const Value* r = args.Get("r", 0);

@@ -46,6 +46,18 @@ Planar Combine(PlanarOperation operation, const std::vector<const Planar*>& chil
 /** hull() of 2D children: the convex polygon around their points (CGAL's convex_hull_2). */
 Planar ConvexHull2(const std::vector<const Planar*>& children);
 
+/**
+ * minkowski() of 2D children as OpenSCAD's applyMinkowski computes it: every outline of the sum
+ * so far convolved with every outline of the next child (Clipper's MinkowskiSum), the insides
+ * filled with copies of each moved to a corner of every outer outline of the other, all united.
+ */
+Planar MinkowskiSum2(const std::vector<const Planar*>& children);
+
+/** The union of polygons in the plane (facets projected onto z = 0), each counted
+ * counter-clockwise whichever way it runs, its turn decided exactly; polygons seen edge-on
+ * bound nothing. */
+Planar UnionOfPolygons(const std::vector<std::vector<Point2>>& polygons);
+
 /** offset(r | delta, chamfer) with OpenSCAD's meaning: round joins for r (arcs by the facet
  * controls), mitred or chamfered ones for delta. */
 Planar Offset(const Planar& shape, const Arguments& args, const OpenSCADFacets& facets);

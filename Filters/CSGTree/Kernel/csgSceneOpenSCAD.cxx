@@ -5,6 +5,7 @@
 #include "csgOpenSCADMeshNodes.h"
 #include "csgOpenSCADModules.h"
 #include "csgOpenSCADPlanar.h"
+#include "csgOpenSCADProjection.h"
 #include "csgOpenSCADResize.h"
 #include "csgOpenSCADSolids.h"
 #include "csgOpenSCADSyntax.h"
@@ -184,7 +185,7 @@ private:
       frame.HasColor |= ColorArgument(args, frame.Color);
     }
     else if (module == Module::LinearExtrude || module == Module::RotateExtrude ||
-      module == Module::Offset || module == Module::Resize)
+      module == Module::Offset || module == Module::Resize || module == Module::Projection)
     {
       frame.Args = args;
       std::copy(frame.Transform, frame.Transform + 12, frame.Placement);
@@ -253,7 +254,8 @@ private:
     const auto first = std::find_if(
       frame.Children.begin(), frame.Children.end(), [](int32_t c) { return c != Empty; });
     const bool planar = frame.Op == Module::LinearExtrude || frame.Op == Module::RotateExtrude ||
-      frame.Op == Module::Offset || (first != frame.Children.end() && IsShape(*first));
+      frame.Op == Module::Offset ||
+      (frame.Op != Module::Projection && first != frame.Children.end() && IsShape(*first));
     std::vector<int32_t> c;
     std::transform(frame.Children.begin(), frame.Children.end(), std::back_inserter(c),
       [planar](int32_t child) { return IsShape(child) == planar ? child : Empty; });
@@ -264,6 +266,10 @@ private:
     if (frame.Op == Module::Minkowski)
     {
       return this->Minkowski(frame, c, planar);
+    }
+    if (frame.Op == Module::Projection)
+    {
+      return this->Projection(frame, c);
     }
     if (planar)
     {
@@ -298,6 +304,32 @@ private:
       }
     }
     return frame.Op == Module::Resize && result != Empty ? this->Resize(frame, result) : result;
+  }
+
+  /** projection() of the union of its solid children, read in its own coordinates. */
+  int32_t Projection(const Frame& frame, const std::vector<int32_t>& children)
+  {
+    Frame all = frame;
+    all.Op = Module::Union;
+    all.Children = children;
+    const int32_t solid = this->Fold(all);
+    if (solid == Empty)
+    {
+      return Empty;
+    }
+    const Value* cut = frame.Args.Get("cut");
+    if (cut && cut->Type != Value::Kind::Bool && cut->Type != Value::Kind::Number)
+    {
+      frame.Args.Wrong(*cut, "cut", "true or false");
+    }
+    openscad::Planar shape;
+    std::string error;
+    if (!openscad::Projection(
+          this->Out, this->Facets, solid, cut && cut->Number != 0, shape, error))
+    {
+      Fail(frame.Line, frame.Column, "projection: " + error);
+    }
+    return this->AddShape(Transformed(shape, frame.Placement));
   }
 
   /** resize() of the union of its children, read in its own coordinates. */
@@ -379,7 +411,7 @@ private:
     }
     if (planar)
     {
-      Fail(frame.Line, frame.Column, "minkowski of 2D shapes is not supported yet");
+      return this->AddShape(MinkowskiSum2(this->ShapesOf(solids)));
     }
     std::string error;
     auto sum = openscad::Minkowski(this->Out, this->Facets, solids, error);

@@ -6,12 +6,92 @@
 #include "csgOpenSCADCheck.h"
 #include "csgTestCheck.h"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
+
+using Point = std::array<double, 2>;
+
+double Area(const std::vector<Point>& p)
+{
+  double twice = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+  {
+    const Point &a = p[i], &b = p[(i + 1) % p.size()];
+    twice += a[0] * b[1] - a[1] * b[0];
+  }
+  return twice / 2;
+}
+
+/** The convex polygon `subject` clipped by the convex, counter-clockwise `clip`
+ * (Sutherland-Hodgman). */
+std::vector<Point> Clip(std::vector<Point> subject, const std::vector<Point>& clip)
+{
+  for (size_t e = 0; e < clip.size(); ++e)
+  {
+    const Point &a = clip[e], &b = clip[(e + 1) % clip.size()];
+    auto side = [&](const Point& p) {
+      return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+    };
+    std::vector<Point> kept;
+    for (size_t i = 0; i < subject.size(); ++i)
+    {
+      const Point &p = subject[i], &q = subject[(i + 1) % subject.size()];
+      const double sp = side(p), sq = side(q);
+      if (sp >= 0)
+      {
+        kept.push_back(p);
+      }
+      if ((sp >= 0) != (sq >= 0))
+      {
+        const double t = sp / (sp - sq);
+        kept.push_back({ p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]) });
+      }
+    }
+    subject = std::move(kept);
+  }
+  return subject;
+}
+
+std::string PolygonText(const std::vector<Point>& points)
+{
+  std::string text = "polygon(points = [";
+  char number[64];
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    std::snprintf(
+      number, sizeof(number), "%s[%.17g, %.17g]", i ? ", " : "", points[i][0], points[i][1]);
+    text += number;
+  }
+  return text + "]);";
+}
+
+/**
+ * Two prisms of one height whose top facets are coplanar: a wall of the second crosses the
+ * first, so where its top edge runs inside the first it lies in the first's top facet, and
+ * the symbolic perturbation opens a sliver there that has no area once exact. Every output
+ * facet must be a triangle (no loop with a fin left for a consumer to mis-triangulate) and
+ * the volume twice the footprints' union.
+ */
+void CheckCoplanarTops()
+{
+  const double c = std::cos(Pi / 4), r = 0.5;
+  const std::vector<Point> rounded = { { 2.5, -2 }, { 2.5, 2 }, { 2 + r * c, 2 + r * c },
+    { 2, 2.5 }, { -2, 2.5 }, { -2 - r * c, 2 + r * c }, { -2.5, 2 }, { -2.5, -2 },
+    { -2 - r * c, -2 - r * c }, { -2, -2.5 }, { 2, -2.5 }, { 2 + r * c, -2 - r * c } };
+  const std::vector<Point> segment = { { 3, 0 }, { 4, 0 }, { 4 * c, 4 * c }, { 3 * c, 3 * c } };
+  const double expected = 2 * (Area(rounded) + Area(segment) - Area(Clip(segment, rounded)));
+  csgtest::CheckOpenSCADVolume("prisms with coplanar tops",
+    "linear_extrude(height = 2) " + PolygonText(rounded) + " linear_extrude(height = 2) " +
+      PolygonText(segment),
+    expected);
+}
 
 std::string Translate(double x, double y, double z, const std::string& child)
 {
@@ -22,6 +102,7 @@ std::string Translate(double x, double y, double z, const std::string& child)
 
 int main()
 {
+  CheckCoplanarTops();
   csgtest::CheckOpenSCADVolume(
     "square", "linear_extrude(height = 2) square(size = [3, 1.5]);", 9, 0, 2);
   csgtest::CheckOpenSCADVolume("centred frame",
@@ -89,5 +170,18 @@ int main()
     "linear_extrude(height = 1, twist = 1e9) square(1);", "slices (at most 65536)");
   csgtest::CheckOpenSCADRefused("a circle of a billion segments",
     "linear_extrude(height = 1) circle(r = 1, $fn = 1e9);", "'$fn' must be at most 4096");
+  // 2D minkowski(), as OpenSCAD's applyMinkowski: of convex shapes the areas add their mixed
+  // area (twice the edges' lengths times the other's support), e.g. 2 x 1 and the $fn = 4
+  // diamond of radius 1: 2 + 2 (2 + 1) + 2; a hole shrinks by the other shape.
+  csgtest::CheckOpenSCADVolume("2D minkowski of squares",
+    "linear_extrude(height = 1) minkowski() { square(2); square(1); }", 9);
+  csgtest::CheckOpenSCADVolume("2D minkowski with a diamond",
+    "linear_extrude(height = 1) minkowski() { square([2, 1]); circle(r = 1, $fn = 4); }", 10);
+  csgtest::CheckOpenSCADVolume("2D minkowski of a frame",
+    "linear_extrude(height = 1) minkowski() { difference() { square(10); " +
+      Translate(3, 3, 0, "square(4);") + " } circle(r = 1, $fn = 4); }",
+    100 + 40 + 2 - 2 * 2);
+  csgtest::CheckOpenSCADVolume("2D minkowski of three",
+    "linear_extrude(height = 2) minkowski() { square(1); square(1); square(1); }", 18);
   return csgtest::Finish("TestOpenSCADExtrusion");
 }
