@@ -11,6 +11,10 @@ pkg_check_modules(polyclipping REQUIRED IMPORTED_TARGET polyclipping)
 # csgTreeToMesh runs the n-ary boolean kernel on the tessellated leaves.
 target_link_libraries(csgTreeKernel PUBLIC csgKernel PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL
   PkgConfig::polyclipping)
+# minkowski() of non-convex solids decomposes them with CGAL's Nef polyhedra, whose hash maps
+# GCC's -O3 flags as maybe uninitialized: a false positive inside CGAL's headers.
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/csgOpenSCADMinkowski.cxx" PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

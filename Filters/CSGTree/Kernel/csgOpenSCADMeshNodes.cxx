@@ -34,52 +34,6 @@ const std::vector<Value>& Items(
 
 using Point3 = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
 
-Point3 PointAt(const std::vector<double>& xyz, size_t i)
-{
-  return Point3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-}
-
-/**
- * Whether every facet is planar and no point lies outside its plane. A warped facet counts as
- * not convex: its triangulation decides which side it bends to.
- */
-bool Convex(const Mesh& surface)
-{
-  const size_t count = surface.Points.size() / 3;
-  for (int64_t f = 0; f < surface.GetNumberOfFacets(); ++f)
-  {
-    const int64_t* ids = &surface.FacetVertices[surface.FacetOffsets[f]];
-    const int64_t n = surface.FacetOffsets[f + 1] - surface.FacetOffsets[f];
-    const Point3 a = PointAt(surface.Points, ids[0]);
-    int64_t k = 1;
-    while (k + 1 < n &&
-      CGAL::collinear(a, PointAt(surface.Points, ids[k]), PointAt(surface.Points, ids[k + 1])))
-    {
-      ++k;
-    }
-    if (k + 1 >= n)
-    {
-      continue; // no area: bounds nothing
-    }
-    const Point3 b = PointAt(surface.Points, ids[k]), c = PointAt(surface.Points, ids[k + 1]);
-    for (int64_t j = 1; j < n; ++j)
-    {
-      if (CGAL::orientation(a, b, c, PointAt(surface.Points, ids[j])) != CGAL::COPLANAR)
-      {
-        return false;
-      }
-    }
-    for (size_t i = 0; i < count; ++i)
-    {
-      if (CGAL::orientation(a, b, c, PointAt(surface.Points, i)) == CGAL::POSITIVE)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
 /** Whether only unions lie between `node` and its leaves. */
 bool UnionOfLeaves(const Scene& scene, int32_t node)
 {
@@ -253,58 +207,6 @@ bool SolidPoints(const Scene& scene, const std::vector<OpenSCADFacets>& facets, 
   }
   points.insert(points.end(), surface.Points.begin(), surface.Points.end());
   return true;
-}
-
-std::shared_ptr<const MeshLeaf> Minkowski(const Scene& scene,
-  const std::vector<OpenSCADFacets>& facets, const std::vector<int32_t>& children,
-  std::string& error)
-{
-  std::vector<double> sum;
-  for (size_t k = 0; k < children.size(); ++k)
-  {
-    Mesh surface;
-    if (!Surface(scene, facets, children[k], surface, error))
-    {
-      return nullptr;
-    }
-    // Sphere, cube and cylinder are convex by construction, even where rounding moved their
-    // facets' points off a common plane; anything else is checked.
-    const Node& node = scene.Nodes[children[k]];
-    const bool analytic = node.Type == NodeType::Primitive &&
-      scene.Primitives[node.Primitive].Type != PrimitiveType::Mesh;
-    if (!analytic && !Convex(surface))
-    {
-      error = "child " + std::to_string(k + 1) +
-        " is not convex (only sums of convex solids are supported yet)";
-      return nullptr;
-    }
-    if (sum.empty())
-    {
-      sum = std::move(surface.Points);
-      continue;
-    }
-    // The sum's points: its hull's vertices plus each point of the child.
-    const auto hull = ConvexHull(sum);
-    if (!hull)
-    {
-      return nullptr;
-    }
-    const std::vector<double>& corners = hull->Polygons().Points;
-    std::vector<double> next;
-    next.reserve(corners.size() * surface.Points.size() / 3);
-    for (size_t i = 0; i < corners.size(); i += 3)
-    {
-      for (size_t j = 0; j < surface.Points.size(); j += 3)
-      {
-        for (int a = 0; a < 3; ++a)
-        {
-          next.push_back(corners[i + a] + surface.Points[j + a]);
-        }
-      }
-    }
-    sum = std::move(next);
-  }
-  return ConvexHull(sum);
 }
 
 std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)

@@ -53,16 +53,6 @@ bool SolidPoints(const Scene& scene, const std::vector<OpenSCADFacets>& facets, 
   std::vector<double>& points, std::string& error);
 
 /**
- * minkowski() of solid children as OpenSCAD computes it for convex ones: the hull of the sums
- * of their points, folded child by child. Null with `error` naming the child when one is not
- * convex (sphere, cube, cylinder by construction; else the exact orientation of its points
- * against each facet's plane); null without an error when the sum spans no volume.
- */
-std::shared_ptr<const MeshLeaf> Minkowski(const Scene& scene,
-  const std::vector<OpenSCADFacets>& facets, const std::vector<int32_t>& children,
-  std::string& error);
-
-/**
  * The convex hull of `points` (x y z ...) with CGAL's convex_hull_3, exact predicates; null
  * when they span no volume (OpenSCAD's hull of flat or no points renders nothing).
  */

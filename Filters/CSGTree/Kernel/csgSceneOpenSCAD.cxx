@@ -3,6 +3,7 @@
 
 #include "csgOpenSCADExtrusion.h"
 #include "csgOpenSCADMeshNodes.h"
+#include "csgOpenSCADMinkowski.h"
 #include "csgOpenSCADModules.h"
 #include "csgOpenSCADPlanar.h"
 #include "csgOpenSCADProjection.h"

@@ -161,16 +161,30 @@ int main()
     "minkowski of boxes", "minkowski() { cube(2); cube([1, 2, 3]); }", 3 * 4 * 5);
   csgtest::CheckOpenSCADVolume("minkowski of a box and a sphere",
     "minkowski() { cube([2, 1, 1]); sphere(r = 1, $fn = 4); }", 9 + 6 * std::sqrt(2.0));
-  csgtest::CheckOpenSCADRefused("minkowski of a notched cube",
-    "minkowski() { difference() { cube(2); cube(1); } sphere(1); }",
-    "line 1, column 1: minkowski: child 1 is not convex");
-  // A cube whose top corner (1, 1) is lowered: its top quad is warped, convex or not by the
-  // diagonal its triangulation takes, so it is not taken as convex.
-  csgtest::CheckOpenSCADRefused("minkowski of a warped polyhedron",
+  // Of non-convex solids, through their convex pieces: the notch at the origin stays a unit
+  // cube, since every point of the notched cube has a coordinate of 1 at least; an L of two
+  // boxes grows by a unit cube into an L of area 12, 2 high; a cavity shrinks by the other
+  // solid (4.5^3 minus 1.5^3).
+  csgtest::CheckOpenSCADVolume("minkowski of a notched cube",
+    "minkowski() { difference() { cube(2); cube(1); } cube(0.5); }", 2.5 * 2.5 * 2.5 - 1);
+  csgtest::CheckOpenSCADVolume("minkowski of an L",
+    "minkowski() { union() { cube([3, 1, 1]); cube([1, 3, 1]); } cube(1); }", 24);
+  csgtest::CheckOpenSCADVolume("minkowski with a child that meshes empty",
+    "minkowski() { intersection() { cube(1); multmatrix([[1, 0, 0, 3], [0, 1, 0, 0], [0, 0, 1, "
+    "0], [0, 0, 0, 1]]) cube(1); } cube(1); }",
+    1);
+  csgtest::CheckOpenSCADVolume("minkowski of a hollow cube",
+    "minkowski() { difference() { cube(4, center = true); cube(2, center = true); } cube(0.5, "
+    "center = true); }",
+    4.5 * 4.5 * 4.5 - 1.5 * 1.5 * 1.5);
+  // A unit cube whose top corner (1, 1) is lowered by a half: its top quad is warped, so not
+  // taken as convex, and goes through the convex pieces of its triangles (along the ridge
+  // from (1, 0) to (0, 1), as OpenSCAD's): the corner cut off, 1/12, stays as it is in the sum.
+  csgtest::CheckOpenSCADVolume("minkowski of a warped polyhedron",
     "minkowski() { polyhedron(points = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], "
     "[1, 0, 1], [1, 1, 0.5], [0, 1, 1]], faces = [[0, 1, 2, 3], [5, 4, 7, 6], [0, 4, 5, 1], "
     "[1, 5, 6, 2], [3, 2, 6, 7], [0, 3, 7, 4]]); cube(1); }",
-    "line 1, column 1: minkowski: child 1 is not convex");
+    8 - 1.0 / 12);
   csgtest::CheckOpenSCADRefused("open polyhedron",
     "polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2], "
     "[0, 3, 1], [0, 2, 3]]);",
