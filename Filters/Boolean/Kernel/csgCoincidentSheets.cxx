@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgCoincidentSheets.h"
 
+#include "csgSheetCrossings.h"
 #include "csgTessellation.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <unordered_map>
 
 #include <tbb/parallel_sort.h>
 
@@ -148,7 +151,8 @@ std::vector<Walk> ExcessWalks(const OutputPolygons& p)
 }
 }
 
-bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
+bool CancelCoincidentSheets(
+  const Topology& t, OutputPolygons& polygons, const OutputVertexOf& vertexOf)
 {
   // Planes of the input facets the output keeps, in canonical form, sorted to find equal ones.
   std::vector<PlaneKey> keys;
@@ -270,7 +274,7 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
     {
       continue;
     }
-    if (Area(polygons, k) <= tinyArea)
+    if (!vertexOf && Area(polygons, k) <= tinyArea)
     {
       flat[group].push_back(k);
       continue;
@@ -281,31 +285,55 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   }
 
   Tessellator tessellator;
-  std::vector<uint8_t> removed(count, 0);
+  std::vector<uint8_t> removed(count, 0), repeated(count, 0);
   OutputPolygons added;
   bool changed = false;
+  if (vertexOf)
+  {
+    std::vector<std::vector<int64_t>> overlaid(groupNormal.size());
+    for (size_t g = 0; g < groupNormal.size(); ++g)
+    {
+      if (positive[g] && negative[g])
+      {
+        overlaid[g] = members[g];
+      }
+    }
+    repeated = SplitSheetCrossings(t, overlaid, vertexOf, polygons);
+    changed = std::find(repeated.begin(), repeated.end(), 1) != repeated.end();
+  }
   for (size_t g = 0; g < groupNormal.size(); ++g)
   {
     if (!positive[g] || !negative[g])
     {
       continue; // one orientation only: nothing can cancel
     }
-    // Loops over local point ids; each polygon winds +1 or -1 around the plane's normal.
+    // Loops over local point ids, each winding +1 or -1 around the plane's normal: the
+    // polygons, or in exact mode the walks of their edges that do not cancel.
+    std::vector<std::vector<int64_t>> sheets;
+    if (vertexOf)
+    {
+      sheets = SheetBoundary(polygons, members[g]);
+    }
+    for (int64_t k : vertexOf ? std::vector<int64_t>() : members[g])
+    {
+      sheets.emplace_back(
+        polygons.Ids.begin() + polygons.Offsets[k], polygons.Ids.begin() + polygons.Offsets[k + 1]);
+    }
     std::vector<Vec3> local;
     std::vector<int64_t> global;
+    std::unordered_map<int64_t, int32_t> localId;
     std::vector<int32_t> loopOffsets{ 0 }, loopPoints;
-    for (int64_t k : members[g])
+    for (const std::vector<int64_t>& sheet : sheets)
     {
-      for (int64_t c = polygons.Offsets[k]; c < polygons.Offsets[k + 1]; ++c)
+      for (int64_t id : sheet)
       {
-        const auto found = std::find(global.begin(), global.end(), polygons.Ids[c]);
-        if (found == global.end())
+        const auto found = localId.emplace(id, static_cast<int32_t>(global.size()));
+        if (found.second)
         {
-          global.push_back(polygons.Ids[c]);
-          local.push_back(Point(polygons, polygons.Ids[c]));
+          global.push_back(id);
+          local.push_back(Point(polygons, id));
         }
-        loopPoints.push_back(static_cast<int32_t>(
-          std::find(global.begin(), global.end(), polygons.Ids[c]) - global.begin()));
+        loopPoints.push_back(found.first->second);
       }
       loopOffsets.push_back(static_cast<int32_t>(loopPoints.size()));
     }
@@ -320,6 +348,8 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
       const int32_t firstCreated = static_cast<int32_t>(all.size());
       failed = !tessellator.Overlay(loopOffsets, loopPoints, local.data(), normal, side == 1,
         firstCreated, created, boundaryOffsets, boundaryPoints);
+      // Exact mode: the sheets meet at common points only; a point of GLU's own is no exact one.
+      failed = failed || (vertexOf && !created.empty());
       all.insert(all.end(), created.begin(), created.end());
       // A crossing of two triangulations' diagonals is no corner of the region: drop it, or it
       // would split an edge that the neighbouring facets do not split. GLU places some such
@@ -409,7 +439,14 @@ bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons)
   kept.Points.insert(kept.Points.end(), added.Points.begin(), added.Points.end());
   for (int64_t k = 0; k < count; ++k)
   {
-    if (!removed[k])
+    if (!removed[k] && repeated[k])
+    {
+      for (const std::vector<int64_t>& part : SimpleParts(polygons, k))
+      {
+        kept.Add(part.data(), part.size(), polygons.Facet[k], polygons.Flipped[k]);
+      }
+    }
+    else if (!removed[k])
     {
       kept.AddFrom(polygons, static_cast<size_t>(k));
     }

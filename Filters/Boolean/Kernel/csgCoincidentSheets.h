@@ -2,9 +2,11 @@
 #ifndef csgCoincidentSheets_h
 #define csgCoincidentSheets_h
 
+#include "csgKdCell.h"
 #include "csgTopologyPass.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace csg
@@ -34,15 +36,21 @@ struct OutputPolygons
   }
 };
 
+/** Exact mode: the output vertex that output point `id` is (its definition and position). */
+using OutputVertexOf = std::function<const OutputVertex&(int64_t id)>;
+
 /**
- * Coplanar facets of different inputs (CAD models: a pocket flush with a face) leave, once the
- * jitter is reverted, two coincident sheets of opposite orientation where the regularized
- * result has none (a zero-thickness skin). In each plane shared by output facets of several
- * inputs, the region's winding number decides: positive area stays as kept facets, negative
- * area as flipped ones, and where the sheets cancel nothing remains. Returns whether anything
- * changed.
+ * Coplanar facets of different inputs (CAD models: a pocket flush with a face) leave two
+ * coincident sheets of opposite orientation where the regularized result has none (a
+ * zero-thickness skin or gap: the jitter reverted, or the perturbation at epsilon = 0). In each
+ * plane shared by output facets of several inputs, the region's winding number decides:
+ * positive area stays as kept facets, negative area as flipped ones, and where the sheets
+ * cancel nothing remains. Exact mode (`vertexOf` given): the sheets' edges are first split
+ * where they meet (SplitSheetCrossings), and an overlay that would still need a new point
+ * leaves its plane as it was. Returns whether anything changed.
  */
-bool CancelCoincidentSheets(const Topology& topology, OutputPolygons& polygons);
+bool CancelCoincidentSheets(
+  const Topology& topology, OutputPolygons& polygons, const OutputVertexOf& vertexOf = {});
 
 /**
  * Zero-area polygons left where a sliver collapsed, reaching out to a point that no polygon

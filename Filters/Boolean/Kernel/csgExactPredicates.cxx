@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgExactPredicates.h"
-
-#include <boost/multiprecision/cpp_int.hpp>
+#include "csgHomogeneous.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +10,6 @@ namespace csg
 {
 namespace
 {
-using Int512 = boost::multiprecision::int512_t;
-
 /**
  * A value computed in doubles from exact integers, with what bounds its rounding error:
  * `m` is the same expression over the magnitudes of the inputs with every difference a
@@ -58,17 +55,6 @@ Approx Evaluate(const IntPlane& plane, const GridPoint& p)
     Rounded(plane.Rounded[2]) * Exact(p.x[2]) + Rounded(plane.Rounded[3]);
 }
 
-Int512 Wide(Int128 x)
-{
-  const bool negative = x < 0;
-  const unsigned __int128 magnitude =
-    negative ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
-  Int512 wide = static_cast<uint64_t>(magnitude >> 64);
-  wide <<= 64;
-  wide += static_cast<uint64_t>(magnitude);
-  return negative ? Int512(-wide) : wide;
-}
-
 /** The sign of `a` when its error bound allows, else 2. Overflow and NaN give 2 too. */
 int FilteredSign(const Approx& a)
 {
@@ -77,14 +63,6 @@ int FilteredSign(const Approx& a)
 }
 
 thread_local PredicateCounts counts;
-
-template <class T>
-T Det3(const T (&r)[3][3])
-{
-  return r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
-    r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
-    r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
-}
 
 /** Laplace's expansion along the first two rows, from 2 x 2 minors. */
 template <class T>
@@ -223,51 +201,24 @@ void Homogeneous(const ImplicitPoint& x, T (&h)[4], Coefficient coefficient, Coo
   }
   h[3] = Det3(n);
 }
+}
 
-/** Exact homogeneous coordinates. */
+Int512 Wide(Int128 x)
+{
+  const bool negative = x < 0;
+  const unsigned __int128 magnitude =
+    negative ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
+  Int512 wide = static_cast<uint64_t>(magnitude >> 64);
+  wide <<= 64;
+  wide += static_cast<uint64_t>(magnitude);
+  return negative ? Int512(-wide) : wide;
+}
+
 void ExactHomogeneous(const ImplicitPoint& x, Int512 (&h)[4])
 {
   Homogeneous(
     x, h, [](const IntPlane& p, int j) { return Wide(j < 3 ? p.n[j] : p.d); },
     [](int64_t v) { return Int512(v); });
-}
-}
-
-bool Collinear(const ImplicitPoint& a, const ImplicitPoint& b, const ImplicitPoint& c)
-{
-  // Rank 2 at most: every 3 x 3 minor of the rows (x, y, z, w) is zero. Products of three
-  // coordinates outgrow 512 bits, so the minors are taken in unbounded integers.
-  using Big = boost::multiprecision::cpp_int;
-  const ImplicitPoint* const points[3] = { &a, &b, &c };
-  Big rows[3][4];
-  for (int i = 0; i < 3; ++i)
-  {
-    Int512 h[4];
-    ExactHomogeneous(*points[i], h);
-    for (int j = 0; j < 4; ++j)
-    {
-      rows[i][j] = Big(h[j]);
-    }
-  }
-  for (int skip = 0; skip < 4; ++skip)
-  {
-    Big m[3][3];
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = 0, k = 0; j < 4; ++j)
-      {
-        if (j != skip)
-        {
-          m[i][k++] = rows[i][j];
-        }
-      }
-    }
-    if (Det3(m) != 0)
-    {
-      return false;
-    }
-  }
-  return true;
 }
 
 PredicateCounts& ThreadPredicateCounts()
@@ -582,28 +533,10 @@ Vec3 RoundedPosition(const ImplicitPoint& x)
   {
     return rounded;
   }
-  // Exactly: round(num / w) at the fraction bits, with integer division.
+  // Exactly, with integer division.
   Int512 h[4];
   ExactHomogeneous(x, h);
-  if (h[3] < 0)
-  {
-    for (Int512& c : h)
-    {
-      c = -c;
-    }
-  }
-  for (int i = 0; i < 3; ++i)
-  {
-    // floor((2 num 2^F + w) / (2 w)), floor division for negative numerators too.
-    const Int512 numerator = (h[i] << (PositionFractionBits + 1)) + h[3], denominator = 2 * h[3];
-    Int512 quotient = numerator / denominator;
-    if (numerator < 0 && quotient * denominator != numerator)
-    {
-      --quotient;
-    }
-    rounded[i] = quotient.convert_to<double>() / scale;
-  }
-  return rounded;
+  return RoundedHomogeneous(h);
 }
 
 Vec3 Position(const SnapGrid& grid, const GridPoint& p, const GridPoint& q, const IntPlane& cut)

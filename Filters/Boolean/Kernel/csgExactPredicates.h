@@ -105,10 +105,6 @@ bool CertainlyOutside(const ImplicitPoint& x, const Box& box);
 int PerturbedAxisEdgeSide(const GridPoint& a, const GridPoint& b, int axis, int mesh,
   const ImplicitPoint& x, const Vec3& approximate);
 
-/** Whether the three vertices lie on one line, exactly and unperturbed (at epsilon = 0: where
- * the perturbation opened a sliver of no area). */
-bool Collinear(const ImplicitPoint& a, const ImplicitPoint& b, const ImplicitPoint& c);
-
 /** Output positions are multiples of 2^-PositionFractionBits grid steps: below 2^52 for
  * grid coordinates below 2^40, so exact in doubles. */
 constexpr int PositionFractionBits = 12;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgFacetAssembly.h"
 
+#include "csgCoplanarPredicates.h"
 #include "csgExactPredicates.h"
 #include "csgLooplets.h"
 #include "csgTessellation.h"

@@ -455,14 +455,18 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   // Exact mode: points are already one per output position; a weld could only merge distinct
   // ones.
   stats.CollapsedVertices = topology.Exact ? 0 : WeldPolygons(output, weldTolerance);
-  const bool cancelled = CancelCoincidentSheets(topology, output);
+  // Exact mode: the sheets' overlay splits edges at exact points and so leaves nothing to weld.
+  const bool cancelled = topology.Exact
+    ? CancelCoincidentSheets(
+        topology, output, [&](int64_t id) -> const OutputVertex& { return vertices[used[id]]; })
+    : CancelCoincidentSheets(topology, output);
   const int64_t opposite = topology.Exact ? CancelOppositePolygons(output) : 0;
-  if (cancelled)
+  if (cancelled && !topology.Exact)
   {
     // The overlay's new points may fall on points of polygons outside the shared planes.
     stats.CollapsedVertices += WeldPolygons(output, weldTolerance);
   }
-  if (stats.CollapsedVertices > 0 || cancelled)
+  if (stats.CollapsedVertices > 0 || (cancelled && !topology.Exact))
   {
     RepairCollapses(output, diagonal, weldTolerance);
   }

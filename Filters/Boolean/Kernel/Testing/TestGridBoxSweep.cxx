@@ -143,22 +143,37 @@ int Regressions()
       failures += !ExactAndClosed(c.Name, c.Inputs, c.Expression, seed, false, 1e-12, 0, seconds);
     }
   }
-  // Found by csgFuzzBoolean (inputs 4 and 5 the same box): the jitter's result fails its own
-  // check, so it must be refused, never returned; the exact predicates must get it right.
-  const Boxes fuzz = { { 0, 1, 0, 2, 2, 4 }, { 1, 0, 0, 2, 1, 4 }, { 0, 0, 0, 1, 1, 2 },
-    { 0, 1, 0, 1, 2, 4 }, { 0, 0, 0, 1, 1, 4 }, { 0, 0, 0, 1, 1, 4 } };
-  const std::string fuzzExpression =
-    "(((3 ^ (0 ^ 0)) ^ (0 | 3)) ^ (((1 ^ 3) & atleast(5, 0..5)) ^ atleast(1, 0..5)))";
-  int refused = 0;
-  for (uint64_t seed = 0; seed < 8; ++seed)
+  // Found by csgFuzzBoolean. The jitter may refuse them (its result fails its own check), but
+  // never return them wrong; the exact predicates must get them right. Inputs 4 and 5 the
+  // same box; coincident sheets (a gap the perturbation opened between coplanar facets) whose
+  // overlay placed a crossing 7e-9 off (1, 2, 2); and one that left an edge open.
+  const struct
   {
-    const csgtest::Answer answer =
-      csgtest::CheckBoxes("fuzz", fuzz, fuzzExpression, seed, false, ExactMode, 1e-12, 0, seconds);
-    refused += !ExactMode && answer == csgtest::Answer::Refused;
-    failures += answer != csgtest::Answer::Exact;
+    Boxes Inputs;
+    const char* Expression;
+  } found[] = {
+    { { { 0, 1, 0, 2, 2, 4 }, { 1, 0, 0, 2, 1, 4 }, { 0, 0, 0, 1, 1, 2 }, { 0, 1, 0, 1, 2, 4 },
+        { 0, 0, 0, 1, 1, 4 }, { 0, 0, 0, 1, 1, 4 } },
+      "(((3 ^ (0 ^ 0)) ^ (0 | 3)) ^ (((1 ^ 3) & atleast(5, 0..5)) ^ atleast(1, 0..5)))" },
+    { { { 1, 1, 0, 5, 3, 2 }, { 0, 3, 0, 5, 4, 4 }, { 1, 3, 2, 5, 5, 5 }, { 0, 1, 0, 1, 5, 1 },
+        { 0, 0, 1, 1, 2, 5 } },
+      "union" },
+    { { { 4, 3, 0, 5, 4, 3 }, { 0, 2, 0, 5, 3, 4 }, { 0, 0, 3, 2, 4, 4 }, { 0, 0, 0, 5, 3, 1 } },
+      "union - atleast(2, 0..3)" },
+  };
+  int refused = 0;
+  for (const auto& c : found)
+  {
+    for (uint64_t seed = 0; seed < 8; ++seed)
+    {
+      const csgtest::Answer answer = csgtest::CheckBoxes(
+        "fuzz", c.Inputs, c.Expression, seed, false, ExactMode, 1e-12, 0, seconds);
+      refused += !ExactMode && answer == csgtest::Answer::Refused;
+      failures += answer != csgtest::Answer::Exact;
+    }
   }
   std::printf("%d of %zu fixed cases not exact and closed, %d of them refused by the jitter\n",
-    failures, 8 * (std::size(grid) + 1), refused);
+    failures, 8 * (std::size(grid) + std::size(found)), refused);
   failures -= refused;
   return failures;
 }
