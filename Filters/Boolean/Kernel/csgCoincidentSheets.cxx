@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <unordered_map>
 
 #include <tbb/parallel_sort.h>

@@ -100,7 +100,8 @@ Vec3 RoundedCrossing(const ImplicitPoint& a, const ImplicitPoint& b, const Impli
   Big h[4];
   h[u] = x[0] * na;
   h[v] = x[1] * na;
-  h[axis] = -(Unbounded(plane.n[u]) * x[0] + Unbounded(plane.n[v]) * x[1] + Unbounded(plane.d) * x[2]);
+  h[axis] =
+    -(Unbounded(plane.n[u]) * x[0] + Unbounded(plane.n[v]) * x[1] + Unbounded(plane.d) * x[2]);
   h[3] = x[2] * na;
   return RoundedHomogeneous(h);
 }

@@ -3,6 +3,7 @@
 
 #include "csgCoplanarPredicates.h"
 #include "csgExactPredicates.h"
+#include "csgExactTriangulation.h"
 #include "csgLooplets.h"
 #include "csgTessellation.h"
 #include "csgVertexClassification.h"
@@ -568,6 +569,21 @@ private:
     }
     auto tessellate = [&] {
       this->Tessellated.clear();
+      if (this->T.Exact)
+      {
+        // On the lattice positions, else (rounding made loops cross, touch or turn) on the
+        // vertices' exact points.
+        if (TriangulateWinding(this->LoopOffsets, this->LoopPoints, this->Positions.data(), normal,
+              false, false, this->Tessellated))
+        {
+          return true;
+        }
+        this->Tessellated.clear();
+        return TriangulateWindingExactly(
+          this->LoopOffsets, this->LoopPoints,
+          [&](int32_t id) { return ExactVertex(this->T, this->Vertices[id]); }, normal, false,
+          false, this->Tessellated);
+      }
       return tessellator.Tessellate(
         this->LoopOffsets, this->LoopPoints, this->Positions.data(), normal, this->Tessellated);
     };

@@ -176,8 +176,8 @@ public:
         }
         return dot;
       };
-      std::sort(points.begin(), points.end(),
-        [&](int64_t p, int64_t q) { return along(p) < along(q); });
+      std::sort(
+        points.begin(), points.end(), [&](int64_t p, int64_t q) { return along(p) < along(q); });
       points.erase(std::unique(points.begin(), points.end()), points.end());
     }
     OutputPolygons& p = this->Polygons;
@@ -239,8 +239,8 @@ private:
     const Lattice &pa = this->Positions[a], &pb = this->Positions[b], &pc = this->Positions[c];
     const Int128 bu = pb[u] - pa[u], bv = pb[v] - pa[v], cu = pc[u] - pa[u], cv = pc[v] - pa[v];
     const Int128 cross = bu * cv - bv * cu;
-    const Int128 reach = 2 * std::max(Magnitude(bu), Magnitude(bv)) +
-      2 * std::max(Magnitude(cu), Magnitude(cv)) + 2;
+    const Int128 reach =
+      2 * std::max(Magnitude(bu), Magnitude(bv)) + 2 * std::max(Magnitude(cu), Magnitude(cv)) + 2;
     if (Magnitude(cross) > reach)
     {
       return Sign(cross);
@@ -283,8 +283,8 @@ private:
     }
     if (oc * od < 0 && oa * ob < 0)
     {
-      const int64_t x = this->PointAt(RoundedCrossing(this->ExactPoint(a), this->ExactPoint(b),
-        this->ExactPoint(c), this->ExactPoint(d), plane));
+      const int64_t x = this->PointAt(RoundedCrossing(
+        this->ExactPoint(a), this->ExactPoint(b), this->ExactPoint(c), this->ExactPoint(d), plane));
       this->Splits[e].push_back(x);
       this->Splits[f].push_back(x);
     }
@@ -319,7 +319,7 @@ private:
   const Topology& T;
   const OutputVertexOf& VertexOf;
   OutputPolygons& Polygons;
-  std::vector<Lattice> Positions; // every point's, new ones too
+  std::vector<Lattice> Positions;                        // every point's, new ones too
   std::unordered_map<Lattice, int64_t, LatticeHash> Ids; // by position, once a crossing needs it
   std::unordered_map<int64_t, ImplicitPoint> Exact;      // of the group's points, as needed
   std::map<Edge, std::vector<int64_t>> Splits;           // points strictly inside each edge

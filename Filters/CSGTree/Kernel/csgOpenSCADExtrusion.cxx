@@ -176,9 +176,10 @@ Point2 Scale(const Arguments& args)
 }
 }
 
-std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& shape, const Arguments& args,
+std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& outlines, const Arguments& args,
   const OpenSCADFacets& facets, const double placement[12], int line, int column)
 {
+  const Planar shape = Spliced(outlines); // closed around points where outlines touch
   if (const Value* v = args.Get("v"))
   {
     Fail(v->Line, v->Column, "linear_extrude: 'v' (an oblique direction) is not supported");
@@ -268,9 +269,10 @@ std::shared_ptr<const MeshLeaf> LinearExtrude(const Planar& shape, const Argumen
   return b.Finish(placement, "linear_extrude", line, column);
 }
 
-std::shared_ptr<const MeshLeaf> RotateExtrude(const Planar& shape, const Arguments& args,
+std::shared_ptr<const MeshLeaf> RotateExtrude(const Planar& outlines, const Arguments& args,
   const OpenSCADFacets& facets, const double placement[12], int line, int column)
 {
+  const Planar shape = Spliced(outlines); // closed around points where outlines touch
   const double angle = std::clamp(args.Number("angle", -1, 360), -360.0, 360.0);
   if (shape.Empty() || angle == 0 || !std::isfinite(angle))
   {

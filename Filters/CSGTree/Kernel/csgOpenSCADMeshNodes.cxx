@@ -7,6 +7,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
@@ -223,18 +224,50 @@ std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)
   }
   CGAL::Surface_mesh<Point3> hull;
   CGAL::convex_hull_3(input.begin(), input.end(), hull);
-  Mesh polygons;
+  // CGAL numbers the hull by memory addresses and splits faces into triangles as it goes: the
+  // faces joined back (exact coplanarity), corners sorted, each facet from its first corner,
+  // facets sorted, so that the booleans taking it further see one input every run.
+  std::vector<CGAL::Surface_mesh<Point3>::Edge_index> edges(
+    hull.edges().begin(), hull.edges().end());
+  for (const auto e : edges)
+  {
+    const auto h = hull.halfedge(e), o = hull.opposite(h);
+    if (CGAL::coplanar(hull.point(hull.source(h)), hull.point(hull.target(h)),
+          hull.point(hull.target(hull.next(h))), hull.point(hull.target(hull.next(o)))))
+    {
+      CGAL::Euler::join_face(h, hull);
+    }
+  }
+  std::vector<uint32_t> order;
   for (const auto v : hull.vertices())
   {
-    const Point3& p = hull.point(v);
+    order.push_back(v.idx());
+  }
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return hull.point(CGAL::SM_Vertex_index(a)) < hull.point(CGAL::SM_Vertex_index(b));
+  });
+  std::vector<int64_t> id(hull.number_of_vertices() + hull.number_of_removed_vertices(), -1);
+  Mesh polygons;
+  for (uint32_t v : order)
+  {
+    id[v] = polygons.GetNumberOfPoints();
+    const Point3& p = hull.point(CGAL::SM_Vertex_index(v));
     polygons.AddPoint(p.x(), p.y(), p.z());
   }
+  std::vector<std::vector<int64_t>> facets;
   for (const auto f : hull.faces())
   {
+    std::vector<int64_t>& facet = facets.emplace_back();
     for (const auto v : hull.vertices_around_face(hull.halfedge(f)))
     {
-      polygons.FacetVertices.push_back(static_cast<int64_t>(v.idx()));
+      facet.push_back(id[v.idx()]);
     }
+    std::rotate(facet.begin(), std::min_element(facet.begin(), facet.end()), facet.end());
+  }
+  std::sort(facets.begin(), facets.end());
+  for (const auto& facet : facets)
+  {
+    polygons.FacetVertices.insert(polygons.FacetVertices.end(), facet.begin(), facet.end());
     polygons.FacetOffsets.push_back(static_cast<int64_t>(polygons.FacetVertices.size()));
   }
   return MeshLeaf::Make(std::move(polygons), nullptr);

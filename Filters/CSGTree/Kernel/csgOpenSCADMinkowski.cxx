@@ -18,6 +18,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/convex_decomposition_3.h>
 
+#include <algorithm>
+#include <array>
 #include <numeric>
 
 namespace csg
@@ -172,6 +174,24 @@ bool ConvexPieces(const Mesh& surface, std::vector<std::vector<double>>& pieces,
       xyz.push_back(CGAL::to_double(p->z()));
     }
   }
+  // Nef's volumes come in an order of memory addresses, and the union of the sums' hulls is
+  // perturbed in the order of its inputs: pieces in an order of their corners instead, so that
+  // every run gives one answer.
+  for (std::vector<double>& xyz : pieces)
+  {
+    std::vector<std::array<double, 3>> corners;
+    for (size_t i = 0; i < xyz.size(); i += 3)
+    {
+      corners.push_back({ xyz[i], xyz[i + 1], xyz[i + 2] });
+    }
+    std::sort(corners.begin(), corners.end());
+    xyz.clear();
+    for (const auto& c : corners)
+    {
+      xyz.insert(xyz.end(), c.begin(), c.end());
+    }
+  }
+  std::sort(pieces.begin(), pieces.end());
   return true;
 }
 

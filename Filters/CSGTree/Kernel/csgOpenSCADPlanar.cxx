@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace csg
 {
@@ -376,14 +377,90 @@ Planar Transformed(const Planar& shape, const double transform[12])
   return Sanitize(moved, ClipperLib::pftNonZero);
 }
 
+Planar Spliced(const Planar& shape)
+{
+  // Every point a node with its successor; the visits of one position, by their ways in and
+  // out sorted around it: each way out pairs with the way in next counter-clockwise from it,
+  // the region's angle between them.
+  std::vector<Point2> points;
+  std::vector<size_t> next;
+  std::map<std::pair<double, double>, std::vector<size_t>> visits;
+  for (const auto& outline : shape.Outlines)
+  {
+    const size_t first = points.size();
+    for (size_t i = 0; i < outline.size(); ++i)
+    {
+      visits[{ outline[i][0], outline[i][1] }].push_back(points.size());
+      points.push_back(outline[i]);
+      next.push_back(i + 1 < outline.size() ? points.size() : first);
+    }
+  }
+  std::vector<size_t> previous(next.size());
+  for (size_t k = 0; k < next.size(); ++k)
+  {
+    previous[next[k]] = k;
+  }
+  std::vector<size_t> spliced = next;
+  for (const auto& [position, at] : visits)
+  {
+    if (at.size() < 2)
+    {
+      continue;
+    }
+    auto angle = [&](size_t to) {
+      return std::atan2(points[to][1] - position.second, points[to][0] - position.first);
+    };
+    struct Way
+    {
+      double Angle;
+      bool Out;
+      size_t Visit;
+    };
+    std::vector<Way> ways;
+    for (size_t v : at)
+    {
+      ways.push_back({ angle(next[v]), true, v });
+      ways.push_back({ angle(previous[v]), false, v });
+    }
+    std::sort(
+      ways.begin(), ways.end(), [](const Way& a, const Way& b) { return a.Angle < b.Angle; });
+    for (size_t w = 0; w < ways.size(); ++w)
+    {
+      const Way& in = ways[(w + 1) % ways.size()];
+      if (ways[w].Out && !in.Out)
+      {
+        spliced[in.Visit] = next[ways[w].Visit];
+      }
+    }
+  }
+  Planar result;
+  std::vector<uint8_t> done(points.size(), 0);
+  for (size_t start = 0; start < points.size(); ++start)
+  {
+    std::vector<Point2> outline;
+    for (size_t k = start; !done[k]; k = spliced[k])
+    {
+      done[k] = 1;
+      outline.push_back(points[k]);
+    }
+    if (!outline.empty())
+    {
+      result.Outlines.push_back(std::move(outline));
+    }
+  }
+  return result;
+}
+
 bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
 {
   std::vector<Vec3> points;
   std::vector<int32_t> offsets{ 0 }, loops;
+  std::map<std::pair<double, double>, std::vector<int32_t>> copies; // the points at a position
   for (const auto& outline : shape.Outlines)
   {
     for (const Point2& p : outline)
     {
+      copies[{ p[0], p[1] }].push_back(static_cast<int32_t>(points.size()));
       loops.push_back(static_cast<int32_t>(points.size()));
       points.emplace_back(p[0], p[1], 0);
     }
@@ -391,7 +468,54 @@ bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
   }
   triangles.clear();
   Tessellator tessellator;
-  return tessellator.Tessellate(offsets, loops, points.data(), Vec3(0, 0, 1), triangles);
+  if (!tessellator.Tessellate(offsets, loops, points.data(), Vec3(0, 0, 1), triangles))
+  {
+    return false;
+  }
+  // Outlines that touch at a point (as Clipper leaves them) each have a copy of it, and the
+  // walls of an extrusion are built on each; the tessellator merges them into either. A
+  // corner there is the copy whose outline has the triangle in its angle (the region is left of
+  // every outline, holes included).
+  std::vector<int32_t> previous(points.size()), next(points.size());
+  for (size_t l = 0; l + 1 < offsets.size(); ++l)
+  {
+    for (int32_t k = offsets[l]; k < offsets[l + 1]; ++k)
+    {
+      previous[k] = k > offsets[l] ? k - 1 : offsets[l + 1] - 1;
+      next[k] = k + 1 < offsets[l + 1] ? k + 1 : offsets[l];
+    }
+  }
+  auto angle = [&](int32_t from, const Vec3& to) {
+    return std::atan2(to.y - points[from].y, to.x - points[from].x);
+  };
+  for (size_t t = 0; t < triangles.size(); t += 3)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int32_t corner = triangles[t + c];
+      const auto& same = copies[{ points[corner].x, points[corner].y }];
+      if (same.size() < 2)
+      {
+        continue;
+      }
+      const Vec3 inside =
+        0.5 * (points[triangles[t + (c + 1) % 3]] + points[triangles[t + (c + 2) % 3]]);
+      for (int32_t copy : same)
+      {
+        // Counter-clockwise from the way out to the way in, the outline's angle.
+        const double out = angle(copy, points[next[copy]]);
+        const double span = std::remainder(angle(copy, points[previous[copy]]) - out, 2 * M_PI);
+        const double at = std::remainder(angle(copy, inside) - out, 2 * M_PI);
+        const double full = span <= 0 ? span + 2 * M_PI : span;
+        if ((at < 0 ? at + 2 * M_PI : at) < full)
+        {
+          triangles[t + c] = copy;
+          break;
+        }
+      }
+    }
+  }
+  return true;
 }
 }
 }

@@ -65,8 +65,14 @@ Planar Offset(const Planar& shape, const Arguments& args, const OpenSCADFacets& 
 /** The shape under the 2D part of `transform` (3x4), outlines oriented again after a mirror. */
 Planar Transformed(const Planar& shape, const double transform[12]);
 
+/** The shape with outlines that touch at a point (as Clipper leaves an outline and a hole)
+ * joined there, each visit of the point between the two ways that bound one angle of the region,
+ * so that a solid built on the outlines is closed around it. */
+Planar Spliced(const Planar& shape);
+
 /** The shape's triangles over its outlines' points numbered one outline after the other,
- * counter-clockwise; false when the tessellator fails. */
+ * counter-clockwise (a corner where outlines meet: the visit whose angle holds the triangle);
+ * false when the tessellator fails. */
 bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles);
 }
 }
