@@ -183,9 +183,8 @@ bool Triangulate(const std::vector<int32_t>& loopOffsets, const std::vector<int3
     {
       const Face g = f->neighbor(i);
       const Vertex a = f->vertex(Triangulation::ccw(i)), b = f->vertex(Triangulation::cw(i));
-      const int across = t.is_infinite(a) || t.is_infinite(b)
-        ? 0
-        : f->info() - winding.Across(a->info(), b->info());
+      const int across =
+        t.is_infinite(a) || t.is_infinite(b) ? 0 : f->info() - winding.Across(a->info(), b->info());
       if (g->info() == INT_MIN)
       {
         g->info() = across;
@@ -217,14 +216,14 @@ bool Triangulate(const std::vector<int32_t>& loopOffsets, const std::vector<int3
 }
 
 bool TriangulateWinding(const std::vector<int32_t>& loopOffsets,
-  const std::vector<int32_t>& loopPoints, const Vec3* positions, const Vec3& normal,
-  bool negatives, bool negative, std::vector<int32_t>& triangles)
+  const std::vector<int32_t>& loopPoints, const Vec3* positions, const Vec3& normal, bool negatives,
+  bool negative, std::vector<int32_t>& triangles)
 {
   const auto [u, v] = Projection(normal);
   return Triangulate<RoundedKernel>(
     loopOffsets, loopPoints,
-    [&](int32_t id) { return RoundedKernel::Point_2(positions[id][u], positions[id][v]); },
-    false, negatives, negative, triangles);
+    [&](int32_t id) { return RoundedKernel::Point_2(positions[id][u], positions[id][v]); }, false,
+    negatives, negative, triangles);
 }
 
 bool TriangulateWindingExactly(const std::vector<int32_t>& loopOffsets,

@@ -24,8 +24,8 @@ namespace csg
  * edge, the answer is false: rounding may have made that, which the exact points settle.
  */
 bool TriangulateWinding(const std::vector<int32_t>& loopOffsets,
-  const std::vector<int32_t>& loopPoints, const Vec3* positions, const Vec3& normal,
-  bool negatives, bool negative, std::vector<int32_t>& triangles);
+  const std::vector<int32_t>& loopPoints, const Vec3* positions, const Vec3& normal, bool negatives,
+  bool negative, std::vector<int32_t>& triangles);
 
 /** The same on the exact points of the vertices, `vertex(id)` (points inside edges then split
  * them), where rounding made the loops cross, touch or turn; the triangles are then on the

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgOpenSCADMeshNodes.h"
 
+#include "csgExactTriangulation.h"
 #include "csgTreeToMesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -225,8 +226,10 @@ std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)
   CGAL::Surface_mesh<Point3> hull;
   CGAL::convex_hull_3(input.begin(), input.end(), hull);
   // CGAL numbers the hull by memory addresses and splits faces into triangles as it goes: the
-  // faces joined back (exact coplanarity), corners sorted, each facet from its first corner,
-  // facets sorted, so that the booleans taking it further see one input every run.
+  // faces joined back (exact coplanarity), corners sorted, each face triangulated again from its
+  // first corner (a constrained Delaunay triangulation: no slivers), triangles sorted, so that
+  // the booleans taking it further see one input every run. Triangles, not faces: snapped to the
+  // exact kernel's grid, a face's corners would leave its plane.
   std::vector<CGAL::Surface_mesh<Point3>::Edge_index> edges(
     hull.edges().begin(), hull.edges().end());
   for (const auto e : edges)
@@ -254,15 +257,39 @@ std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)
     const Point3& p = hull.point(CGAL::SM_Vertex_index(v));
     polygons.AddPoint(p.x(), p.y(), p.z());
   }
+  std::vector<Vec3> corners;
+  for (size_t k = 0; k < polygons.Points.size(); k += 3)
+  {
+    corners.emplace_back(polygons.Points[k], polygons.Points[k + 1], polygons.Points[k + 2]);
+  }
   std::vector<std::vector<int64_t>> facets;
   for (const auto f : hull.faces())
   {
-    std::vector<int64_t>& facet = facets.emplace_back();
+    std::vector<int64_t> face;
     for (const auto v : hull.vertices_around_face(hull.halfedge(f)))
     {
-      facet.push_back(id[v.idx()]);
+      face.push_back(id[v.idx()]);
     }
-    std::rotate(facet.begin(), std::min_element(facet.begin(), facet.end()), facet.end());
+    std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+    const std::vector<int32_t> offsets{ 0, static_cast<int32_t>(face.size()) };
+    const std::vector<int32_t> loop(face.begin(), face.end());
+    const Vec3 &a = corners[face[0]], normal = Cross(corners[face[1]] - a, corners[face[2]] - a);
+    std::vector<int32_t> triangles;
+    if (face.size() == 3 ||
+      !TriangulateWinding(offsets, loop, corners.data(), normal, false, false, triangles))
+    {
+      triangles.clear();
+      for (size_t k = 1; k + 1 < face.size(); ++k)
+      {
+        triangles.insert(triangles.end(), { loop[0], loop[k], loop[k + 1] });
+      }
+    }
+    for (size_t k = 0; k < triangles.size(); k += 3)
+    {
+      facets.push_back({ triangles[k], triangles[k + 1], triangles[k + 2] });
+      std::rotate(facets.back().begin(),
+        std::min_element(facets.back().begin(), facets.back().end()), facets.back().end());
+    }
   }
   std::sort(facets.begin(), facets.end());
   for (const auto& facet : facets)

@@ -377,6 +377,49 @@ Planar Transformed(const Planar& shape, const double transform[12])
   return Sanitize(moved, ClipperLib::pftNonZero);
 }
 
+/** The outlines with every corner of the shape that lies inside an edge (exactly) put into it. */
+std::vector<std::vector<Point2>> WithTouchingCorners(const Planar& shape)
+{
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  std::vector<Point2> corners;
+  for (const auto& outline : shape.Outlines)
+  {
+    corners.insert(corners.end(), outline.begin(), outline.end());
+  }
+  std::sort(corners.begin(), corners.end());
+  std::vector<std::vector<Point2>> outlines;
+  for (const auto& outline : shape.Outlines)
+  {
+    std::vector<Point2>& split = outlines.emplace_back();
+    for (size_t i = 0; i < outline.size(); ++i)
+    {
+      const Point2 &a = outline[i], &b = outline[(i + 1) % outline.size()];
+      split.push_back(a);
+      const Point pa(a[0], a[1]), pb(b[0], b[1]);
+      std::vector<Point2> inside;
+      const Point2 lo = { std::min(a[0], b[0]), -std::numeric_limits<double>::infinity() };
+      for (auto c = std::lower_bound(corners.begin(), corners.end(), lo);
+           c != corners.end() && (*c)[0] <= std::max(a[0], b[0]); ++c)
+      {
+        const Point pc((*c)[0], (*c)[1]);
+        if (CGAL::orientation(pa, pc, pb) == CGAL::COLLINEAR &&
+          CGAL::collinear_are_strictly_ordered_along_line(pa, pc, pb))
+        {
+          inside.push_back(*c);
+        }
+      }
+      // In order from a; a corner several outlines share once.
+      std::sort(inside.begin(), inside.end(), [&](const Point2& p, const Point2& q) {
+        return std::abs(p[0] - a[0]) + std::abs(p[1] - a[1]) <
+          std::abs(q[0] - a[0]) + std::abs(q[1] - a[1]);
+      });
+      inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
+      split.insert(split.end(), inside.begin(), inside.end());
+    }
+  }
+  return outlines;
+}
+
 Planar Spliced(const Planar& shape)
 {
   // Every point a node with its successor; the visits of one position, by their ways in and
@@ -385,7 +428,7 @@ Planar Spliced(const Planar& shape)
   std::vector<Point2> points;
   std::vector<size_t> next;
   std::map<std::pair<double, double>, std::vector<size_t>> visits;
-  for (const auto& outline : shape.Outlines)
+  for (const auto& outline : WithTouchingCorners(shape))
   {
     const size_t first = points.size();
     for (size_t i = 0; i < outline.size(); ++i)

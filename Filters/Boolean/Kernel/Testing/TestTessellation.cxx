@@ -2,10 +2,12 @@
 // Tessellation of output facets: a face with many holes comes out locally Delaunay (no fans of
 // slivers from its corners), covers its loops exactly, keeps loop edges once; loops crossing by
 // a rounding error still tessellate; the pieces of one face merge into one region again.
+#include "csgExactTriangulation.h"
 #include "csgTessellation.h"
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -259,6 +261,86 @@ int main()
     // Points along straight edges bound what any tessellation of them reaches (5.1 degrees).
     CSG_CHECK(merged > 1.5 * fan, "smallest angle on top: fan %.1f, merged %.1f degrees",
       fan * 180 / Pi, merged * 180 / Pi);
+  }
+  // The exact kernel's triangulation: a constrained Delaunay triangulation with exact predicates,
+  // the region by winding number. The plate: covered, its loops' edges once, Delaunay.
+  {
+    const Loops loops = PlateWithHoles(8);
+    std::vector<int32_t> triangles;
+    CSG_CHECK(csg::TriangulateWinding(
+                loops.Offsets, loops.Ids, loops.Points.data(), up, false, false, triangles),
+      "plate with holes triangulated by winding");
+    const Shape shape = Examine(loops, triangles);
+    CSG_CHECK(std::fabs(shape.Covered - loops.Area()) <= 1e-9 * loops.Area() &&
+        shape.Reversed == 0 && shape.LoopEdgesOnce && shape.NotDelaunay == 0,
+      "by winding: covered %.12g of %.12g, %d reversed, %d not Delaunay", shape.Covered,
+      loops.Area(), shape.Reversed, shape.NotDelaunay);
+  }
+  // Sheets of both orientations meeting at common points: a counter-clockwise square [0, 2]^2
+  // and a clockwise one [1, 3] x [0, 2] wind +1 over [0, 1], 0 over [1, 2], -1 over [2, 3].
+  {
+    Loops sheets;
+    sheets.Add({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 2, 2, 0 }, { 1, 2, 0 }, { 0, 2, 0 } });
+    sheets.Add({ { 1, 0, 0 }, { 1, 2, 0 }, { 2, 2, 0 }, { 3, 2, 0 }, { 3, 0, 0 }, { 2, 0, 0 } });
+    // One point a position: the second loop's corners are the first's where they meet.
+    for (int32_t& id : sheets.Ids)
+    {
+      for (int32_t k = 0; k < 6; ++k)
+      {
+        if (id >= 6 && sheets.Points[id].x == sheets.Points[k].x &&
+          sheets.Points[id].y == sheets.Points[k].y)
+        {
+          id = k;
+        }
+      }
+    }
+    for (bool negative : { false, true })
+    {
+      std::vector<int32_t> triangles;
+      const bool ok = csg::TriangulateWinding(
+        sheets.Offsets, sheets.Ids, sheets.Points.data(), up, true, negative, triangles);
+      double area = 0, lo = 3, hi = 0;
+      for (size_t k = 0; k < triangles.size(); k += 3)
+      {
+        const csg::Vec3 &a = sheets.Points[triangles[k]], &b = sheets.Points[triangles[k + 1]],
+                        &c = sheets.Points[triangles[k + 2]];
+        area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+        lo = std::min({ lo, a.x, b.x, c.x });
+        hi = std::max({ hi, a.x, b.x, c.x });
+      }
+      CSG_CHECK(
+        ok && std::fabs(area - 2) < 1e-12 && lo == (negative ? 2 : 0) && hi == (negative ? 3 : 1),
+        "%s sheet: area %g over x in [%g, %g]", negative ? "negative" : "positive", area, lo, hi);
+    }
+  }
+  // Refused, for the exact points to settle: loops that cross away from their points, two ids
+  // at one position, a corner inside another loop's edge.
+  {
+    const struct
+    {
+      const char* Name;
+      std::vector<std::vector<csg::Vec3>> Loops;
+    } refused[] = {
+      { "bow tie", { { { 0, 0, 0 }, { 2, 2, 0 }, { 2, 0, 0 }, { 0, 2, 0 } } } },
+      { "squares sharing a corner",
+        { { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } },
+          { { 1, 1, 0 }, { 2, 1, 0 }, { 2, 2, 0 }, { 1, 2, 0 } } } },
+      { "corner on an edge",
+        { { { 0, 0, 0 }, { 4, 0, 0 }, { 4, 4, 0 }, { 0, 4, 0 } },
+          { { 0, 2, 0 }, { 1, 2.5, 0 }, { 1, 1.5, 0 } } } },
+    };
+    for (const auto& c : refused)
+    {
+      Loops loops;
+      for (const auto& loop : c.Loops)
+      {
+        loops.Add(loop);
+      }
+      std::vector<int32_t> triangles;
+      CSG_CHECK(!csg::TriangulateWinding(
+                  loops.Offsets, loops.Ids, loops.Points.data(), up, false, false, triangles),
+        "%s refused", c.Name);
+    }
   }
   return csgtest::Finish("TestTessellation");
 }

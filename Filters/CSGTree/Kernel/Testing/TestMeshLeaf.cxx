@@ -5,12 +5,15 @@
 // their analytic volumes.
 #include "csgMeshLeaf.h"
 #include "csgOpenSCADCheck.h"
+#include "csgOpenSCADMeshNodes.h"
 #include "csgPaperCases.h"
 #include "csgRandomScene.h"
 #include "csgSceneJSON.h"
 #include "csgTestCheck.h"
 #include "csgTraversal.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +41,41 @@ int main()
   if (!leaf)
   {
     return csgtest::Finish("TestMeshLeaf");
+  }
+
+  // A convex hull is one mesh whatever the order of its points (CGAL's numbering follows memory
+  // addresses): the 27 points of a 3 x 3 x 3 lattice, shuffled two ways, give the cube [0, 2]^3
+  // as 8 corners and 12 triangles, point for point and triangle for triangle the same.
+  {
+    std::vector<std::array<double, 3>> lattice;
+    for (int i = 0; i < 27; ++i)
+    {
+      lattice.push_back({ double(i % 3), double(i / 3 % 3), double(i / 9) });
+    }
+    csg::Mesh hulls[2];
+    for (unsigned seed : { 1u, 2u })
+    {
+      std::shuffle(lattice.begin(), lattice.end(), std::mt19937(seed));
+      std::vector<double> points;
+      for (const auto& p : lattice)
+      {
+        points.insert(points.end(), p.begin(), p.end());
+      }
+      const auto hull = csg::openscad::ConvexHull(points);
+      CSG_CHECK(hull != nullptr, "hull of a lattice, order %u", seed);
+      if (hull)
+      {
+        hulls[seed - 1] = hull->Polygons();
+      }
+    }
+    CSG_CHECK(hulls[0].GetNumberOfPoints() == 8 && hulls[0].GetNumberOfFacets() == 12 &&
+        std::abs(csg::MeshVolume(hulls[0]) - 8) < 1e-12,
+      "hull of a lattice: %lld corners, %lld triangles", (long long)hulls[0].GetNumberOfPoints(),
+      (long long)hulls[0].GetNumberOfFacets());
+    CSG_CHECK(hulls[0].Points == hulls[1].Points &&
+        hulls[0].FacetOffsets == hulls[1].FacetOffsets &&
+        hulls[0].FacetVertices == hulls[1].FacetVertices,
+      "hull of a lattice: the same mesh from both orders");
   }
 
   // Inside out as a whole: turned outward. Open, or an edge twice one way: refused.

@@ -98,6 +98,53 @@ std::string Translate(double x, double y, double z, const std::string& child)
   return "multmatrix([[1, 0, 0, " + std::to_string(x) + "], [0, 1, 0, " + std::to_string(y) +
     "], [0, 0, 1, " + std::to_string(z) + "], [0, 0, 0, 1]]) " + child;
 }
+
+/**
+ * Outlines that touch at a point, as Clipper leaves them (a hole touching its outline inside an
+ * edge, two squares sharing a corner): the extruded solid pinches along a line there, which it
+ * keeps as two points at one position, one on each side. It must be closed and oriented, its
+ * every edge between two facets, with the volume of the region.
+ */
+void CheckTouchingOutlines()
+{
+  const struct
+  {
+    const char* Name;
+    std::string Text;
+    double Volume;
+  } cases[] = {
+    { "hole touching its outline",
+      "linear_extrude(height = 2) difference() { square(4); polygon(points = [[0, 2], [1, 1.5], "
+      "[1, 2.5]]); }",
+      2 * (16 - 0.5) },
+    { "squares sharing a corner",
+      "linear_extrude(height = 3) union() { square(1); " + Translate(1, 1, 0, "square(1);") + " }",
+      3 * 2 },
+  };
+  for (const auto& c : cases)
+  {
+    csg::Scene scene;
+    std::vector<csg::OpenSCADFacets> facets;
+    std::string error;
+    const bool read = csg::ReadSceneOpenSCAD(c.Text, scene, &error, &facets);
+    CSG_CHECK(read, "%s: %s", c.Name, error.c_str());
+    if (!read)
+    {
+      continue;
+    }
+    csg::TreeToMeshOptions options;
+    options.PrimitiveTessellation = csg::OpenSCADTessellations(facets);
+    const csg::TreeToMeshResult r = csg::TreeToMesh(scene, options);
+    const csgtest::TopologyReport t =
+      csgtest::CheckTopology(r.Surface.Points, r.Surface.FacetOffsets, r.Surface.FacetVertices);
+    CSG_CHECK(r.Ok && t.UnmatchedEdges == 0 && t.RepeatedEdges == 0 && t.DegenerateFacets == 0,
+      "%s: %s, %lld unmatched and %lld repeated edges", c.Name, r.ErrorMessage.c_str(),
+      (long long)t.UnmatchedEdges, (long long)t.RepeatedEdges);
+    const double volume = csg::MeshVolume(r.Surface);
+    CSG_CHECK(std::abs(volume - c.Volume) <= 1e-9 * c.Volume, "%s: volume %.12g, expected %.12g",
+      c.Name, volume, c.Volume);
+  }
+}
 }
 
 int main()
@@ -123,6 +170,7 @@ int main()
       " intersection() { " + Translate(5, 0, 0, "square(2);") + Translate(6, 0, 0, "square(2);") +
       " } }",
     7 + 2);
+  CheckTouchingOutlines();
   csgtest::CheckOpenSCADVolume(
     "offset by delta", "linear_extrude(height = 1) offset(delta = 1) square(2);", 16);
   // Chamfers as Clipper's square joins, OpenSCAD's: each corner cut at distance 1 from the
