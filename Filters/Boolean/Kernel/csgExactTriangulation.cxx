@@ -219,7 +219,8 @@ bool TriangulateWinding(const std::vector<int32_t>& loopOffsets,
   const std::vector<int32_t>& loopPoints, const Vec3* positions, const Vec3& normal, bool negatives,
   bool negative, std::vector<int32_t>& triangles)
 {
-  const auto [u, v] = Projection(normal);
+  const std::pair<int, int> projection = Projection(normal);
+  const int u = projection.first, v = projection.second;
   return Triangulate<RoundedKernel>(
     loopOffsets, loopPoints,
     [&](int32_t id) { return RoundedKernel::Point_2(positions[id][u], positions[id][v]); }, false,
@@ -230,7 +231,8 @@ bool TriangulateWindingExactly(const std::vector<int32_t>& loopOffsets,
   const std::vector<int32_t>& loopPoints, const std::function<ImplicitPoint(int32_t)>& vertex,
   const Vec3& normal, bool negatives, bool negative, std::vector<int32_t>& triangles)
 {
-  const auto [u, v] = Projection(normal);
+  const std::pair<int, int> projection = Projection(normal);
+  const int u = projection.first, v = projection.second;
   auto rational = [](const Int512& x) { return CGAL::Gmpz(x.str()); };
   return Triangulate<ExactKernel>(
     loopOffsets, loopPoints,

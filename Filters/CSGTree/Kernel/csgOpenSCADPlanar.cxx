@@ -444,8 +444,10 @@ Planar Spliced(const Planar& shape)
     previous[next[k]] = k;
   }
   std::vector<size_t> spliced = next;
-  for (const auto& [position, at] : visits)
+  for (const auto& visit : visits)
   {
+    const std::pair<double, double>& position = visit.first;
+    const std::vector<size_t>& at = visit.second;
     if (at.size() < 2)
     {
       continue;
