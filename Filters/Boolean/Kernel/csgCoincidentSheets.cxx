@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgCoincidentSheets.h"
 
+#include "csgExactTriangulation.h"
 #include "csgSheetCrossings.h"
 #include "csgTessellation.h"
 
@@ -287,6 +288,9 @@ bool CancelCoincidentSheets(
   std::vector<uint8_t> removed(count, 0), repeated(count, 0);
   OutputPolygons added;
   bool changed = false;
+  // Exact mode: the positions in grid steps of the points the splitting adds.
+  const int64_t originalPoints = static_cast<int64_t>(polygons.Points.size() / 3);
+  std::vector<Vec3> newSteps;
   if (vertexOf)
   {
     std::vector<std::vector<int64_t>> overlaid(groupNormal.size());
@@ -297,7 +301,7 @@ bool CancelCoincidentSheets(
         overlaid[g] = members[g];
       }
     }
-    repeated = SplitSheetCrossings(t, overlaid, vertexOf, polygons);
+    repeated = SplitSheetCrossings(t, overlaid, vertexOf, polygons, newSteps);
     changed = std::find(repeated.begin(), repeated.end(), 1) != repeated.end();
   }
   for (size_t g = 0; g < groupNormal.size(); ++g)
@@ -340,15 +344,30 @@ bool CancelCoincidentSheets(
     std::vector<Vec3> all(local);
     std::vector<int32_t> triangles[2];
     bool failed = false;
-    for (int side = 0; side < 2 && !failed; ++side)
+    if (vertexOf)
+    {
+      // Exact mode: the loops meet at common points only (SplitSheetCrossings), so the regions
+      // where they wind +1 and -1 are triangulated on their lattice positions as they are.
+      std::vector<Vec3> steps;
+      steps.reserve(global.size());
+      for (int64_t id : global)
+      {
+        steps.push_back(
+          id < originalPoints ? vertexOf(id).Position : newSteps[id - originalPoints]);
+      }
+      for (int side = 0; side < 2 && !failed; ++side)
+      {
+        failed = !TriangulateWinding(
+          loopOffsets, loopPoints, steps.data(), normal, true, side == 1, triangles[side]);
+      }
+    }
+    for (int side = 0; side < 2 && !failed && !vertexOf; ++side)
     {
       std::vector<Vec3> created;
       std::vector<int32_t> boundaryOffsets, boundaryPoints;
       const int32_t firstCreated = static_cast<int32_t>(all.size());
       failed = !tessellator.Overlay(loopOffsets, loopPoints, local.data(), normal, side == 1,
         firstCreated, created, boundaryOffsets, boundaryPoints);
-      // Exact mode: the sheets meet at common points only; a point of GLU's own is no exact one.
-      failed = failed || (vertexOf && !created.empty());
       all.insert(all.end(), created.begin(), created.end());
       // A crossing of two triangulations' diagonals is no corner of the region: drop it, or it
       // would split an edge that the neighbouring facets do not split. GLU places some such

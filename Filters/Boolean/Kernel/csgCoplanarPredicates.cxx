@@ -3,6 +3,9 @@
 
 #include "csgHomogeneous.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace csg
 {
 namespace
@@ -42,6 +45,30 @@ Big Unbounded(Int128 x)
 {
   return Big(Wide(x));
 }
+
+Int128 Magnitude(Int128 x)
+{
+  return x < 0 ? -x : x;
+}
+}
+
+LatticePoint ToLattice(const Vec3& steps)
+{
+  const double scale = std::ldexp(1.0, PositionFractionBits);
+  return { static_cast<int64_t>(steps.x * scale), static_cast<int64_t>(steps.y * scale),
+    static_cast<int64_t>(steps.z * scale) };
+}
+
+int RoundedOrientation(
+  const LatticePoint& a, const LatticePoint& b, const LatticePoint& c, int axis)
+{
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const Int128 bu = b[u] - a[u], bv = b[v] - a[v], cu = c[u] - a[u], cv = c[v] - a[v];
+  const Int128 cross = bu * cv - bv * cu;
+  // Each difference moves by one unit at most.
+  const Int128 reach =
+    2 * std::max(Magnitude(bu), Magnitude(bv)) + 2 * std::max(Magnitude(cu), Magnitude(cv)) + 2;
+  return Magnitude(cross) > reach ? Sign(cross) : 0;
 }
 
 bool Collinear(const ImplicitPoint& a, const ImplicitPoint& b, const ImplicitPoint& c)

@@ -8,8 +8,23 @@
 
 #include "csgExactPredicates.h"
 
+#include <array>
+#include <cstdint>
+
 namespace csg
 {
+/** An output position in lattice units (2^-PositionFractionBits grid steps): exact integers. */
+using LatticePoint = std::array<int64_t, 3>;
+
+/** The lattice point of a rounded position in grid steps (exact in doubles). */
+LatticePoint ToLattice(const Vec3& steps);
+
+/** The orientation of the exact points that a, b, c were rounded from, projected along `axis`
+ * as Orientation projects, where their lattice points settle it: rounding moves a coordinate
+ * by half a unit at most. 0 where it does not (the exact points decide). */
+int RoundedOrientation(
+  const LatticePoint& a, const LatticePoint& b, const LatticePoint& c, int axis);
+
 /** Whether the three vertices lie on one line. */
 bool Collinear(const ImplicitPoint& a, const ImplicitPoint& b, const ImplicitPoint& c);
 

@@ -127,6 +127,12 @@ bool Triangulate(const std::vector<int32_t>& loopOffsets, const std::vector<int3
       vertices.emplace(id, vertex);
     }
   }
+  if (t.dimension() < 2)
+  {
+    // All points on one line (no faces): on the exact points, closed loops bound nothing;
+    // on rounded positions, rounding may have flattened them.
+    return splits;
+  }
   Winding<Triangulation> winding;
   try
   {

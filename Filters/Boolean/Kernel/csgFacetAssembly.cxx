@@ -359,52 +359,32 @@ private:
     return true;
   }
 
-  /**
-   * Exact mode: cuts the fins off the loops (a corner B whose neighbours A and C are on its line
-   * and on one side of it: the rounding flattened a sliver there). Each goes out as the
-   * triangle A, B, C without area, which walks A -> B -> C as the loop did and C -> A against
-   * the loop left: the boundary is kept, the fin counted.
-   */
-  /** Exact mode: b - a and c - b between output positions, exact (they are lattice points). */
-  void Differences(int32_t a, int32_t b, int32_t c, Int128 (&u)[3], Int128 (&v)[3]) const
-  {
-    const double scale = std::ldexp(1.0, PositionFractionBits); // lattice points to integers
-    auto lattice = [&](int32_t id, int axis) {
-      return static_cast<Int128>(static_cast<int64_t>(this->Positions[id][axis] * scale));
-    };
-    for (int i = 0; i < 3; ++i)
-    {
-      u[i] = lattice(b, i) - lattice(a, i);
-      v[i] = lattice(c, i) - lattice(b, i);
-    }
-  }
-
-  /** Whether a, b, c are on one line, and the sign of (b - a) . (c - b). */
+  /** Whether a, b, c are on one line, and the sign of (b - a) . (c - b), exactly on their
+   * output positions (lattice points). */
   int Straight(int32_t a, int32_t b, int32_t c, bool& collinear) const
   {
+    const LatticePoint pa = ToLattice(this->Positions[a]), pb = ToLattice(this->Positions[b]),
+                       pc = ToLattice(this->Positions[c]);
     Int128 u[3], v[3];
-    this->Differences(a, b, c, u, v);
+    for (int i = 0; i < 3; ++i)
+    {
+      u[i] = static_cast<Int128>(pb[i]) - pa[i];
+      v[i] = static_cast<Int128>(pc[i]) - pb[i];
+    }
     collinear =
       u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
     return Sign(u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
   }
 
-  /**
-   * Whether a, b, c are exactly on one line before rounding: the output positions are within
-   * half a lattice unit of the exact points, so a cross product of their differences beyond
-   * what that moves settles it; else the vertices' definitions decide.
-   */
+  /** Whether a, b, c are exactly on one line before rounding: not where their output positions
+   * turn in some projection by more than rounding can; else the vertices' definitions decide. */
   bool CollinearBeforeRounding(int32_t a, int32_t b, int32_t c) const
   {
-    Int128 u[3], v[3];
-    this->Differences(a, b, c, u, v);
-    const auto magnitude = [](Int128 x) { return x < 0 ? -x : x; };
-    const Int128 reach = 2 * std::max({ magnitude(u[0]), magnitude(u[1]), magnitude(u[2]) }) +
-      2 * std::max({ magnitude(v[0]), magnitude(v[1]), magnitude(v[2]) }) + 2;
-    for (int i = 0; i < 3; ++i)
+    const LatticePoint pa = ToLattice(this->Positions[a]), pb = ToLattice(this->Positions[b]),
+                       pc = ToLattice(this->Positions[c]);
+    for (int axis = 0; axis < 3; ++axis)
     {
-      const int j = (i + 1) % 3, k = (i + 2) % 3;
-      if (magnitude(u[j] * v[k] - u[k] * v[j]) > reach)
+      if (RoundedOrientation(pa, pb, pc, axis) != 0)
       {
         return false;
       }
@@ -413,6 +393,12 @@ private:
       ExactVertex(this->T, this->Vertices[b]), ExactVertex(this->T, this->Vertices[c]));
   }
 
+  /**
+   * Exact mode: cuts the fins off the loops (a corner B whose neighbours A and C are on its line
+   * and on one side of it: the rounding flattened a sliver there). Each goes out as the
+   * triangle A, B, C without area, which walks A -> B -> C as the loop did and C -> A against
+   * the loop left: the boundary is kept, the fin counted.
+   */
   void CutFins(FacetOutput& out)
   {
     // A tip on one line with its neighbours after rounding, or already before it (a sliver

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgPlaneGeometry.h"
 
+#include <boost/multiprecision/cpp_int.hpp>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 
 namespace csg
 {
@@ -212,5 +217,57 @@ PolygonShape ClassifyPolygon(const GridPoint* corners, int count)
     }
   }
   return changes[0] <= 2 && changes[1] <= 2 ? PolygonShape::Convex : PolygonShape::PlanarNotConvex;
+}
+
+std::vector<size_t> OrderAboutEdge(const GridPoint& a, const GridPoint& b,
+  const std::vector<const IntPlane*>& facets, const std::vector<uint8_t>& forward)
+{
+  // n x axis is below 2^125 (normals below 2^83, the axis below 2^41); products of two, and
+  // with the axis, below 2^300.
+  using Wide = boost::multiprecision::int512_t;
+  using Direction = std::array<Wide, 3>;
+  Direction axis;
+  for (int i = 0; i < 3; ++i)
+  {
+    axis[i] = b.x[i] - a.x[i];
+  }
+  std::vector<Direction> into(facets.size());
+  for (size_t k = 0; k < facets.size(); ++k)
+  {
+    const Int128* n = facets[k]->n;
+    for (int i = 0; i < 3; ++i)
+    {
+      const int j = (i + 1) % 3, l = (i + 2) % 3;
+      const Wide w = Wide(n[j]) * axis[l] - Wide(n[l]) * axis[j];
+      into[k][i] = forward[k] ? w : -w;
+    }
+  }
+  // The sign of axis . (p x q): q counter-clockwise from p, less than half a turn.
+  auto turn = [&](const Direction& p, const Direction& q) {
+    Wide sum = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const int j = (i + 1) % 3, l = (i + 2) % 3;
+      sum += axis[i] * (p[j] * q[l] - p[l] * q[j]);
+    }
+    return Sign(sum);
+  };
+  // 0 from the first direction up to half a turn (excluded), 1 beyond.
+  auto half = [&](const Direction& w) {
+    const int s = turn(into[0], w);
+    const Wide along = into[0][0] * w[0] + into[0][1] * w[1] + into[0][2] * w[2];
+    return s > 0 || (s == 0 && along > 0) ? 0 : 1;
+  };
+  std::vector<int> halves(facets.size());
+  for (size_t k = 0; k < facets.size(); ++k)
+  {
+    halves[k] = half(into[k]);
+  }
+  std::vector<size_t> order(facets.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](size_t p, size_t q) {
+    return halves[p] != halves[q] ? halves[p] < halves[q] : turn(into[p], into[q]) > 0;
+  });
+  return order;
 }
 }

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace csg
 {
@@ -109,6 +110,15 @@ IntPlane EdgePlane(const GridPoint& a, const GridPoint& b, const IntPlane& facet
 /** The plane through a and b that contains the direction of `axis`, normal (b - a) x e_axis,
  * moving with input `mesh`; degenerate when a -> b is along the axis. */
 IntPlane AxisEdgePlane(const GridPoint& a, const GridPoint& b, int axis, int mesh);
+
+/**
+ * Facets around their common edge a -> b (`facets`, each walking it a -> b where `forward`,
+ * else b -> a) in the order their directions away from the edge into them (n x (b - a),
+ * reversed for b -> a) turn counter-clockwise about b - a, from the first facet's: indices,
+ * exactly. Facets leaving in one direction keep their order.
+ */
+std::vector<size_t> OrderAboutEdge(const GridPoint& a, const GridPoint& b,
+  const std::vector<const IntPlane*>& facets, const std::vector<uint8_t>& forward);
 
 /** The sign of v: -1, 0 or 1. */
 template <class T>

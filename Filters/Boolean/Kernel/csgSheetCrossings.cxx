@@ -15,19 +15,9 @@ namespace csg
 {
 namespace
 {
-/** A position in lattice units (2^-PositionFractionBits grid steps): exact integers. */
-using Lattice = std::array<int64_t, 3>;
-
-Lattice ToLattice(const Vec3& steps)
-{
-  const double scale = std::ldexp(1.0, PositionFractionBits);
-  return { static_cast<int64_t>(steps.x * scale), static_cast<int64_t>(steps.y * scale),
-    static_cast<int64_t>(steps.z * scale) };
-}
-
 struct LatticeHash
 {
-  size_t operator()(const Lattice& p) const
+  size_t operator()(const LatticePoint& p) const
   {
     uint64_t h = 0;
     for (int64_t c : p)
@@ -38,11 +28,6 @@ struct LatticeHash
     return static_cast<size_t>(h);
   }
 };
-
-Int128 Magnitude(Int128 x)
-{
-  return x < 0 ? -x : x;
-}
 
 using Edge = std::pair<int64_t, int64_t>; // point ids, the smaller first
 
@@ -110,10 +95,12 @@ std::vector<std::vector<int64_t>> SimpleLoops(const NetWalks& net)
 class Splitter
 {
 public:
-  Splitter(const Topology& t, const OutputVertexOf& vertexOf, OutputPolygons& polygons)
+  Splitter(const Topology& t, const OutputVertexOf& vertexOf, OutputPolygons& polygons,
+    std::vector<Vec3>& newSteps)
     : T(t)
     , VertexOf(vertexOf)
     , Polygons(polygons)
+    , NewSteps(newSteps)
   {
     const size_t points = polygons.Points.size() / 3;
     this->Positions.reserve(points);
@@ -166,8 +153,8 @@ public:
   {
     for (auto& [edge, points] : this->Splits)
     {
-      const Lattice& a = this->Positions[edge.first];
-      const Lattice& b = this->Positions[edge.second];
+      const LatticePoint& a = this->Positions[edge.first];
+      const LatticePoint& b = this->Positions[edge.second];
       auto along = [&](int64_t p) {
         Int128 dot = 0;
         for (int i = 0; i < 3; ++i)
@@ -235,17 +222,11 @@ private:
    * their cross product exceeds what rounding (half a unit a coordinate) can move. */
   int Orient(int64_t a, int64_t b, int64_t c)
   {
-    const int u = (this->Axis + 1) % 3, v = (this->Axis + 2) % 3;
-    const Lattice &pa = this->Positions[a], &pb = this->Positions[b], &pc = this->Positions[c];
-    const Int128 bu = pb[u] - pa[u], bv = pb[v] - pa[v], cu = pc[u] - pa[u], cv = pc[v] - pa[v];
-    const Int128 cross = bu * cv - bv * cu;
-    const Int128 reach =
-      2 * std::max(Magnitude(bu), Magnitude(bv)) + 2 * std::max(Magnitude(cu), Magnitude(cv)) + 2;
-    if (Magnitude(cross) > reach)
-    {
-      return Sign(cross);
-    }
-    return Orientation(this->ExactPoint(a), this->ExactPoint(b), this->ExactPoint(c), this->Axis);
+    const int rounded =
+      RoundedOrientation(this->Positions[a], this->Positions[b], this->Positions[c], this->Axis);
+    return rounded != 0
+      ? rounded
+      : Orientation(this->ExactPoint(a), this->ExactPoint(b), this->ExactPoint(c), this->Axis);
   }
 
   /** Whether p, on the line through a and b, lies between them: rounding each coordinate to
@@ -301,7 +282,7 @@ private:
         this->Ids.emplace(this->Positions[k], static_cast<int64_t>(k));
       }
     }
-    const Lattice position = ToLattice(steps);
+    const LatticePoint position = ToLattice(steps);
     const auto found = this->Ids.find(position);
     if (found != this->Ids.end())
     {
@@ -311,6 +292,7 @@ private:
     const double numerator[3] = { steps.x, steps.y, steps.z };
     const Vec3 world = this->T.Grid.ToWorld(numerator, 1.0);
     this->Polygons.Points.insert(this->Polygons.Points.end(), { world.x, world.y, world.z });
+    this->NewSteps.push_back(steps);
     this->Positions.push_back(position);
     this->Ids.emplace(position, id);
     return id;
@@ -319,19 +301,21 @@ private:
   const Topology& T;
   const OutputVertexOf& VertexOf;
   OutputPolygons& Polygons;
-  std::vector<Lattice> Positions;                        // every point's, new ones too
-  std::unordered_map<Lattice, int64_t, LatticeHash> Ids; // by position, once a crossing needs it
-  std::unordered_map<int64_t, ImplicitPoint> Exact;      // of the group's points, as needed
-  std::map<Edge, std::vector<int64_t>> Splits;           // points strictly inside each edge
+  std::vector<Vec3>& NewSteps;
+  std::vector<LatticePoint> Positions; // every point's, new ones too
+  std::unordered_map<LatticePoint, int64_t, LatticeHash>
+    Ids;                                            // by position, once a crossing needs it
+  std::unordered_map<int64_t, ImplicitPoint> Exact; // of the group's points, as needed
+  std::map<Edge, std::vector<int64_t>> Splits;      // points strictly inside each edge
   int Axis = 0;
 };
 }
 
 std::vector<uint8_t> SplitSheetCrossings(const Topology& topology,
   const std::vector<std::vector<int64_t>>& groups, const OutputVertexOf& vertexOf,
-  OutputPolygons& polygons)
+  OutputPolygons& polygons, std::vector<Vec3>& newSteps)
 {
-  Splitter splitter(topology, vertexOf, polygons);
+  Splitter splitter(topology, vertexOf, polygons, newSteps);
   for (const std::vector<int64_t>& members : groups)
   {
     if (!members.empty())

@@ -17,12 +17,13 @@ namespace csg
  * Every polygon that walks a split edge is split with it, the walls along the sheets' edges
  * too, so the surface stays closed, and the group's loops meet only at common points: their
  * overlay needs no point of its own. Decided by the coplanar predicates on the vertices' exact
- * definitions (`vertexOf`, for the points there were); new points are appended. Returns, per
- * polygon, whether it now visits a point twice (a fin split at its tip: SimpleParts).
+ * definitions (`vertexOf`, for the points there were); new points are appended, their
+ * positions in grid steps to `newSteps`. Returns, per polygon, whether it now visits a point
+ * twice (a fin split at its tip: SimpleParts).
  */
 std::vector<uint8_t> SplitSheetCrossings(const Topology& topology,
   const std::vector<std::vector<int64_t>>& groups, const OutputVertexOf& vertexOf,
-  OutputPolygons& polygons);
+  OutputPolygons& polygons, std::vector<Vec3>& newSteps);
 
 /** The boundary of the polygons `members` of one plane: their edges walked more often one way
  * than the other, that many times, as closed loops that visit no point twice. */

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgTopologyPass.h"
 
-#include "csgTessellation.h"
+#include "csgExactTriangulation.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -84,33 +84,6 @@ std::vector<FacetStatus> ClassifyFacets(const Mesh& mesh, const GridPoint* grid)
       }
     });
   return status;
-}
-
-/** The triangles tile the polygon: each turns the polygon's way and their areas add up to its
- * area, which fails for a loop that crosses itself. */
-bool CoversPolygon(const Vec3* points, const std::vector<int32_t>& loop,
-  const std::vector<int32_t>& triangles, const Vec3& normal)
-{
-  Vec3 twiceArea;
-  for (size_t k = 1; k + 1 < loop.size(); ++k)
-  {
-    twiceArea =
-      twiceArea + Cross(points[loop[k]] - points[loop[0]], points[loop[k + 1]] - points[loop[0]]);
-  }
-  double sum = 0;
-  for (size_t t = 0; t < triangles.size(); t += 3)
-  {
-    const Vec3& a = points[triangles[t]];
-    const double doubled =
-      Dot(Cross(points[triangles[t + 1]] - a, points[triangles[t + 2]] - a), normal);
-    if (doubled < 0)
-    {
-      return false;
-    }
-    sum += doubled;
-  }
-  const double polygon = Dot(twiceArea, normal);
-  return std::fabs(sum - polygon) <= 1e-9 * polygon;
 }
 
 /** Whether the corners of facet f are collinear on the grid (repeated positions included). */
@@ -329,8 +302,7 @@ bool WeldOnGrid(const Mesh& mesh, const GridPoint* grid, Mesh& out, std::vector<
 /** Facets of input `m`, triangulating those that are not planar and convex on the grid; an
  * error message for the first bad one, in facet order. */
 std::string CollectFacets(const Mesh& mesh, const std::vector<int64_t>& cells, int m,
-  const Vec3* points, const GridPoint* grid, int32_t firstPoint, Tessellator& tessellator,
-  MeshFacets& out)
+  const Vec3* points, const GridPoint* grid, int32_t firstPoint, MeshFacets& out)
 {
   std::ostringstream error;
   const std::vector<FacetStatus> status = ClassifyFacets(mesh, grid);
@@ -391,10 +363,25 @@ std::string CollectFacets(const Mesh& mesh, const std::vector<int64_t>& cells, i
       error << "input " << m << " cell " << cell << " is a self-intersecting polygon (no net area)";
       return error.str();
     }
+    // Triangulated on the grid, exactly (the positions, below 2^53 steps, are doubles as they
+    // are), projected along the plane's largest coordinate, where the loop turns its way.
+    std::vector<Vec3> onGrid(static_cast<size_t>(count));
+    std::vector<int32_t> corners(static_cast<size_t>(count));
+    for (int64_t k = 0; k < count; ++k)
+    {
+      const GridPoint& g = grid[loopPoints[k]];
+      onGrid[k] =
+        Vec3(static_cast<double>(g.x[0]), static_cast<double>(g.x[1]), static_cast<double>(g.x[2]));
+      corners[k] = static_cast<int32_t>(k);
+    }
     triangles.clear();
-    if (!tessellator.Tessellate(loopOffsets, loopPoints, points, plane.n, triangles) ||
-      triangles.size() != 3 * static_cast<size_t>(count - 2) ||
-      !CoversPolygon(points, loopPoints, triangles, plane.n))
+    const bool triangulated =
+      TriangulateWinding(loopOffsets, corners, onGrid.data(), plane.n, false, false, triangles);
+    for (int32_t& corner : triangles)
+    {
+      corner = loopPoints[corner];
+    }
+    if (!triangulated || triangles.size() != 3 * static_cast<size_t>(count - 2))
     {
       error << "input " << m << " cell " << cell << " is a self-intersecting polygon";
       return error.str();
@@ -416,27 +403,48 @@ std::string CollectFacets(const Mesh& mesh, const std::vector<int64_t>& cells, i
 void PairAroundEdge(
   Topology& t, DirectedEdge* uses, size_t count, const std::vector<int32_t>& slotFacet)
 {
-  const Vec3 &a = t.Points[uses[0].lo], &b = t.Points[uses[0].hi];
-  const Vec3 axis = Normalized(b - a);
-  // A frame about the edge: u across it, v = axis x u.
-  const Vec3 any = std::fabs(axis.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  const Vec3 u = Normalized(Cross(axis, any)), v = Cross(axis, u);
+  // The facet lies to the left of the direction it walks the edge in, seen from outside:
+  // it leaves the edge along n x (b - a), or its reverse.
+  std::vector<size_t> order(count);
+  if (t.Exact)
+  {
+    std::vector<const IntPlane*> planes(count);
+    std::vector<uint8_t> forward(count);
+    for (size_t k = 0; k < count; ++k)
+    {
+      planes[k] = &t.IntPlanes[slotFacet[uses[k].slot]];
+      forward[k] = uses[k].forward;
+    }
+    order = OrderAboutEdge(t.GridPoints[uses[0].lo], t.GridPoints[uses[0].hi], planes, forward);
+  }
+  else
+  {
+    const Vec3 &a = t.Points[uses[0].lo], &b = t.Points[uses[0].hi];
+    const Vec3 axis = Normalized(b - a);
+    // A frame about the edge: u across it, v = axis x u.
+    const Vec3 any = std::fabs(axis.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+    const Vec3 u = Normalized(Cross(axis, any)), v = Cross(axis, u);
+    std::vector<double> angle(count);
+    for (size_t k = 0; k < count; ++k)
+    {
+      const Vec3 inward =
+        Cross(t.Planes[slotFacet[uses[k].slot]].n, uses[k].forward ? axis : -axis);
+      angle[k] = std::atan2(Dot(inward, v), Dot(inward, u));
+    }
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) { return angle[x] < angle[y]; });
+  }
   struct Around
   {
-    double Angle;
     bool Back; // the facet's normal points back, against the turn about the axis
     size_t Use;
   };
   std::vector<Around> around(count);
   for (size_t k = 0; k < count; ++k)
   {
-    // The facet lies to the left of the direction it walks the edge in, seen from outside.
-    const Vec3& n = t.Planes[slotFacet[uses[k].slot]].n;
-    const Vec3 inward = Cross(n, uses[k].forward ? axis : -axis);
-    around[k] = { std::atan2(Dot(inward, v), Dot(inward, u)), Dot(n, Cross(axis, inward)) < 0, k };
+    // n . (axis x (n x axis)) >= 0: the normal points back where the facet walks b -> a.
+    around[k] = { !uses[order[k]].forward, order[k] };
   }
-  std::sort(around.begin(), around.end(),
-    [](const Around& x, const Around& y) { return x.Angle < y.Angle; });
   // Turning about the axis, the wedge after a facet is inside when its normal points back.
   const size_t first = around[0].Back ? 0 : 1;
   for (size_t k = first; k < first + count; k += 2)
@@ -703,7 +711,6 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
 
   // Facets, then concatenated in input order.
   std::vector<MeshFacets> facetsOf(n);
-  tbb::enumerable_thread_specific<Tessellator> tessellators;
   std::vector<int64_t> collapsed(n, 0); // facets the weld took away, per input
   tbb::parallel_for(0, n, [&](int m) {
     const GridPoint* grid = topology.GridPoints.data() + pointBegin[m];
@@ -712,8 +719,7 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
     const bool weld = WeldOnGrid(inputs[m], grid, welded, cells);
     collapsed[m] = weld ? inputs[m].GetNumberOfFacets() - welded.GetNumberOfFacets() : 0;
     errors[m] = CollectFacets(weld ? welded : inputs[m], cells, m,
-      topology.OriginalPoints.data() + pointBegin[m], grid, pointBegin[m], tessellators.local(),
-      facetsOf[m]);
+      topology.OriginalPoints.data() + pointBegin[m], grid, pointBegin[m], facetsOf[m]);
   });
   error = FirstError(errors);
   if (!error.empty())

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgOpenSCADPlanar.h"
 
+#include "csgExactTriangulation.h"
 #include "csgPrimitiveTessellation.h"
-#include "csgTessellation.h"
 #include "csgTreeToMesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -410,14 +410,51 @@ std::vector<std::vector<Point2>> WithTouchingCorners(const Planar& shape)
       }
       // In order from a; a corner several outlines share once.
       std::sort(inside.begin(), inside.end(), [&](const Point2& p, const Point2& q) {
-        return std::abs(p[0] - a[0]) + std::abs(p[1] - a[1]) <
-          std::abs(q[0] - a[0]) + std::abs(q[1] - a[1]);
+        return p != q &&
+          CGAL::collinear_are_ordered_along_line(pa, Point(p[0], p[1]), Point(q[0], q[1]));
       });
       inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
       split.insert(split.end(), inside.begin(), inside.end());
     }
   }
   return outlines;
+}
+
+namespace
+{
+using ExactPoint = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+
+ExactPoint Exact(const Point2& p)
+{
+  return ExactPoint(p[0], p[1]);
+}
+
+/** Whether q lies on the ray from o through p (neither is o). */
+bool OnRay(const ExactPoint& o, const ExactPoint& p, const ExactPoint& q)
+{
+  return CGAL::orientation(o, p, q) == CGAL::COLLINEAR &&
+    CGAL::compare(p.x(), o.x()) == CGAL::compare(q.x(), o.x()) &&
+    CGAL::compare(p.y(), o.y()) == CGAL::compare(q.y(), o.y());
+}
+
+/** The directions from o to p and to q by their counter-clockwise turn from the direction to
+ * `from`, exactly (orientations of the points): -1 p first, 0 the same direction, 1 q first. */
+int CompareAround(
+  const ExactPoint& o, const ExactPoint& from, const ExactPoint& p, const ExactPoint& q)
+{
+  // 0 up to half a turn (excluded), 1 beyond: opposite directions fall in different halves.
+  auto half = [&](const ExactPoint& x) {
+    const CGAL::Orientation turn = CGAL::orientation(o, from, x);
+    return turn == CGAL::LEFT_TURN || (turn == CGAL::COLLINEAR && OnRay(o, from, x)) ? 0 : 1;
+  };
+  const int hp = half(p), hq = half(q);
+  if (hp != hq)
+  {
+    return hp < hq ? -1 : 1;
+  }
+  const CGAL::Orientation turn = CGAL::orientation(o, p, q);
+  return turn == CGAL::LEFT_TURN ? -1 : (turn == CGAL::RIGHT_TURN ? 1 : 0);
+}
 }
 
 Planar Spliced(const Planar& shape)
@@ -452,23 +489,21 @@ Planar Spliced(const Planar& shape)
     {
       continue;
     }
-    auto angle = [&](size_t to) {
-      return std::atan2(points[to][1] - position.second, points[to][0] - position.first);
-    };
     struct Way
     {
-      double Angle;
+      ExactPoint To;
       bool Out;
       size_t Visit;
     };
     std::vector<Way> ways;
     for (size_t v : at)
     {
-      ways.push_back({ angle(next[v]), true, v });
-      ways.push_back({ angle(previous[v]), false, v });
+      ways.push_back({ Exact(points[next[v]]), true, v });
+      ways.push_back({ Exact(points[previous[v]]), false, v });
     }
-    std::sort(
-      ways.begin(), ways.end(), [](const Way& a, const Way& b) { return a.Angle < b.Angle; });
+    const ExactPoint o(position.first, position.second), from = ways.front().To;
+    std::stable_sort(ways.begin(), ways.end(),
+      [&](const Way& a, const Way& b) { return CompareAround(o, from, a.To, b.To) < 0; });
     for (size_t w = 0; w < ways.size(); ++w)
     {
       const Way& in = ways[(w + 1) % ways.size()];
@@ -499,28 +534,31 @@ Planar Spliced(const Planar& shape)
 bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
 {
   std::vector<Vec3> points;
-  std::vector<int32_t> offsets{ 0 }, loops;
+  std::vector<int32_t> offsets{ 0 }, loops, ids;
   std::map<std::pair<double, double>, std::vector<int32_t>> copies; // the points at a position
   for (const auto& outline : shape.Outlines)
   {
     for (const Point2& p : outline)
     {
-      copies[{ p[0], p[1] }].push_back(static_cast<int32_t>(points.size()));
-      loops.push_back(static_cast<int32_t>(points.size()));
+      std::vector<int32_t>& same = copies[{ p[0], p[1] }];
+      const int32_t id = static_cast<int32_t>(points.size());
+      same.push_back(id);
+      loops.push_back(id);
+      ids.push_back(same.front());
       points.emplace_back(p[0], p[1], 0);
     }
     offsets.push_back(static_cast<int32_t>(loops.size()));
   }
+  // Triangulated with one point a position (exact predicates on the coordinates as they are).
   triangles.clear();
-  Tessellator tessellator;
-  if (!tessellator.Tessellate(offsets, loops, points.data(), Vec3(0, 0, 1), triangles))
+  if (!TriangulateWinding(offsets, ids, points.data(), Vec3(0, 0, 1), false, false, triangles))
   {
     return false;
   }
   // Outlines that touch at a point (as Clipper leaves them) each have a copy of it, and the
-  // walls of an extrusion are built on each; the tessellator merges them into either. A
-  // corner there is the copy whose outline has the triangle in its angle (the region is left of
-  // every outline, holes included).
+  // walls of an extrusion are built on each. A corner there is the copy whose outline has the
+  // triangle in its angle (the region is left of every outline, holes included): counter-
+  // clockwise from its way out to its way in, where the triangle's next corner lies.
   std::vector<int32_t> previous(points.size()), next(points.size());
   for (size_t l = 0; l + 1 < offsets.size(); ++l)
   {
@@ -530,9 +568,7 @@ bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
       next[k] = k + 1 < offsets[l + 1] ? k + 1 : offsets[l];
     }
   }
-  auto angle = [&](int32_t from, const Vec3& to) {
-    return std::atan2(to.y - points[from].y, to.x - points[from].x);
-  };
+  auto exact = [&](int32_t id) { return ExactPoint(points[id].x, points[id].y); };
   for (size_t t = 0; t < triangles.size(); t += 3)
   {
     for (int c = 0; c < 3; ++c)
@@ -543,16 +579,12 @@ bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
       {
         continue;
       }
-      const Vec3 inside =
-        0.5 * (points[triangles[t + (c + 1) % 3]] + points[triangles[t + (c + 2) % 3]]);
+      const ExactPoint o = exact(corner), toward = exact(triangles[t + (c + 1) % 3]);
       for (int32_t copy : same)
       {
-        // Counter-clockwise from the way out to the way in, the outline's angle.
-        const double out = angle(copy, points[next[copy]]);
-        const double span = std::remainder(angle(copy, points[previous[copy]]) - out, 2 * M_PI);
-        const double at = std::remainder(angle(copy, inside) - out, 2 * M_PI);
-        const double full = span <= 0 ? span + 2 * M_PI : span;
-        if ((at < 0 ? at + 2 * M_PI : at) < full)
+        const ExactPoint out = exact(next[copy]), in = exact(previous[copy]);
+        // A way in along the way out: the outline's angle is the whole turn.
+        if (CompareAround(o, out, in, out) == 0 || CompareAround(o, out, toward, in) < 0)
         {
           triangles[t + c] = copy;
           break;

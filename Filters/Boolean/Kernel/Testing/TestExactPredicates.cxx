@@ -10,6 +10,7 @@
 
 #include <gmpxx.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -493,6 +494,121 @@ void CheckGrid()
   }
 }
 
+mpz_class ToMpz(csg::Int128 v)
+{
+  const bool negative = v < 0;
+  const unsigned __int128 m = negative ? -static_cast<unsigned __int128>(v) : v;
+  mpz_class r(static_cast<unsigned long>(m >> 64));
+  r <<= 64;
+  r += static_cast<unsigned long>(static_cast<uint64_t>(m));
+  return negative ? mpz_class(-r) : r;
+}
+
+/**
+ * OrderAboutEdge against pseudo-angles in rationals: each facet's direction away from the
+ * edge (n x axis, reversed for facets walking it backwards) in a frame about the axis, from
+ * the first direction's, counter-clockwise. Random facets, and two directions within 2^-80
+ * of each other near half a turn, which angles in doubles cannot tell apart.
+ */
+void CheckOrderAboutEdge(Random& random, int64_t range, int cases)
+{
+  auto reference = [](const GridPoint& a, const GridPoint& b, const std::vector<IntPlane>& planes,
+                     const std::vector<uint8_t>& forward) {
+    Q axis[3], e1[3], e2[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      axis[i] = Q(static_cast<long>(b.x[i] - a.x[i]));
+    }
+    auto cross = [](const Q* u, const Q* v, Q* w) {
+      for (int i = 0; i < 3; ++i)
+      {
+        w[i] = u[(i + 1) % 3] * v[(i + 2) % 3] - u[(i + 2) % 3] * v[(i + 1) % 3];
+      }
+    };
+    const Q ex[3] = { 1, 0, 0 }, ey[3] = { 0, 1, 0 };
+    cross(axis, axis[1] == 0 && axis[2] == 0 ? ey : ex, e1);
+    cross(axis, e1, e2);
+    std::vector<Q> angle;
+    for (size_t k = 0; k < planes.size(); ++k)
+    {
+      Q n[3], into[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        n[i] = Q(ToMpz(planes[k].n[i]));
+      }
+      cross(n, axis, into);
+      Q x = 0, y = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        x += into[i] * e1[i] * (forward[k] ? 1 : -1);
+        y += into[i] * e2[i] * (forward[k] ? 1 : -1);
+      }
+      // A pseudo-angle in [0, 4), increasing counter-clockwise.
+      const Q p = y / (abs(x) + abs(y));
+      angle.push_back(x >= 0 ? (y >= 0 ? p : 4 + p) : 2 - p);
+    }
+    std::vector<Q> from(angle.size());
+    for (size_t k = 0; k < angle.size(); ++k)
+    {
+      from[k] = angle[k] - angle[0] + (angle[k] < angle[0] ? 4 : 0);
+    }
+    std::vector<size_t> order(angle.size());
+    for (size_t k = 0; k < order.size(); ++k)
+    {
+      order[k] = k;
+    }
+    std::stable_sort(
+      order.begin(), order.end(), [&](size_t p, size_t q) { return from[p] < from[q]; });
+    return order;
+  };
+  auto check = [&](const GridPoint& a, const GridPoint& b, const std::vector<IntPlane>& planes,
+                 const std::vector<uint8_t>& forward, const char* what) {
+    std::vector<const IntPlane*> pointers;
+    for (const IntPlane& p : planes)
+    {
+      pointers.push_back(&p);
+    }
+    const bool same =
+      csg::OrderAboutEdge(a, b, pointers, forward) == reference(a, b, planes, forward);
+    CSG_CHECK(same, "order about an edge: %s", what);
+    return same;
+  };
+  int agreed = 0;
+  for (int c = 0; c < cases; ++c)
+  {
+    const GridPoint a = random.Point(range), b = random.Point(range);
+    if (a.x[0] == b.x[0] && a.x[1] == b.x[1] && a.x[2] == b.x[2])
+    {
+      continue;
+    }
+    std::vector<IntPlane> planes;
+    std::vector<uint8_t> forward;
+    for (int k = 0; k < 6; ++k)
+    {
+      const IntPlane p = csg::PlaneThrough(a, b, random.Point(range), 0);
+      if (!p.Degenerate())
+      {
+        planes.push_back(p);
+        forward.push_back(static_cast<uint8_t>(random.Next(1) > 0));
+      }
+    }
+    agreed += check(a, b, planes, forward, "random facets");
+  }
+  CSG_CHECK(agreed > cases / 2, "%d random edges ordered", agreed);
+  // About z, directions (-2^40, 1) and (-(2^40 + 1), 1): n = (-dy, dx, 0) gives n x z = d.
+  const int64_t big = int64_t(1) << 40;
+  std::vector<IntPlane> planes(4);
+  const int64_t directions[4][2] = { { 1, 0 }, { -big - 1, 1 }, { 0, -1 }, { -big, 1 } };
+  for (int k = 0; k < 4; ++k)
+  {
+    planes[k].n[0] = -directions[k][1];
+    planes[k].n[1] = directions[k][0];
+  }
+  GridPoint top;
+  top.x[2] = 1;
+  check(GridPoint(), top, planes, { 1, 1, 1, 1 }, "directions 2^-80 apart");
+}
+
 void CheckPolygons()
 {
   auto shape = [](std::initializer_list<std::array<int64_t, 3>> corners) {
@@ -544,6 +660,8 @@ int main()
   CheckPositions(random, 3, 2000);
   CheckGrid();
   CheckPolygons();
+  CheckOrderAboutEdge(random, int64_t(1) << (csg::GridBits - 1), 300);
+  CheckOrderAboutEdge(random, 2, 300);
   const csg::PredicateCounts& counts = csg::ThreadPredicateCounts();
   std::printf("predicates: %llu decided by the filter, %llu exactly\n",
     static_cast<unsigned long long>(counts.Filtered),

@@ -313,6 +313,20 @@ int main()
         "%s sheet: area %g over x in [%g, %g]", negative ? "negative" : "positive", area, lo, hi);
     }
   }
+  // Loops whose rounded positions are all on one line (a flat fin, as the sheets' boundary
+  // can leave; the triangulation has no faces then) are refused: the exact points decide.
+  {
+    Loops flat;
+    flat.Add({ { 0, 0, 0 }, { 1, 1, 0 }, { 3, 3, 0 } });
+    flat.Add({ { 5, 5, 0 }, { 4, 4, 0 } });
+    for (bool negative : { false, true })
+    {
+      std::vector<int32_t> triangles;
+      CSG_CHECK(!csg::TriangulateWinding(
+                  flat.Offsets, flat.Ids, flat.Points.data(), up, true, negative, triangles),
+        "loops on one line refused");
+    }
+  }
   // Refused, for the exact points to settle: loops that cross away from their points, two ids
   // at one position, a corner inside another loop's edge.
   {
