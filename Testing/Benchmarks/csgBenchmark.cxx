@@ -673,7 +673,7 @@ struct Figures
 
 void Target(const char* label, double value, const char* unit, bool pass)
 {
-  std::printf("  %-44s %9.2f%-2s %s\n", label, value, unit,
+  std::printf("  %-58s %9.3f%-2s %s\n", label, value, unit,
     std::isnan(value) ? "n/a" : (pass ? "PASS" : "FAIL"));
 }
 }
@@ -780,21 +780,44 @@ int main(int argc, char* argv[])
       r.OneThread, r.TwoThreads, r.OneThread / r.TwoThreads, r.Manifold, r.Manifold / r.TwoThreads,
       bound, r.Cgal, bound, r.Cgal / r.TwoThreads);
   }
-  // The issue's targets on a 2-core machine (ratios: peer time / vtkCSG time, 2 threads).
+  // Ratios: peer time / vtkCSG time, 2 threads.
   const auto ratio = [&](const char* name) {
     return figures.count(name) ? figures[name].Manifold / figures[name].TwoThreads : NAN;
   };
   const auto at = [&](const char* name, double Figures::*field) {
     return figures.count(name) ? figures[name].*field : NAN;
   };
-  std::printf("\ntargets (issue 2):\n");
-  Target("T1 at least 5x faster than manifold3d", ratio("t1"), "x", ratio("t1") >= 5);
-  Target("T2 at least 50x faster than manifold3d", ratio("t2"), "x", ratio("t2") >= 50);
-  Target("sphere-sphere no slower than manifold3d", ratio("sphere-sphere"), "x",
-    ratio("sphere-sphere") >= 1);
-  Target("T1 at 1M facets under 3 s (2 threads)", at("t1-1m", &Figures::TwoThreads), "s",
-    at("t1-1m", &Figures::TwoThreads) < 3);
+  // Issue 11's bar for the exact kernel: ratios to manifold3d, and no slower than the
+  // floating-point kernel was on a 2-core machine before it (its figures, in seconds).
+  std::printf("\ntargets (issue 11, 2 threads):\n");
+  const struct
+  {
+    const char* Case;
+    double Ratio, Before;
+  } bars[] = { { "t1", 10, 0.074 }, { "h", 10, NAN }, { "t2", 100, 0.156 },
+    { "sphere-sphere", 2, 0.011 }, { "armadillo", 2, NAN }, { "t1-1m", NAN, 1.03 } };
+  for (const auto& bar : bars)
+  {
+    const std::string label = bar.Case;
+    if (!std::isnan(bar.Ratio))
+    {
+      Target((label + " at least " + std::to_string(static_cast<int>(bar.Ratio)) +
+               "x faster than manifold3d")
+               .c_str(),
+        ratio(bar.Case), "x", ratio(bar.Case) >= bar.Ratio);
+    }
+    if (!std::isnan(bar.Before))
+    {
+      char text[64];
+      std::snprintf(
+        text, sizeof(text), "%s no slower than %.3g s (the float kernel)", bar.Case, bar.Before);
+      Target(text, at(bar.Case, &Figures::TwoThreads), "s",
+        at(bar.Case, &Figures::TwoThreads) <= bar.Before);
+    }
+  }
+  Target("t1 at 1M facets under 0.5 s", at("t1-1m", &Figures::TwoThreads), "s",
+    at("t1-1m", &Figures::TwoThreads) < 0.5);
   const double speedup = at("t1", &Figures::OneThread) / at("t1", &Figures::TwoThreads);
-  Target("T1: 2 threads at least 1.7x faster than 1", speedup, "x", speedup >= 1.7);
+  Target("t1: 2 threads at least 1.7x faster than 1", speedup, "x", speedup >= 1.7);
   return 0;
 }
