@@ -434,23 +434,13 @@ void PairAroundEdge(
     std::iota(order.begin(), order.end(), size_t(0));
     std::sort(order.begin(), order.end(), [&](size_t x, size_t y) { return angle[x] < angle[y]; });
   }
-  struct Around
-  {
-    bool Back; // the facet's normal points back, against the turn about the axis
-    size_t Use;
-  };
-  std::vector<Around> around(count);
-  for (size_t k = 0; k < count; ++k)
-  {
-    // n . (axis x (n x axis)) >= 0: the normal points back where the facet walks b -> a.
-    around[k] = { !uses[order[k]].forward, order[k] };
-  }
-  // Turning about the axis, the wedge after a facet is inside when its normal points back.
-  const size_t first = around[0].Back ? 0 : 1;
+  // Turning about the axis, the wedge after a facet is inside when its normal points back,
+  // which is where it walks the edge b -> a: n . (axis x (n x axis)) >= 0.
+  const size_t first = uses[order[0]].forward ? 1 : 0;
   for (size_t k = first; k < first + count; k += 2)
   {
-    const DirectedEdge& x = uses[around[k % count].Use];
-    const DirectedEdge& y = uses[around[(k + 1) % count].Use];
+    const DirectedEdge& x = uses[order[k % count]];
+    const DirectedEdge& y = uses[order[(k + 1) % count]];
     t.FacetNeighbors[x.slot] = slotFacet[y.slot];
     t.FacetNeighbors[y.slot] = slotFacet[x.slot];
   }

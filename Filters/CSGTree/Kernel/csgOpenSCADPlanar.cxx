@@ -534,7 +534,7 @@ Planar Spliced(const Planar& shape)
 bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
 {
   std::vector<Vec3> points;
-  std::vector<int32_t> offsets{ 0 }, loops, ids;
+  std::vector<int32_t> offsets{ 0 }, ids; // one id a position: the first copy's
   std::map<std::pair<double, double>, std::vector<int32_t>> copies; // the points at a position
   for (const auto& outline : shape.Outlines)
   {
@@ -543,11 +543,10 @@ bool Triangulate(const Planar& shape, std::vector<int32_t>& triangles)
       std::vector<int32_t>& same = copies[{ p[0], p[1] }];
       const int32_t id = static_cast<int32_t>(points.size());
       same.push_back(id);
-      loops.push_back(id);
       ids.push_back(same.front());
       points.emplace_back(p[0], p[1], 0);
     }
-    offsets.push_back(static_cast<int32_t>(loops.size()));
+    offsets.push_back(static_cast<int32_t>(ids.size()));
   }
   // Triangulated with one point a position (exact predicates on the coordinates as they are).
   triangles.clear();
