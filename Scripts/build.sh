@@ -4,6 +4,10 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "${root}/Scripts/setup.sh"
+# manifold3d, the peer of CLI.ManifoldPairsAgainstManifold3d, before configuring (the test is
+# skipped without it): from PyPI, so a machine without it still builds.
+bash "${root}/Testing/Benchmarks/setup_peers.sh" ||
+  echo "build.sh: no peers' environment; CLI.ManifoldPairsAgainstManifold3d will be skipped" >&2
 
 build="${root}/build"
 if [[ ! -f "${build}/build.ninja" ]]; then

@@ -69,6 +69,7 @@ void ConvertResult(const csg::NaryBooleanResult& result,
   AddFieldArray<vtkIntArray>(fieldData, "Threads", { s.Threads });
   AddFieldArray<vtkIdTypeArray>(fieldData, "InputFacets", { s.InputFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "CollapsedFacets", { s.CollapsedFacets });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "DroppedShells", { s.DroppedShells });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesFiltered", { s.PredicatesFiltered });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesExact", { s.PredicatesExact });
   if (s.VoxelSize > 0)

@@ -6,7 +6,10 @@ doubles) on the same polygons: the reference where CGAL has none (self-intersect
 usage: manifold_reference.py VTKCSG DATA WORKDIR
 
 Every result vtkcsg returns must have manifold3d's volume within 1e-6 (relative); a refusal is
-reported with its message. The self-intersecting pairs, which the exact kernel refuses, must go
+reported with its message. The pairs with an input that crosses itself (CGAL finds it: 7081's
+left and right, 7863's right, self_intersectA) must be refused: the exact kernel makes no
+vertices between facets of one input, so a result there would be wrong (7081's intersection was
+1.6e-6 off, with exit status 0, before it refused them). Two of them must go
 through `--volumetric` (level sets) with the volume of the solids by the positive winding rule
 within 2 % (plus three standard errors): a Monte Carlo count of a million random points that
 `vtkcsg crop` classifies by exact winding numbers. manifold3d is no reference there: on
@@ -30,6 +33,7 @@ RELATIVE = 1e-6
 # Self-intersecting inputs: the volumetric boolean answers them, within a few voxels (7863 has
 # features thinner than the automatic voxel, its box's diagonal / 256).
 SELF_INTERSECTING = {"Generic_Twin_7863.1.t0_left": "0.25", "self_intersectA": "auto"}
+CROSSING_ITSELF = {"Generic_Twin_7081.1.t0_left", "Generic_Twin_7863.1.t0_left", "self_intersectA"}
 VOLUMETRIC_RELATIVE = 0.02
 SAMPLES = 1000000
 
@@ -147,6 +151,8 @@ def main():
                                f"{left}-{operation}", winding[operation], failures)
                 continue
             whole += 1
+            if left in CROSSING_ITSELF:
+                failures.append(f"{left} {operation}: a result for an input that crosses itself")
             with open(stats) as f:
                 volume = json.load(f)["volume"]
             close = abs(volume - expected) <= RELATIVE * abs(expected)

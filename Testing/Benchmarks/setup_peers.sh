@@ -8,5 +8,5 @@ venv="${root}/build/peers-venv"
 if [[ ! -x "${venv}/bin/python" ]]; then
   python3 -m venv "${venv}"
 fi
-"${venv}/bin/python" -m pip install --quiet --disable-pip-version-check manifold3d numpy
+"${venv}/bin/python" -m pip install --quiet --disable-pip-version-check manifold3d==4.0.0 numpy
 "${venv}/bin/python" -c "from importlib.metadata import version as v; print('manifold3d', v('manifold3d'), 'numpy', v('numpy'))"

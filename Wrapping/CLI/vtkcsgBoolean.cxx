@@ -260,6 +260,7 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
   figures["predicates"] = { { "filtered", count("PredicatesFiltered") },
     { "exact", count("PredicatesExact") }, { "collapsed_facets", count("CollapsedFacets") } };
   figures["threads"] = count("Threads");
+  figures["dropped_shells"] = count("DroppedShells");
   if (output->GetFieldData()->GetArray("VoxelSize"))
   {
     figures["voxel_size"] = FieldValue(output, "VoxelSize");
@@ -289,6 +290,11 @@ void PrintFigures(const nlohmann::json& f, std::ostream& os)
      << "kd                 " << kd["nodes"] << " nodes, " << kd["leaves"] << " leaves, "
      << kd["pruned"] << " pruned, " << kd["copied"] << " copied, depth " << kd["max_depth"] << "\n"
      << "threads            " << f["threads"] << "\n";
+  if (f["dropped_shells"].get<long long>() > 0)
+  {
+    os << "dropped_shells     " << f["dropped_shells"]
+       << " (bounding nothing by the positive winding rule)\n";
+  }
   if (f.contains("voxel_size"))
   {
     os << std::setprecision(6) << "voxel_size         " << f["voxel_size"].get<double>()

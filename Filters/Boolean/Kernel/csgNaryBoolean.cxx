@@ -3,6 +3,7 @@
 
 #include "csgCoincidentSheets.h"
 #include "csgFacetAssembly.h"
+#include "csgInputShells.h"
 #include "csgKdExploration.h"
 #include "csgProgress.h"
 #include "csgResultCheck.h"
@@ -373,6 +374,33 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   if (!result.ErrorMessage.empty())
   {
     return;
+  }
+  if (options.Exact)
+  {
+    const InputShells shells = ClassifyShells(topology, options.RoundedResults);
+    result.ErrorMessage = shells.Error;
+    if (!result.ErrorMessage.empty())
+    {
+      return;
+    }
+    if (shells.Dropped > 0)
+    {
+      // Again without the shells that bound nothing; their facets keep their input cells.
+      std::vector<std::vector<int64_t>> cells;
+      const std::vector<Mesh> kept = KeptInputs(topology, shells, cells);
+      topology = Topology();
+      result.ErrorMessage = BuildTopology(kept, false, 0, true, topology, jitter);
+      if (!result.ErrorMessage.empty())
+      {
+        return;
+      }
+      for (int32_t facet = 0; facet < topology.GetNumberOfFacets(); ++facet)
+      {
+        int64_t& cell = topology.FacetInputCell[facet];
+        cell = cells[topology.FacetMesh[facet]][cell];
+      }
+      stats.DroppedShells = shells.Dropped;
+    }
   }
   stats.InputFacets = topology.GetNumberOfFacets();
   stats.TopologySeconds = Seconds(start);

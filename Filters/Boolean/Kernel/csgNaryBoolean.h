@@ -25,6 +25,11 @@ struct NaryBooleanOptions
   int LeafSize = 20;  // F_max: brute-force CSGVERTICES at or below this many facets
   int ParallelThreshold = 80;  // cells with fewer facets are explored sequentially
   bool OutputTriangles = true; // false keeps convex output facets as polygons
+  /** Per input (absent: 0), exact mode: 1 where the input is this kernel's own result rounded
+   * to doubles, as the next boolean of a chain gets it. Rounding may make it cross itself by
+   * a rounding unit where it has slivers; such an input is not searched for self-crossings
+   * (its shells still follow the positive rule). */
+  std::vector<uint8_t> RoundedResults;
   /** Called with a fraction in [0, 1]; returning false aborts (the result is then empty). */
   std::function<bool(double)> Progress;
 };
@@ -49,6 +54,7 @@ struct NaryBooleanStatistics
   int64_t Errors = 0;             // inconsistencies met (unclosed loops, failed tessellations, ...)
   int64_t CollapsedVertices = 0;  // merged where degenerate inputs made features vanish
   int64_t CollapsedFacets = 0;    // exact mode: pieces of no area once rounded, left out
+  int64_t DroppedShells = 0;      // exact mode: input shells bounding nothing (positive rule)
   int64_t PredicatesFiltered = 0; // exact mode: side tests the floating-point filter decided
   int64_t PredicatesExact = 0;    // ... and those it could not, decided in integers
   int Threads = 1;

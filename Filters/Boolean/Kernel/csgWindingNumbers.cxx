@@ -72,8 +72,8 @@ void WindingNumbers::Build(const Topology& t)
   });
 }
 
-int WindingNumbers::At(
-  const Topology& t, int mesh, const ImplicitPoint& x, const Vec3& approximate) const
+int WindingNumbers::At(const Topology& t, int mesh, const ImplicitPoint& x, const Vec3& approximate,
+  const std::vector<int32_t>* facetShell, int32_t without) const
 {
   const Bins& bins = this->PerMesh[mesh];
   int bin[2];
@@ -91,6 +91,10 @@ int WindingNumbers::At(
   for (int32_t k = bins.Offsets[b]; k < bins.Offsets[b + 1]; ++k)
   {
     const int32_t f = bins.Facets[k];
+    if (facetShell && (*facetShell)[f] == without)
+    {
+      continue;
+    }
     const Box& box = t.FacetBounds[f];
     // The rounded position is within a step of the vertex: outside the box widened by one
     // step, the facet is not above or below it.

@@ -16,8 +16,9 @@ struct Topology;
  * the winding number of an input at a vertex is the sum, over the input's facets above the
  * vertex whose vertical projection contains it, of the sign of their normal's z. Every test
  * is the perturbed side of the vertex against a facet's plane or against the vertical plane
- * through one of its edges, so the answer is exact and never degenerate. An input whose
- * shells overlap or cross itself is inside where its winding number is positive.
+ * through one of its edges, so the answer is exact and never degenerate. An input is inside
+ * where its winding number is positive; csgInputShells makes its surface bound exactly that
+ * region (shells that bound nothing left out, inputs crossing themselves refused).
  *
  * Each input's non-vertical facets are binned on a uniform grid over its box in (x, y), each
  * in every bin its box meets (widened by one step, so a vertex's rounded position always
@@ -29,8 +30,9 @@ public:
   void Build(const Topology& topology);
 
   /** The winding number of input `mesh` at `x`, whose rounded position (grid steps) is
-   * `approximate`. */
-  int At(const Topology& topology, int mesh, const ImplicitPoint& x, const Vec3& approximate) const;
+   * `approximate`; with `facetShell`, the facets of shell `without` left out. */
+  int At(const Topology& topology, int mesh, const ImplicitPoint& x, const Vec3& approximate,
+    const std::vector<int32_t>* facetShell = nullptr, int32_t without = -1) const;
 
   /** Inside by the positive rule. */
   bool Inside(

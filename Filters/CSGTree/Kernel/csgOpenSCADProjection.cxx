@@ -78,7 +78,11 @@ bool Projection(const Scene& scene, const std::vector<OpenSCADFacets>& facets, i
     const double boxHi[3] = { hi[0] + 1, hi[1] + 1, 0 };
     const std::vector<Mesh> inputs = { surface, MakeBox(boxLo, boxHi) };
     const auto intersection = BooleanFunction::Parse("0 & 1", 2, nullptr);
-    const NaryBooleanResult r = ComputeNaryBoolean(inputs, *intersection, NaryBooleanOptions());
+    NaryBooleanOptions options;
+    // The node's mesh, a boolean's rounded result unless the node is a primitive.
+    options.RoundedResults = { static_cast<uint8_t>(scene.Nodes[node].Type != NodeType::Primitive),
+      0 };
+    const NaryBooleanResult r = ComputeNaryBoolean(inputs, *intersection, options);
     if (!r.Ok)
     {
       error = r.ErrorMessage;

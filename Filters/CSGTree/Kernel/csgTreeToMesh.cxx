@@ -19,6 +19,7 @@ struct Solid
   Mesh Surface;
   std::vector<int32_t> PrimitiveId, FaceId, SourceFacet;
   std::vector<uint8_t> Flipped;
+  bool Rounded = false; // a boolean's result (NaryBooleanOptions::RoundedResults), not a leaf
 };
 
 /**
@@ -44,6 +45,7 @@ void MergeFacetPieces(Solid& solid)
     merged.Flipped.push_back(solid.Flipped[f]);
   }
   merged.Surface = std::move(solid.Surface);
+  merged.Rounded = solid.Rounded;
   solid = std::move(merged);
 }
 
@@ -195,11 +197,14 @@ public:
     }
     std::vector<Mesh> inputs;
     inputs.reserve(p.Solids.size());
+    NaryBooleanOptions options = this->Options.Boolean;
+    options.RoundedResults.clear();
     for (int32_t s : p.Solids)
     {
       inputs.push_back(this->Pool[s].Surface);
+      options.RoundedResults.push_back(this->Pool[s].Rounded);
     }
-    const NaryBooleanResult r = ComputeNaryBoolean(inputs, *f, this->Options.Boolean);
+    const NaryBooleanResult r = ComputeNaryBoolean(inputs, *f, options);
     ++this->Result.Booleans;
     this->Result.Errors += r.Statistics.Errors;
     if (!r.Ok)
@@ -213,6 +218,7 @@ public:
       return true;
     }
     Solid solid;
+    solid.Rounded = true;
     solid.Surface.Points = r.Points;
     solid.Surface.FacetOffsets = r.PolygonOffsets;
     solid.Surface.FacetVertices = r.PolygonVertices;

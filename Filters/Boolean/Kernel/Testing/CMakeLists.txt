@@ -10,6 +10,8 @@ endforeach ()
 # The reference for binary operations: CGAL's corefinement (header-only, with GMP/MPFR).
 find_package(CGAL REQUIRED)
 target_link_libraries(TestCGALAgreement PRIVATE CGAL::CGAL)
+# ... and for an input's self-intersections.
+target_link_libraries(TestInputShells PRIVATE CGAL::CGAL)
 
 # The reference for the exact predicates: GMP's rationals.
 target_link_libraries(TestExactPredicates PRIVATE gmpxx gmp)

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef csgInputShells_h
+#define csgInputShells_h
+
+#include "csgMesh.h"
+#include "csgTopologyPass.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace csg
+{
+/**
+ * The positive winding rule on each input's shells (exact mode, after the topology pass).
+ *
+ * The kernel makes vertices only where different inputs meet, so the surface of an input
+ * must bound its positive-winding region as it is: no two of its facets may cross, and each
+ * shell (facets connected across edges) must separate winding 0 in front of it from winding
+ * 1 behind it. A shell nested in another of the same orientation, or an inside-out shell in
+ * the open, bounds nothing by that rule: it is left out of the input. Shells that cross are
+ * refused, since their crossings would need vertices of one input.
+ */
+struct InputShells
+{
+  std::string Error;              // a crossing, or an input left with nothing
+  std::vector<uint8_t> KeptFacet; // per facet of the topology
+  int64_t Dropped = 0;            // shells bounding nothing, left out
+};
+
+/**
+ * Finds the first pair of facets of one input whose interiors cross (along a segment) and
+ * the shells that bound nothing. Facets sharing an edge, and facets that only touch, are no
+ * crossing; inputs flagged in `unsearched` (NaryBooleanOptions::RoundedResults) are not
+ * searched. A shell whose winding from the others differs from corner to corner touches
+ * another and is kept.
+ */
+InputShells ClassifyShells(const Topology& topology, const std::vector<uint8_t>& unsearched);
+
+/**
+ * The inputs again with only the kept facets (the topology's, already split where not
+ * planar and convex), in snapped input coordinates; `cells` gives, per input, each facet's
+ * cell in the original input.
+ */
+std::vector<Mesh> KeptInputs(
+  const Topology& topology, const InputShells& shells, std::vector<std::vector<int64_t>>& cells);
+}
+
+#endif
