@@ -101,7 +101,8 @@ bool CrossFromCorner(const Topology& t, int32_t f, int32_t g, int32_t p)
     // it, a on the angle's. Neither is on it: a and b are off g's plane, p off c -> d.
     auto others = [&](int32_t h, GridPoint& u, GridPoint& v) {
       const int32_t* corners = &t.FacetPoints[t.Begin(h)];
-      const int32_t s = t.Begin(h) + static_cast<int32_t>(std::find(corners, corners + 3, p) - corners);
+      const int32_t s =
+        t.Begin(h) + static_cast<int32_t>(std::find(corners, corners + 3, p) - corners);
       u = t.GridPoints[t.SlotEnd(h, s)];
       v = t.GridPoints[t.SlotEnd(h, s + 1 < t.End(h) ? s + 1 : t.Begin(h))];
     };
@@ -110,8 +111,8 @@ bool CrossFromCorner(const Topology& t, int32_t f, int32_t g, int32_t p)
     others(g, c, d);
     using Filtered = CGAL::Exact_predicates_inexact_constructions_kernel;
     auto point = [](const GridPoint& q) {
-      return Filtered::Point_3(static_cast<double>(q.x[0]), static_cast<double>(q.x[1]),
-        static_cast<double>(q.x[2]));
+      return Filtered::Point_3(
+        static_cast<double>(q.x[0]), static_cast<double>(q.x[1]), static_cast<double>(q.x[2]));
     };
     GridPoint e = t.GridPoints[p]; // p + b - a: coordinates below 2^42, exact in doubles
     for (int i = 0; i < 3; ++i)
@@ -135,8 +136,8 @@ std::vector<typename Kernel::Triangle_3> Fan(const Topology& t, int32_t f)
   auto point = [&](int32_t s) {
     const GridPoint& p = t.GridPoints[t.FacetPoints[s]];
     // Grid coordinates are below 2^40: exact in doubles.
-    return typename Kernel::Point_3(static_cast<double>(p.x[0]), static_cast<double>(p.x[1]),
-      static_cast<double>(p.x[2]));
+    return typename Kernel::Point_3(
+      static_cast<double>(p.x[0]), static_cast<double>(p.x[1]), static_cast<double>(p.x[2]));
   };
   std::vector<typename Kernel::Triangle_3> fan;
   for (int32_t s = t.Begin(f) + 1; s + 1 < t.End(f); ++s)
@@ -203,7 +204,8 @@ void CrossingCandidates(const Topology& t, int m, tbb::concurrent_vector<FacetPa
     boxes.emplace_back(lo, hi, &f);
   }
   CGAL::box_self_intersection_d<CGAL::Parallel_if_available_tag>(
-    boxes.begin(), boxes.end(), [&](const FacetBox& x, const FacetBox& y) {
+    boxes.begin(), boxes.end(),
+    [&](const FacetBox& x, const FacetBox& y) {
       const int32_t f = std::min(*x.handle(), *y.handle()), g = std::max(*x.handle(), *y.handle());
       int32_t corner = -1;
       const int shared = SharedCorners(t, f, g, corner);
@@ -269,7 +271,8 @@ std::vector<int32_t> LabelShells(const Topology& t)
 int VolumeSign(const Topology& t, const std::vector<int32_t>& facets)
 {
   const GridPoint& o = t.GridPoints[t.FacetPoints[t.Begin(facets.front())]];
-  auto from = [&](int32_t s, int i) { return Int128(t.GridPoints[t.FacetPoints[s]].x[i] - o.x[i]); };
+  auto from = [&](
+                int32_t s, int i) { return Int128(t.GridPoints[t.FacetPoints[s]].x[i] - o.x[i]); };
   Int512 volume = 0;
   for (int32_t f : facets)
   {
@@ -294,13 +297,12 @@ InputShells ClassifyShells(const Topology& t, const std::vector<uint8_t>& unsear
   result.KeptFacet.assign(facets, 1);
 
   tbb::concurrent_vector<FacetPair> crossings, candidates;
-  tbb::parallel_for(
-    0, t.NumberOfMeshes, [&](int m) {
-      if (m >= static_cast<int>(unsearched.size()) || !unsearched[m])
-      {
-        CrossingCandidates(t, m, crossings, candidates);
-      }
-    });
+  tbb::parallel_for(0, t.NumberOfMeshes, [&](int m) {
+    if (m >= static_cast<int>(unsearched.size()) || !unsearched[m])
+    {
+      CrossingCandidates(t, m, crossings, candidates);
+    }
+  });
   // The first crossing in facet order, whatever the threads (exact constructions only
   // where no pair sharing a corner settled it).
   std::sort(candidates.begin(), candidates.end());
@@ -314,8 +316,8 @@ InputShells ClassifyShells(const Topology& t, const std::vector<uint8_t>& unsear
   if (!crossings.empty())
   {
     const FacetPair pair = *std::min_element(crossings.begin(), crossings.end());
-      result.Error = "input " + std::to_string(t.FacetMesh[pair.first]) + " crosses itself: its cells " +
-      std::to_string(t.FacetInputCell[pair.first]) + " and " +
+    result.Error = "input " + std::to_string(t.FacetMesh[pair.first]) +
+      " crosses itself: its cells " + std::to_string(t.FacetInputCell[pair.first]) + " and " +
       std::to_string(t.FacetInputCell[pair.second]) +
       " cross (the exact kernel takes inputs whose facets meet only along shared edges)";
     return result;
@@ -340,8 +342,8 @@ InputShells ClassifyShells(const Topology& t, const std::vector<uint8_t>& unsear
     const int32_t shell = roots[k];
     const int m = t.FacetMesh[shell];
     const int sign = VolumeSign(t, shells[shell]);
-    const bool alone = t.MeshFacetBegin[m + 1] - t.MeshFacetBegin[m] ==
-      static_cast<int32_t>(shells[shell].size());
+    const bool alone =
+      t.MeshFacetBegin[m + 1] - t.MeshFacetBegin[m] == static_cast<int32_t>(shells[shell].size());
     // The winding of the input's other shells, constant where the shell touches none: a
     // probe at each corner, which stays put while the input moves (no tie with its planes).
     bool constant = true;

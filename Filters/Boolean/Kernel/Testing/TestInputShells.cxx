@@ -76,9 +76,10 @@ void ExpectVolume(const char* name, const std::vector<csg::Mesh>& inputs, const 
     return;
   }
   const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
-  CSG_CHECK(std::fabs(v - volume) <= 1e-12 * volume, "%s: volume %.17g, expected %.17g", name, v,
-    volume);
-  CSG_CHECK(csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices).IsClosedManifold(),
+  CSG_CHECK(
+    std::fabs(v - volume) <= 1e-12 * volume, "%s: volume %.17g, expected %.17g", name, v, volume);
+  CSG_CHECK(
+    csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices).IsClosedManifold(),
     "%s: not a closed manifold", name);
   CSG_CHECK(r.Statistics.DroppedShells == dropped, "%s: %lld shells dropped, expected %lld", name,
     static_cast<long long>(r.Statistics.DroppedShells), static_cast<long long>(dropped));
@@ -136,8 +137,8 @@ void TestNestedShells()
   ExpectVolume("nested", { Together({ Box(0, 2), Box(0.5, 1.5) }) }, "0", 8, 1);
   ExpectVolume("nested | box", { Together({ Box(0, 2), Box(0.5, 1.5) }), other }, "0 | 1",
     8 + otherVolume - overlap, 1);
-  ExpectVolume("nested - box", { Together({ Box(0, 2), Box(0.5, 1.5) }), other }, "0 - 1",
-    8 - overlap, 1);
+  ExpectVolume(
+    "nested - box", { Together({ Box(0, 2), Box(0.5, 1.5) }), other }, "0 - 1", 8 - overlap, 1);
   // A cavity: winding 0 inside the inside-out box.
   ExpectVolume("cavity", { Together({ Box(0, 2), Box(0.5, 1.5, true) }) }, "0", 7, 0);
   // An inside-out box in the open: winding -1 inside, nothing bounded.
