@@ -70,6 +70,7 @@ void ConvertResult(const csg::NaryBooleanResult& result,
   AddFieldArray<vtkIdTypeArray>(fieldData, "InputFacets", { s.InputFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "CollapsedFacets", { s.CollapsedFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "DroppedShells", { s.DroppedShells });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "SnapCrossings", { s.SnapCrossings });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesFiltered", { s.PredicatesFiltered });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesExact", { s.PredicatesExact });
   if (s.VoxelSize > 0)
@@ -84,9 +85,6 @@ void ConvertResult(const csg::NaryBooleanResult& result,
 vtkNaryBooleanPolyDataFilter::vtkNaryBooleanPolyDataFilter()
   : Expression("union")
   , NumberOfThreads(0)
-  , Jitter(true)
-  , Exact(true)
-  , Seed(0)
   , LeafSize(20)
   , OutputTriangles(true)
 {
@@ -167,9 +165,6 @@ int vtkNaryBooleanPolyDataFilter::RequestData(vtkInformation* vtkNotUsed(request
 
   csg::NaryBooleanOptions options;
   options.NumberOfThreads = this->NumberOfThreads;
-  options.Jitter = this->Jitter;
-  options.Exact = this->Exact;
-  options.Seed = this->Seed;
   options.LeafSize = this->LeafSize;
   options.OutputTriangles = this->OutputTriangles;
   // The kernel calls this from the calling thread only, so observers run where they expect.
@@ -201,9 +196,6 @@ void vtkNaryBooleanPolyDataFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Expression: " << this->Expression << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "Jitter: " << (this->Jitter ? "On" : "Off") << "\n";
-  os << indent << "Exact: " << (this->Exact ? "On" : "Off") << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
   os << indent << "Volumetric: " << (this->Volumetric ? "On" : "Off") << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";

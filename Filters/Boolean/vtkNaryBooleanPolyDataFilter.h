@@ -25,9 +25,11 @@
  * one that fails is an error with an empty output), `TopologySeconds`, `KdVerticesSeconds`,
  * `FacetsSeconds`, `TotalSeconds`, `KdNodes`, `KdLeaves`, `KdPrunedCells`,
  * `KdCopiedCells`, `KdMaxDepth`, `VerticesByOrder` (3 tuples), `Looplets`,
- * `Threads`, `InputFacets`, and with the exact predicates `CollapsedFacets` (pieces of
- * no area once rounded), `PredicatesFiltered` and `PredicatesExact` (side tests the
- * floating-point filter decided, and those it left to integer arithmetic).
+ * `Threads`, `InputFacets`, `CollapsedFacets` (pieces of no area once rounded),
+ * `DroppedShells` (input shells that bound nothing by the positive winding rule),
+ * `SnapCrossings` (facet pairs of one input that cross only once snapped to the grid),
+ * `PredicatesFiltered` and `PredicatesExact` (side tests the floating-point filter decided,
+ * and those it left to integer arithmetic).
  *
  * With Volumetric on, the inputs need not be closed or free of self-intersections:
  * the same function is evaluated on OpenVDB level sets of VoxelSize (0: the joint
@@ -79,30 +81,6 @@ public:
 
   ///@{
   /**
-   * With Exact off: random translation of each input and a global rotation against
-   * degenerate configurations, reverted on output (default on), and its seed
-   * (default 0).
-   */
-  vtkSetMacro(Jitter, bool);
-  vtkGetMacro(Jitter, bool);
-  vtkBooleanMacro(Jitter, bool);
-  vtkSetMacro(Seed, vtkTypeUInt64);
-  vtkGetMacro(Seed, vtkTypeUInt64);
-  ///@}
-
-  ///@{
-  /**
-   * Exact predicates on the inputs snapped to one grid, degenerate configurations
-   * decided by symbolic perturbation (default on). Off: the floating-point kernel,
-   * with Jitter and Seed.
-   */
-  vtkSetMacro(Exact, bool);
-  vtkGetMacro(Exact, bool);
-  vtkBooleanMacro(Exact, bool);
-  ///@}
-
-  ///@{
-  /**
    * The volumetric boolean on level sets instead of the exact kernel (default off), for
    * inputs that one refuses: open, self-intersecting.
    */
@@ -148,9 +126,6 @@ protected:
 
   std::string Expression;
   int NumberOfThreads;
-  bool Jitter;
-  bool Exact;
-  vtkTypeUInt64 Seed;
   int LeafSize;
   bool OutputTriangles;
   bool Volumetric = false;

@@ -2,12 +2,12 @@
 // The QuickCSG paper's benchmark cases (§8.1, §8.2) timed against CGAL's corefinement and
 // manifold3d in the same run. A program, not a test:
 //
-//   csgBenchmark [--float [--seed S] | --volumetric] [--no-cgal] [--cgal-budget SECONDS]
+//   csgBenchmark [--seed S] [--volumetric] [--no-cgal] [--cgal-budget SECONDS]
 //                [--no-manifold] [CASE...]
 //
-// vtkcsg's kernel is the exact one unless --float asks for the floating-point one (jittered)
-// or --volumetric for the level sets (OpenVDB, the automatic voxel): run it beside a plain run
-// for the volumetric path's time, memory and volume against the exact one on the same inputs.
+// vtkcsg's kernel is the exact one unless --volumetric asks for the level sets (OpenVDB, the
+// automatic voxel): run it beside a plain run for the volumetric path's time, memory and
+// volume against the exact one on the same inputs. The seed is the paper cases' generator's.
 //
 // CGAL evaluates n-ary cases as binary corefinements (as manifold3d's peer script does); a
 // budget per case (60 s by default) stops it between two booleans, its time then a lower bound.
@@ -64,7 +64,6 @@ struct Options
   bool Cgal = true;
   bool Manifold = true;
   double CgalBudget = 60;  // seconds per case; CGAL's time is a lower bound beyond
-  bool Exact = true;       // false (--float): the floating-point kernel, jittered
   bool Volumetric = false; // --volumetric: the level sets instead
 };
 
@@ -578,8 +577,6 @@ int RunCase(const std::string& name, const Options& options)
   {
     csg::NaryBooleanOptions o;
     o.NumberOfThreads = threads;
-    o.Seed = options.Seed;
-    o.Exact = options.Exact;
     csg::NaryBooleanResult result; // of the fastest run, so that its stages add up to its time
     double fastest = 1e300;
     const double t = Best(
@@ -632,7 +629,7 @@ int RunCase(const std::string& name, const Options& options)
         (long long)s.KdNodes, (long long)s.KdLeaves, (long long)s.KdPrunedCells,
         (long long)s.KdCopiedCells, s.KdMaxDepth, (long long)s.VerticesByOrder[0],
         (long long)s.VerticesByOrder[1], (long long)s.VerticesByOrder[2], (long long)s.Looplets);
-      if (options.Exact)
+      if (!options.Volumetric)
       {
         const long long decided = s.PredicatesFiltered + s.PredicatesExact;
         std::printf(
@@ -698,10 +695,6 @@ int main(int argc, char* argv[])
     {
       options.Manifold = false;
     }
-    else if (arg == "--exact" || arg == "--float")
-    {
-      options.Exact = arg == "--exact";
-    }
     else if (arg == "--volumetric")
     {
       options.Volumetric = true;
@@ -717,7 +710,7 @@ int main(int argc, char* argv[])
     else if (arg.rfind("--", 0) == 0)
     {
       std::fprintf(stderr,
-        "usage: %s [--float [--seed S] | --volumetric] [--no-cgal] [--cgal-budget SECONDS] "
+        "usage: %s [--seed S] [--volumetric] [--no-cgal] [--cgal-budget SECONDS] "
         "[--no-manifold] "
         "[CASE...]\n",
         argv[0]);
@@ -743,7 +736,6 @@ int main(int argc, char* argv[])
   std::string flags = " --seed " + std::to_string(options.Seed);
   flags += options.Cgal ? " --cgal-budget " + std::to_string(options.CgalBudget) : " --no-cgal";
   flags += options.Manifold ? "" : " --no-manifold";
-  flags += options.Exact ? " --exact" : " --float";
   flags += options.Volumetric ? " --volumetric" : "";
   std::map<std::string, Figures> figures;
   for (const std::string& name : names)
@@ -788,7 +780,7 @@ int main(int argc, char* argv[])
     return figures.count(name) ? figures[name].*field : NAN;
   };
   // Issue 11's bar for the exact kernel: ratios to manifold3d, and no slower than the
-  // floating-point kernel was on a 2-core machine before it (its figures, in seconds).
+  // floating-point kernel it replaced was on a 2-core machine (its figures, in seconds).
   std::printf("\ntargets (issue 11, 2 threads):\n");
   const struct
   {

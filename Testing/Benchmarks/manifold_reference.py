@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Manifold's own regression pairs through `vtkcsg boolean --exact`, against manifold3d (Mesh64,
+"""Manifold's own regression pairs through `vtkcsg boolean`, against manifold3d (Mesh64,
 doubles) on the same polygons: the reference where CGAL has none (self-intersecting inputs).
 
 usage: manifold_reference.py VTKCSG DATA WORKDIR
@@ -140,7 +140,7 @@ def main():
             reference = references[operation]
             expected = reference.volume() if reference.status().name == "NoError" else float("nan")
             stats = os.path.join(work, f"{left}-{operation}.json")
-            run = subprocess.run([vtkcsg, "boolean", "--exact", "-e", expression, "-o",
+            run = subprocess.run([vtkcsg, "boolean", "-e", expression, "-o",
                                   os.path.join(work, f"{left}-{operation}.vtp"), "--stats", stats,
                                   *files], capture_output=True, text=True)
             if run.returncode != 0:

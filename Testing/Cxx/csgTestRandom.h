@@ -2,7 +2,7 @@
 // Random numbers for the tests that are the same with every standard library: the output of
 // std::mt19937_64 is specified by the standard, that of std::uniform_*_distribution and
 // std::normal_distribution is not (libstdc++ and libc++ draw differently), so the tests map
-// the engine's bits themselves, as the library's own generators do (csgJitter, csgPaperCases).
+// the engine's bits themselves, as the library's own generators do (csgPaperCases).
 // VTK-free: the kernel tests and the benchmarks use it too.
 #ifndef csgTestRandom_h
 #define csgTestRandom_h

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The n-ary boolean kernel on boxes with integer corners on a small grid (faces of different
 // inputs on common planes, edges and corners: the degenerate cases) under a random
-// expression, with the jitter or the exact predicates: the result must be closed with the
-// volume of the unit cells the function holds (csgGridBoxCheck.h), or, from the jitter only,
-// refused by the kernel's self-check.
+// expression: the result must be closed with the volume of the unit cells the function holds
+// (csgGridBoxCheck.h).
 //
-// Input bytes: kernel, number of boxes, six corner coordinates a box, then the expression tree.
+// Input bytes: one unused (it chose the kernel when there were two; kept so that the corpus
+// still decodes), number of boxes, six corner coordinates a box, then the expression tree.
 #include "csgFuzzCheck.h"
 #include "csgGridBoxCheck.h"
 
@@ -65,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   // (-fork=N runs N processes for throughput).
   static const tbb::global_control serial(tbb::global_control::max_allowed_parallelism, 1);
   Bytes bytes(data, size);
-  const bool exact = bytes.Next() % 2;
+  bytes.Next(); // the unused byte
   const int boxes = 2 + bytes.Next() % (MaxBoxes - 1);
   csgtest::Boxes corners(boxes);
   for (auto& b : corners)
@@ -86,11 +86,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     return 0; // true outside every input: unbounded, refused by the kernel
   }
   double seconds = 0;
-  const csgtest::Answer answer =
-    csgtest::CheckBoxes("fuzz", corners, expression, 0, false, exact, 1e-9, 1e-12, seconds);
-  // The floating-point kernel may refuse what its self-check fails; neither may answer wrong.
   csgfuzz::Require(
-    answer == csgtest::Answer::Exact || (!exact && answer == csgtest::Answer::Refused),
-    "closed with the cells' volume: " + expression + (exact ? " (exact)" : " (jitter)"));
+    csgtest::ExactAndClosed("fuzz", corners, expression, false, 1e-9, 1e-12, seconds),
+    "closed with the cells' volume: " + expression);
   return 0;
 }

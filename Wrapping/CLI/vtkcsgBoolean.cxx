@@ -41,13 +41,9 @@ struct BooleanArguments
   std::string Stats;
   std::vector<std::string> Inputs;
   int Threads = 0;
-  vtkTypeUInt64 Seed = 0;
-  bool Jitter = true;
-  bool JitterChosen = false; // --seed or --no-jitter given
-  bool Exact = true;
   int LeafSize = 20;
   bool Polygons = false;
-  double Voxel = -1; // --volumetric: the voxel, 0 automatic; -1 the exact (or float) kernel
+  double Voxel = -1; // --volumetric: the voxel, 0 automatic; -1 the exact kernel
 };
 
 void PrintUsage(std::ostream& os)
@@ -72,12 +68,6 @@ void PrintUsage(std::ostream& os)
      << cases
      << "\n"
         "  --threads N            worker threads (default 0: all)\n"
-        "  --exact                exact predicates, degeneracies decided by symbolic\n"
-        "                         perturbation (the default)\n"
-        "  --float                the floating-point kernel, which jitters the inputs\n"
-        "                         against degeneracies and is not exact\n"
-        "  --seed S               with --float: seed of the jitter (default 0)\n"
-        "  --no-jitter            with --float: no random translation and rotation\n"
         "  --volumetric VOXEL     the boolean on OpenVDB level sets of that voxel (or\n"
         "                         'auto': the box's diagonal / 256), for inputs the exact\n"
         "                         kernel refuses (open, self-intersecting); approximate,\n"
@@ -107,11 +97,6 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
         [&](const std::string& o, const std::string& v) {
           args.Threads = static_cast<int>(ParseInteger(o, v, 0));
         })
-      .AddOption({ "--seed" },
-        [&](const std::string& o, const std::string& v) {
-          args.Seed = static_cast<vtkTypeUInt64>(ParseInteger(o, v, 0));
-          args.JitterChosen = true;
-        })
       .AddOption({ "--leaf-size" },
         [&](const std::string& o, const std::string& v) {
           args.LeafSize = static_cast<int>(ParseInteger(o, v, 1));
@@ -126,13 +111,6 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
             throw UsageError(o + " takes a positive voxel size or 'auto', not '" + v + "'");
           }
         })
-      .AddFlag({ "--no-jitter" },
-        [&] {
-          args.Jitter = false;
-          args.JitterChosen = true;
-        })
-      .AddFlag({ "--exact" }, [&] { args.Exact = true; })
-      .AddFlag({ "--float" }, [&] { args.Exact = false; })
       .AddFlag({ "--polygons" }, [&] { args.Polygons = true; })
       .OnWord([&](const std::string& word) { args.Inputs.push_back(word); })
       .Parse(argc, argv);
@@ -141,16 +119,6 @@ bool ParseArguments(int argc, char* argv[], BooleanArguments& args)
     return false;
   }
 
-  if (args.Voxel >= 0 && (!args.Exact || args.JitterChosen))
-  {
-    throw UsageError(
-      "--volumetric is a kernel of its own: not with --float, --seed or --no-jitter");
-  }
-  if (args.Exact && args.JitterChosen)
-  {
-    throw UsageError(
-      "--seed and --no-jitter set the jitter of the floating-point kernel: add --float");
-  }
   if (args.Case.empty() == args.Inputs.empty())
   {
     throw UsageError("give either input files or --case NAME (see vtkcsg boolean --help)");
@@ -261,6 +229,7 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
     { "exact", count("PredicatesExact") }, { "collapsed_facets", count("CollapsedFacets") } };
   figures["threads"] = count("Threads");
   figures["dropped_shells"] = count("DroppedShells");
+  figures["snap_crossings"] = count("SnapCrossings");
   if (output->GetFieldData()->GetArray("VoxelSize"))
   {
     figures["voxel_size"] = FieldValue(output, "VoxelSize");
@@ -294,6 +263,11 @@ void PrintFigures(const nlohmann::json& f, std::ostream& os)
   {
     os << "dropped_shells     " << f["dropped_shells"]
        << " (bounding nothing by the positive winding rule)\n";
+  }
+  if (f["snap_crossings"].get<long long>() > 0)
+  {
+    os << "snap_crossings     " << f["snap_crossings"]
+       << " (facet pairs of one input within a grid step, crossing once snapped)\n";
   }
   if (f.contains("voxel_size"))
   {
@@ -357,9 +331,6 @@ int RunBoolean(int argc, char* argv[])
 
   boolean->SetExpression(args.Expression.c_str());
   boolean->SetNumberOfThreads(args.Threads);
-  boolean->SetSeed(args.Seed);
-  boolean->SetJitter(args.Jitter);
-  boolean->SetExact(args.Exact);
   boolean->SetLeafSize(args.LeafSize);
   boolean->SetOutputTriangles(!args.Polygons);
   boolean->SetVolumetric(args.Voxel >= 0);
@@ -381,7 +352,7 @@ int RunBoolean(int argc, char* argv[])
     // Inputs the exact kernel refuses (open, self-intersecting, flattened by the grid) still
     // have an answer, an approximate one.
     const std::string message = error.what();
-    if (args.Voxel < 0 && args.Exact && message.rfind("Expression", 0) != 0)
+    if (args.Voxel < 0 && message.rfind("Expression", 0) != 0)
     {
       throw Error(message + " (--volumetric VOXEL|auto takes open and self-intersecting inputs)");
     }

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <!-- Each proxy maps one vtkCSG class; the algorithms report progress with UpdateProgress.
        ParaView 5.11's client-server wrapper skips SetSeed(vtkTypeUInt64): the paper scene's
-       Seed goes through SetSeedAsIdType, and Nary Boolean keeps its class's default seed.
+       Seed goes through SetSeedAsIdType.
        The vtkCSGTree inputs have no DataTypeDomain: ParaView's domains know only VTK's own
        data types; the pipeline rejects other inputs. Proxies whose output is a vtkCSGTree
        hint the render view to show it with CSGTreeRepresentation, the GPU ray tracer. -->
@@ -96,15 +96,6 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Worker threads (0: all hardware threads); the output does not depend on it.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Exact" command="SetExact" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-        <Documentation>
-          Exact predicates on the inputs snapped to one common grid, degenerate configurations
-          (touching and coincident faces, identical inputs) decided by symbolic perturbation.
-          Off: the floating-point kernel, with Jitter.
-        </Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="Volumetric" command="SetVolumetric" number_of_elements="1"
                          default_values="0">
         <BooleanDomain name="bool"/>
@@ -122,14 +113,6 @@
                                    value="1"/>
         </Hints>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Jitter" command="SetJitter" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-        <Documentation>
-          With Exact off: random translation of each input and a global rotation against
-          degenerate configurations (seed 0), reverted on output.
-        </Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="LeafSize" command="SetLeafSize" number_of_elements="1"
                          default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1"/>
@@ -144,8 +127,6 @@
         <Property name="Expression"/>
       </PropertyGroup>
       <PropertyGroup label="Kernel">
-        <Property name="Exact"/>
-        <Property name="Jitter"/>
         <Property name="Volumetric"/>
         <Property name="VoxelSize"/>
         <Property name="LeafSize"/>

@@ -5,7 +5,6 @@
 #include "csgExactPredicates.h"
 #include "csgExactTriangulation.h"
 #include "csgLooplets.h"
-#include "csgTessellation.h"
 #include "csgVertexClassification.h"
 
 #include <tbb/enumerable_thread_specific.h>
@@ -41,14 +40,13 @@ struct InKey
 {
   int32_t Line;
   int8_t Sign;
-  double Position; // along the line's canonical direction
   int32_t Looplet;
   int32_t Vertex;
 };
 
 /**
- * Exact mode: is vertex x before vertex y along the line that facet f shares with `line`, in
- * LineDirection's sense? Both lie on it. Along an input edge (ascending point ids) y is an
+ * Is vertex x before vertex y along the line that facet f shares with `line`, in its
+ * canonical sense (Looplet)? Both lie on it. Along an input edge (ascending point ids) y is an
  * end point or the edge's crossing with a plane h, and x is before it if it is on the first
  * end point's side of h. Along a crossing d = n_f x n_g, y = f, g and a third plane h meet:
  * y - x = lambda d with h(x) = -lambda (n_h . d), so x is before y when h(x) (n_h . d) < 0.
@@ -171,7 +169,7 @@ public:
   {
   }
 
-  void Build(const Looplet* looplets, int32_t count, Tessellator& tessellator, FacetOutput& out)
+  void Build(const Looplet* looplets, int32_t count, FacetOutput& out)
   {
     const int32_t facet = looplets[0].Facet;
     this->CurrentFacet = facet;
@@ -180,10 +178,7 @@ public:
     for (int32_t i = 0; i < count; ++i)
     {
       const Looplet& l = looplets[i];
-      this->Keys[i] = { l.InLine, l.InSign,
-        this->T.Exact ? 0.0
-                      : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.InLine)),
-        i, l.Vertex };
+      this->Keys[i] = { l.InLine, l.InSign, i, l.Vertex };
     }
     std::sort(this->Keys.begin(), this->Keys.end(),
       [&](const InKey& a, const InKey& b) { return this->KeyBefore(facet, a, b); });
@@ -223,9 +218,9 @@ public:
         this->LoopPoints.resize(loopBegin);
         continue;
       }
-      if (!this->Same.empty() && this->Merge(loopBegin) < 3)
+      if (this->Merge(loopBegin) < 3)
       {
-        // Exact mode: one point per output position, the same in every facet so that edges
+        // One point per output position, the same in every facet so that edges
         // still pair up; a loop left with fewer than 3 (a sliver the perturbation opened, of
         // no area at ε = 0) gives no polygon.
         ++out.Collapsed;
@@ -239,20 +234,17 @@ public:
     {
       return;
     }
-    this->Emit(facet, looplets[0].Flipped, tessellator, out);
+    this->Emit(facet, looplets[0].Flipped, out);
   }
 
 private:
   int32_t First(int32_t facet, const Looplet* looplets, int32_t i) const
   {
     const Looplet& l = looplets[i];
-    const double position = this->T.Exact
-      ? 0.0
-      : Dot(this->Positions[l.Vertex], LineDirection(this->T, facet, l.OutLine));
     auto before = [&](const InKey& k, const InKey& probe) {
       return this->KeyBefore(facet, k, probe);
     };
-    const InKey probe{ l.OutLine, l.OutSign, position, -1, l.Vertex };
+    const InKey probe{ l.OutLine, l.OutSign, -1, l.Vertex };
     if (l.OutSign > 0)
     {
       // The nearest entry strictly further along the line.
@@ -322,15 +314,14 @@ private:
     return kept - begin;
   }
 
-  /** Keys by line, sign, then place along the line (exact mode: by the vertices' definitions). */
+  /** Keys by line, sign, then place along the line, by the vertices' definitions. */
   bool KeyBefore(int32_t facet, const InKey& a, const InKey& b) const
   {
     if (a.Line != b.Line || a.Sign != b.Sign)
     {
       return a.Line != b.Line ? a.Line < b.Line : a.Sign < b.Sign;
     }
-    return this->T.Exact ? Before(this->T, this->Vertices, facet, a.Line, a.Vertex, b.Vertex)
-                         : a.Position < b.Position;
+    return Before(this->T, this->Vertices, facet, a.Line, a.Vertex, b.Vertex);
   }
 
   /** A single loop that is a triangle or strictly convex, output directly; false otherwise. */
@@ -394,7 +385,7 @@ private:
   }
 
   /**
-   * Exact mode: cuts the fins off the loops (a corner B whose neighbours A and C are on its line
+   * Cuts the fins off the loops (a corner B whose neighbours A and C are on its line
    * and on one side of it: the rounding flattened a sliver there). Each goes out as the
    * triangle A, B, C without area, which walks A -> B -> C as the loop did and C -> A against
    * the loop left: the boundary is kept, the fin counted.
@@ -448,7 +439,7 @@ private:
   }
 
   /**
-   * Exact mode: where the rounding made loops touch, a corner v strictly inside an edge x -> y
+   * Where the rounding made loops touch, a corner v strictly inside an edge x -> y
    * of a loop of the facet: the edge goes through v, with the triangle x, y, v (no area: it
    * walks x -> y and takes back the two halves), and loops through a corner twice are split
    * there, so that each tessellates on its own. Whether anything changed.
@@ -535,47 +526,38 @@ private:
     }
   }
 
-  void Emit(int32_t facet, bool flipped, Tessellator& tessellator, FacetOutput& out)
+  void Emit(int32_t facet, bool flipped, FacetOutput& out)
   {
     // Tessellated in the working frame, where the loops are in general position: points that
     // coincide only in the input frame (an edge through another input's diagonal) may give
     // zero-area triangles there, which the topology pass takes back in as they are.
     const Vec3 normal = flipped ? -this->T.Planes[facet].n : this->T.Planes[facet].n;
-    if (!this->Same.empty())
+    this->CutFins(out);
+    if (this->LoopOffsets.size() < 2)
     {
-      this->CutFins(out);
-      if (this->LoopOffsets.size() < 2)
-      {
-        return;
-      }
+      return;
     }
     if (this->EmitConvex(normal, out))
     {
       return;
     }
     auto tessellate = [&] {
+      // On the lattice positions, else (rounding made loops cross, touch or turn) on the
+      // vertices' exact points.
       this->Tessellated.clear();
-      if (this->T.Exact)
+      if (TriangulateWinding(this->LoopOffsets, this->LoopPoints, this->Positions.data(), normal,
+            false, false, this->Tessellated))
       {
-        // On the lattice positions, else (rounding made loops cross, touch or turn) on the
-        // vertices' exact points.
-        if (TriangulateWinding(this->LoopOffsets, this->LoopPoints, this->Positions.data(), normal,
-              false, false, this->Tessellated))
-        {
-          return true;
-        }
-        this->Tessellated.clear();
-        return TriangulateWindingExactly(
-          this->LoopOffsets, this->LoopPoints,
-          [&](int32_t id) { return ExactVertex(this->T, this->Vertices[id]); }, normal, false,
-          false, this->Tessellated);
+        return true;
       }
-      return tessellator.Tessellate(
-        this->LoopOffsets, this->LoopPoints, this->Positions.data(), normal, this->Tessellated);
+      this->Tessellated.clear();
+      return TriangulateWindingExactly(
+        this->LoopOffsets, this->LoopPoints,
+        [&](int32_t id) { return ExactVertex(this->T, this->Vertices[id]); }, normal, false, false,
+        this->Tessellated);
     };
     bool tessellated = tessellate();
-    if (tessellated && !this->Same.empty() &&
-      !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated) &&
+    if (tessellated && !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated) &&
       this->ResolveTouches(out))
     {
       if (this->LoopOffsets.size() < 2 || this->EmitConvex(normal, out))
@@ -584,10 +566,9 @@ private:
       }
       tessellated = tessellate();
     }
-    if (tessellated && !this->Same.empty() &&
-      !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
+    if (tessellated && !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
     {
-      // Exact mode: loops of no area in part that no fin or touch above explains give fewer
+      // Loops of no area in part that no fin or touch above explains give fewer
       // triangles. As polygons they would not be simple, which consumers triangulate wrong:
       // an inconsistency, so that the result fails its check.
       ++out.Errors;
@@ -617,7 +598,7 @@ private:
   const Topology& T;
   const std::vector<OutputVertex>& Vertices;
   const std::vector<Vec3>& Positions;
-  const std::vector<int32_t>& Same; // exact mode: the first vertex at each output position
+  const std::vector<int32_t>& Same; // the first vertex at each output position
   const bool Triangles;
   int32_t CurrentFacet = -1;
   uint8_t CurrentFlipped = 0;
@@ -639,31 +620,25 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
         positions[v] = vertices[v].Position;
       }
     });
-  // Exact mode: vertices at one output position are one output point (positions are rounded
-  // exactly, so the same point always gets the same one).
-  std::vector<int32_t> same;
-  if (topology.Exact)
+  // Vertices at one output position are one output point (positions are rounded exactly, so
+  // the same point always gets the same one).
+  std::vector<int32_t> order(vertices.size()), same(vertices.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](int32_t v) {
+    return std::make_tuple(positions[v].x, positions[v].y, positions[v].z, v);
+  };
+  tbb::parallel_sort(
+    order.begin(), order.end(), [&](int32_t a, int32_t b) { return key(a) < key(b); });
+  for (size_t k = 0; k < order.size(); ++k)
   {
-    std::vector<int32_t> order(vertices.size());
-    std::iota(order.begin(), order.end(), 0);
-    auto key = [&](int32_t v) {
-      return std::make_tuple(positions[v].x, positions[v].y, positions[v].z, v);
-    };
-    tbb::parallel_sort(
-      order.begin(), order.end(), [&](int32_t a, int32_t b) { return key(a) < key(b); });
-    same.resize(vertices.size());
-    for (size_t k = 0; k < order.size(); ++k)
-    {
-      const bool repeat = k > 0 && std::get<0>(key(order[k])) == std::get<0>(key(order[k - 1])) &&
-        std::get<1>(key(order[k])) == std::get<1>(key(order[k - 1])) &&
-        std::get<2>(key(order[k])) == std::get<2>(key(order[k - 1]));
-      same[order[k]] = repeat ? same[order[k - 1]] : order[k];
-    }
+    const bool repeat = k > 0 && std::get<0>(key(order[k])) == std::get<0>(key(order[k - 1])) &&
+      std::get<1>(key(order[k])) == std::get<1>(key(order[k - 1])) &&
+      std::get<2>(key(order[k])) == std::get<2>(key(order[k - 1]));
+    same[order[k]] = repeat ? same[order[k - 1]] : order[k];
   }
   constexpr size_t blockSize = 64; // groups per block: few allocations, enough blocks to balance
   const size_t blockCount = (groupCount + blockSize - 1) / blockSize;
   std::vector<FacetOutput> outputs(blockCount);
-  tbb::enumerable_thread_specific<Tessellator> tessellators;
   // Built by a function: given the arguments themselves, the container would keep copies of
   // them (the whole topology) to construct from.
   tbb::enumerable_thread_specific<FacetBuilder> builders(
@@ -671,7 +646,6 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
   tbb::parallel_for(
     tbb::blocked_range<size_t>(0, blockCount, 1), [&](const tbb::blocked_range<size_t>& r) {
       FacetBuilder& builder = builders.local();
-      Tessellator& tessellator = tessellators.local();
       for (size_t block = r.begin(); block < r.end(); ++block)
       {
         FacetOutput& out = outputs[block];
@@ -684,7 +658,7 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
             std::unique(begin, end, [](const Looplet& a, const Looplet& b) { return a.SameAs(b); });
           out.Looplets += end - begin;
           CountPredicates(out.PredicatesFiltered, out.PredicatesExact,
-            [&] { builder.Build(begin, static_cast<int32_t>(end - begin), tessellator, out); });
+            [&] { builder.Build(begin, static_cast<int32_t>(end - begin), out); });
         }
       }
     });

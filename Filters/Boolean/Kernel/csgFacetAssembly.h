@@ -19,8 +19,8 @@ struct AssembledFacets
   int64_t Looplets = 0;  // distinct looplets assembled
   int64_t Loops = 0;     // loops built (an output facet may have several: holes, pieces)
   int64_t Errors = 0;    // looplets left without a successor, loops that could not be tessellated
-  int64_t Collapsed = 0; // exact mode: loops with fewer than 3 output points (no area at ε = 0)
-  int64_t PredicatesFiltered = 0, PredicatesExact = 0; // exact mode: ordering along lines
+  int64_t Collapsed = 0; // loops with fewer than 3 output points (no area at ε = 0)
+  int64_t PredicatesFiltered = 0, PredicatesExact = 0; // ordering along lines
 };
 
 /** Looplets grouped by (facet, orientation), groups in ascending order: group g is

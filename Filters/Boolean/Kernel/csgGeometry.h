@@ -84,20 +84,6 @@ struct Plane
   double Eval(const Vec3& p) const { return Dot(n, p) + d; }
 };
 
-/** Intersection point of three planes (Cramer's rule); false when they are nearly parallel. */
-inline bool IntersectPlanes(const Plane& a, const Plane& b, const Plane& c, Vec3& x)
-{
-  const Vec3 bc = Cross(b.n, c.n);
-  const double det = Dot(a.n, bc);
-  if (!(std::fabs(det) > 1e-300))
-  {
-    return false;
-  }
-  const Vec3 num = (-a.d) * bc + (-b.d) * Cross(c.n, a.n) + (-c.d) * Cross(a.n, b.n);
-  x = (1.0 / det) * num;
-  return true;
-}
-
 struct Box
 {
   Vec3 lo{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),

@@ -9,6 +9,7 @@
 #include <CGAL/intersections.h>
 
 #include <tbb/concurrent_vector.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -21,7 +22,9 @@ namespace
 {
 using FacetPair = std::pair<int32_t, int32_t>;
 
-/** Some corner of facet f strictly on each side of `plane`, exactly. */
+/** Some corner of facet f strictly on each side of `plane`, exactly. Facets that only touch
+ * each other's plane (at a corner or along an edge) meet without crossing: two that cross
+ * straddle each other's planes strictly. */
 bool StrictlyStraddles(const Topology& t, int32_t f, const IntPlane& plane)
 {
   bool below = false, above = false;
@@ -48,6 +51,14 @@ int SharedCorners(const Topology& t, int32_t f, int32_t g, int32_t& corner)
     }
   }
   return shared;
+}
+
+/** A grid point in a CGAL kernel: coordinates below 2^42 are exact in doubles. */
+template <class Kernel>
+typename Kernel::Point_3 ToPoint(const GridPoint& p)
+{
+  return typename Kernel::Point_3(
+    static_cast<double>(p.x[0]), static_cast<double>(p.x[1]), static_cast<double>(p.x[2]));
 }
 
 Int512 Dot(const Int512 (&line)[3], const GridPoint& a, const GridPoint& b)
@@ -110,17 +121,15 @@ bool CrossFromCorner(const Topology& t, int32_t f, int32_t g, int32_t p)
     others(f, a, b);
     others(g, c, d);
     using Filtered = CGAL::Exact_predicates_inexact_constructions_kernel;
-    auto point = [](const GridPoint& q) {
-      return Filtered::Point_3(
-        static_cast<double>(q.x[0]), static_cast<double>(q.x[1]), static_cast<double>(q.x[2]));
-    };
-    GridPoint e = t.GridPoints[p]; // p + b - a: coordinates below 2^42, exact in doubles
+    GridPoint e = t.GridPoints[p]; // p + b - a
     for (int i = 0; i < 3; ++i)
     {
       e.x[i] += b.x[i] - a.x[i];
     }
-    const Filtered::Point_3 P = point(t.GridPoints[p]), E = point(e), C = point(c);
-    return CGAL::orientation(P, E, C, point(d)) == CGAL::orientation(P, E, C, point(a));
+    const Filtered::Point_3 P = ToPoint<Filtered>(t.GridPoints[p]), E = ToPoint<Filtered>(e),
+                            C = ToPoint<Filtered>(c);
+    return CGAL::orientation(P, E, C, ToPoint<Filtered>(d)) ==
+      CGAL::orientation(P, E, C, ToPoint<Filtered>(a));
   }
   const IntPlane &a = t.IntPlanes[f], &b = t.IntPlanes[g];
   const Int512 line[3] = { Wide(a.n[1]) * Wide(b.n[2]) - Wide(a.n[2]) * Wide(b.n[1]),
@@ -133,12 +142,7 @@ bool CrossFromCorner(const Topology& t, int32_t f, int32_t g, int32_t p)
 template <class Kernel>
 std::vector<typename Kernel::Triangle_3> Fan(const Topology& t, int32_t f)
 {
-  auto point = [&](int32_t s) {
-    const GridPoint& p = t.GridPoints[t.FacetPoints[s]];
-    // Grid coordinates are below 2^40: exact in doubles.
-    return typename Kernel::Point_3(
-      static_cast<double>(p.x[0]), static_cast<double>(p.x[1]), static_cast<double>(p.x[2]));
-  };
+  auto point = [&](int32_t s) { return ToPoint<Kernel>(t.GridPoints[t.FacetPoints[s]]); };
   std::vector<typename Kernel::Triangle_3> fan;
   for (int32_t s = t.Begin(f) + 1; s + 1 < t.End(f); ++s)
   {
@@ -159,6 +163,58 @@ bool CrossAlongSegment(const Topology& t, int32_t f, int32_t g)
     {
       const auto meet = CGAL::intersection(ta, tb);
       if (meet && boost::get<Exact::Segment_3>(&*meet))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/**
+ * Do facets f and g cross on the input's own coordinates (before the snap)? Two of their fan
+ * triangles strictly straddle each other's planes and meet along a segment, or overlap in one
+ * plane. Asked of pairs that cross on the grid only: where they do not cross before it, the
+ * snap made them (two sheets of the input within a step of each other, as a rounded result's
+ * slivers are).
+ */
+bool CrossBeforeSnap(const Topology& t, const std::vector<Mesh>& inputs, const int32_t* pointBegin,
+  int32_t f, int32_t g)
+{
+  using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+  auto fan = [&](int32_t h) {
+    auto point = [&](int32_t s) {
+      const int32_t p = t.FacetPoints[s];
+      const int m = t.PointMesh[p];
+      const double* x = &inputs[m].Points[3 * static_cast<size_t>(p - pointBegin[m])];
+      return Exact::Point_3(x[0], x[1], x[2]);
+    };
+    std::vector<Exact::Triangle_3> triangles;
+    for (int32_t s = t.Begin(h) + 1; s + 1 < t.End(h); ++s)
+    {
+      triangles.emplace_back(point(t.Begin(h)), point(s), point(s + 1));
+    }
+    return triangles;
+  };
+  auto straddles = [](const Exact::Triangle_3& a, const Exact::Triangle_3& b) {
+    bool below = false, above = false;
+    for (int i = 0; i < 3; ++i)
+    {
+      const CGAL::Orientation o = CGAL::orientation(a[0], a[1], a[2], b[i]);
+      below = below || o == CGAL::NEGATIVE;
+      above = above || o == CGAL::POSITIVE;
+    }
+    return below && above;
+  };
+  const auto a = fan(f), b = fan(g);
+  for (const auto& ta : a)
+  {
+    for (const auto& tb : b)
+    {
+      const auto meet = CGAL::intersection(ta, tb);
+      if (meet &&
+        ((boost::get<Exact::Segment_3>(&*meet) && straddles(ta, tb) && straddles(tb, ta)) ||
+          boost::get<Exact::Triangle_3>(&*meet) || boost::get<std::vector<Exact::Point_3>>(&*meet)))
       {
         return true;
       }
@@ -268,16 +324,16 @@ std::vector<int32_t> LabelShells(const Topology& t)
 }
 
 /** The sign of the shell's volume: six times it, as a sum of exact determinants. */
-int VolumeSign(const Topology& t, const std::vector<int32_t>& facets)
+int VolumeSign(const Topology& t, const int32_t* first, const int32_t* last)
 {
-  const GridPoint& o = t.GridPoints[t.FacetPoints[t.Begin(facets.front())]];
+  const GridPoint& o = t.GridPoints[t.FacetPoints[t.Begin(*first)]];
   auto from = [&](
                 int32_t s, int i) { return Int128(t.GridPoints[t.FacetPoints[s]].x[i] - o.x[i]); };
   Int512 volume = 0;
-  for (int32_t f : facets)
+  for (const int32_t* f = first; f != last; ++f)
   {
-    const int32_t a = t.Begin(f);
-    for (int32_t b = a + 1; b + 1 < t.End(f); ++b)
+    const int32_t a = t.Begin(*f);
+    for (int32_t b = a + 1; b + 1 < t.End(*f); ++b)
     {
       // Differences below 2^41: each product below 2^123, the determinant below 2^126.
       const int32_t c = b + 1;
@@ -290,11 +346,11 @@ int VolumeSign(const Topology& t, const std::vector<int32_t>& facets)
 }
 }
 
-InputShells ClassifyShells(const Topology& t, const std::vector<uint8_t>& unsearched)
+InputShells ClassifyShells(
+  const Topology& t, const std::vector<Mesh>& inputs, const std::vector<uint8_t>& unsearched)
 {
   InputShells result;
   const int32_t facets = t.GetNumberOfFacets();
-  result.KeptFacet.assign(facets, 1);
 
   tbb::concurrent_vector<FacetPair> crossings, candidates;
   tbb::parallel_for(0, t.NumberOfMeshes, [&](int m) {
@@ -303,75 +359,104 @@ InputShells ClassifyShells(const Topology& t, const std::vector<uint8_t>& unsear
       CrossingCandidates(t, m, crossings, candidates);
     }
   });
-  // The first crossing in facet order, whatever the threads (exact constructions only
-  // where no pair sharing a corner settled it).
-  std::sort(candidates.begin(), candidates.end());
-  for (size_t k = 0; k < candidates.size() && crossings.empty(); ++k)
+  // Exact constructions where no pair sharing a corner settled it.
+  std::vector<uint8_t> along(candidates.size());
+  tbb::parallel_for(size_t(0), candidates.size(),
+    [&](size_t k) { along[k] = CrossAlongSegment(t, candidates[k].first, candidates[k].second); });
+  for (size_t k = 0; k < candidates.size(); ++k)
   {
-    if (CrossAlongSegment(t, candidates[k].first, candidates[k].second))
+    if (along[k])
     {
       crossings.push_back(candidates[k]);
     }
   }
-  if (!crossings.empty())
+  // In facet order, whatever the threads: the first pair that crosses before the snap too is
+  // refused; the others are the snap's, counted.
+  std::vector<FacetPair> pairs(crossings.begin(), crossings.end());
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<int32_t> pointBegin(inputs.size() + 1, 0);
+  for (size_t m = 0; m < inputs.size(); ++m)
   {
-    const FacetPair pair = *std::min_element(crossings.begin(), crossings.end());
-    result.Error = "input " + std::to_string(t.FacetMesh[pair.first]) +
-      " crosses itself: its cells " + std::to_string(t.FacetInputCell[pair.first]) + " and " +
-      std::to_string(t.FacetInputCell[pair.second]) +
-      " cross (the exact kernel takes inputs whose facets meet only along shared edges)";
-    return result;
+    pointBegin[m + 1] = pointBegin[m] + static_cast<int32_t>(inputs[m].GetNumberOfPoints());
+  }
+  for (const FacetPair& pair : pairs)
+  {
+    if (CrossBeforeSnap(t, inputs, pointBegin.data(), pair.first, pair.second))
+    {
+      result.Error = "input " + std::to_string(t.FacetMesh[pair.first]) +
+        " crosses itself: its cells " + std::to_string(t.FacetInputCell[pair.first]) + " and " +
+        std::to_string(t.FacetInputCell[pair.second]) +
+        " cross (the exact kernel takes inputs whose facets meet only along shared edges)";
+      return result;
+    }
+    ++result.SnapCrossings;
   }
 
   const std::vector<int32_t> shellOf = LabelShells(t);
-  std::vector<std::vector<int32_t>> shells(facets);
+  // The facets grouped by shell (a counting sort on the roots): shell k is
+  // order[shellBegin[k], shellBegin[k + 1]), its root roots[k].
+  std::vector<int32_t> roots, rank(facets, -1);
   for (int32_t f = 0; f < facets; ++f)
   {
-    shells[shellOf[f]].push_back(f);
-  }
-  std::vector<int32_t> roots;
-  for (int32_t f = 0; f < facets; ++f)
-  {
-    if (!shells[f].empty())
+    if (shellOf[f] == f)
     {
+      rank[f] = static_cast<int32_t>(roots.size());
       roots.push_back(f);
     }
   }
-  std::vector<uint8_t> keep(facets, 1);
+  std::vector<int32_t> shellBegin(roots.size() + 1, 0), order(facets);
+  for (int32_t f = 0; f < facets; ++f)
+  {
+    ++shellBegin[rank[shellOf[f]] + 1];
+  }
+  std::partial_sum(shellBegin.begin(), shellBegin.end(), shellBegin.begin());
+  {
+    std::vector<int32_t> next(shellBegin.begin(), shellBegin.end() - 1);
+    for (int32_t f = 0; f < facets; ++f)
+    {
+      order[next[rank[shellOf[f]]]++] = f;
+    }
+  }
+  std::vector<uint8_t> keep(roots.size(), 1);
+  tbb::enumerable_thread_specific<std::vector<int32_t>> cornerLists;
   tbb::parallel_for(size_t(0), roots.size(), [&](size_t k) {
     const int32_t shell = roots[k];
     const int m = t.FacetMesh[shell];
-    const int sign = VolumeSign(t, shells[shell]);
-    const bool alone =
-      t.MeshFacetBegin[m + 1] - t.MeshFacetBegin[m] == static_cast<int32_t>(shells[shell].size());
+    const int32_t *first = order.data() + shellBegin[k], *last = order.data() + shellBegin[k + 1];
+    const int sign = VolumeSign(t, first, last);
+    const bool alone = t.MeshFacetBegin[m + 1] - t.MeshFacetBegin[m] == last - first;
     // The winding of the input's other shells, constant where the shell touches none: a
-    // probe at each corner, which stays put while the input moves (no tie with its planes).
+    // probe at each of its corners, which stays put while the input moves (no tie with its
+    // planes).
+    std::vector<int32_t>& corners = cornerLists.local();
+    corners.clear();
+    for (const int32_t* f = first; f != last && !alone; ++f)
+    {
+      corners.insert(
+        corners.end(), t.FacetPoints.begin() + t.Begin(*f), t.FacetPoints.begin() + t.End(*f));
+    }
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
     bool constant = true;
     int other = 0;
-    for (size_t i = 0; i < shells[shell].size() && constant && !alone; ++i)
+    for (size_t i = 0; i < corners.size() && constant; ++i)
     {
-      const int32_t f = shells[shell][i];
-      for (int32_t s = t.Begin(f); s < t.End(f) && constant; ++s)
-      {
-        ImplicitPoint probe;
-        probe.P = t.GridPoints[t.FacetPoints[s]];
-        const int w = t.Winding.At(t, m, probe, t.Points[t.FacetPoints[s]], &shellOf, shell);
-        constant = (i == 0 && s == t.Begin(f)) || w == other;
-        other = w;
-      }
+      ImplicitPoint probe;
+      probe.P = t.GridPoints[corners[i]];
+      const int w = t.Winding.At(t, m, probe, t.Points[corners[i]], &shellOf, shell);
+      constant = i == 0 || w == other;
+      other = w;
     }
     // Behind the shell's facets the winding is other + 1 for an outward shell, other for an
     // inside-out one; the shell bounds the positive region where that is 1.
-    keep[shell] = !constant || (sign != 0 && other + (sign > 0) == 1);
+    keep[k] = !constant || (sign != 0 && other + (sign > 0) == 1);
   });
+  result.KeptFacet.resize(facets);
   for (int32_t f = 0; f < facets; ++f)
   {
-    result.KeptFacet[f] = keep[shellOf[f]];
+    result.KeptFacet[f] = keep[rank[shellOf[f]]];
   }
-  for (int32_t root : roots)
-  {
-    result.Dropped += !keep[root];
-  }
+  result.Dropped = std::count(keep.begin(), keep.end(), uint8_t(0));
   for (int m = 0; m < t.NumberOfMeshes && result.Dropped > 0; ++m)
   {
     if (std::none_of(result.KeptFacet.begin() + t.MeshFacetBegin[m],

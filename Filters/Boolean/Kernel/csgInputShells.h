@@ -12,7 +12,7 @@
 namespace csg
 {
 /**
- * The positive winding rule on each input's shells (exact mode, after the topology pass).
+ * The positive winding rule on each input's shells (after the topology pass).
  *
  * The kernel makes vertices only where different inputs meet, so the surface of an input
  * must bound its positive-winding region as it is: no two of its facets may cross, and each
@@ -26,16 +26,21 @@ struct InputShells
   std::string Error;              // a crossing, or an input left with nothing
   std::vector<uint8_t> KeptFacet; // per facet of the topology
   int64_t Dropped = 0;            // shells bounding nothing, left out
+  int64_t SnapCrossings = 0;      // facet pairs crossing on the grid only, not before the snap
 };
 
 /**
  * Finds the first pair of facets of one input whose interiors cross (along a segment) and
  * the shells that bound nothing. Facets sharing an edge, and facets that only touch, are no
- * crossing; inputs flagged in `unsearched` (NaryBooleanOptions::RoundedResults) are not
- * searched. A shell whose winding from the others differs from corner to corner touches
- * another and is kept.
+ * crossing. A pair that crosses on the grid but not on the input's own coordinates
+ * (`inputs`, the meshes the topology was built from) is the snap's doing, not the input's:
+ * two of its sheets within a grid step of each other. It is counted, not refused; the
+ * winding may then be off by one within that step of them. Inputs flagged in `unsearched`
+ * (NaryBooleanOptions::RoundedResults) are not searched. A shell whose winding from the
+ * others differs from corner to corner touches another and is kept.
  */
-InputShells ClassifyShells(const Topology& topology, const std::vector<uint8_t>& unsearched);
+InputShells ClassifyShells(const Topology& topology, const std::vector<Mesh>& inputs,
+  const std::vector<uint8_t>& unsearched);
 
 /**
  * The inputs again with only the kept facets (the topology's, already split where not

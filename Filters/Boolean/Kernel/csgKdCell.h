@@ -62,7 +62,8 @@ struct OutputVertex
  * A looplet (QuickCSG §5): the piece of an output loop through one vertex in the plane of one
  * input facet, (d_in, v, d_out | F^±). A direction is a line of that facet (the facet it shares
  * with: the neighbour across an input edge, or a facet of another input it intersects) and a
- * sign along the line's canonical direction (LineDirection).
+ * sign along the line's canonical direction: along an input edge from its lower point id to
+ * its higher one, along a crossing n_f x n_g.
  */
 struct Looplet
 {
@@ -104,7 +105,7 @@ struct ExplorationBuffers
   LoopletList Looplets; // Vertex indexes Vertices of the same buffer
   int64_t Nodes = 0, Leaves = 0, Pruned = 0, Copied = 0;
   int MaxDepth = 0;
-  int64_t PredicatesFiltered = 0, PredicatesExact = 0; // exact mode
+  int64_t PredicatesFiltered = 0, PredicatesExact = 0;
 };
 }
 

@@ -23,16 +23,16 @@ enum class Side : uint8_t
   Both = 3
 };
 
-/** Exact mode: how far, in grid steps, a clipped polygon may be off (its round-off is below
+/** How far, in grid steps, a clipped polygon may be off (its round-off is below
  * 2^-10 steps for coordinates below 2^40), so that a facet is never left out of a child it
  * meets: keeping one too many only costs a few tests. */
 constexpr double ClipSlack = 1.0;
 
 /**
- * Which children of the split (axis, s) facet f meets, within the parent's closed region. In
- * exact mode the bounds are exact (grid points) and the symbolic perturbation moves every
- * input towards +x, +y, +z, so a facet whose corners are all at or above s is above it, and
- * the polygon test below errs towards both.
+ * Which children of the split (axis, s) facet f meets, within the parent's closed region. The
+ * bounds are exact (grid points) and the symbolic perturbation moves every input towards +x,
+ * +y, +z, so a facet whose corners are all at or above s is above it, and the polygon test
+ * below errs towards both.
  */
 Side Classify(
   const Topology& t, int32_t f, const Box& region, int axis, double s, std::vector<Vec3>& polygon)
@@ -67,7 +67,7 @@ Side Classify(
     return Side::Both;
   }
   ClipFacet(t, f, region, polygon);
-  if (t.Exact && polygon.empty())
+  if (polygon.empty())
   {
     return Side::Both;
   }
@@ -77,8 +77,7 @@ Side Classify(
     lo = std::min(lo, p[axis]);
     hi = std::max(hi, p[axis]);
   }
-  const double slack = t.Exact ? ClipSlack : 0.0;
-  return static_cast<Side>((lo < s + slack ? 1 : 0) | (hi >= s - slack ? 2 : 0));
+  return static_cast<Side>((lo < s + ClipSlack ? 1 : 0) | (hi >= s - ClipSlack ? 2 : 0));
 }
 
 class Exploration
@@ -196,9 +195,8 @@ private:
       axis = 1;
     if (extent.z > extent[axis])
       axis = 2;
-    // Exact mode: splits on the grid, so that they are planes of the exact geometry.
-    const double middle = 0.5 * (cell.Bounds.lo[axis] + cell.Bounds.hi[axis]);
-    const double s = this->T.Exact ? std::floor(middle) : middle;
+    // Splits on the grid, so that they are planes of the exact geometry.
+    const double s = std::floor(0.5 * (cell.Bounds.lo[axis] + cell.Bounds.hi[axis]));
     for (int c = 0; c < 2; ++c)
     {
       children[c].Region = cell.Region;
@@ -233,7 +231,6 @@ private:
       }
     }
     Box facetBounds[2];
-    std::vector<RayTarget> targets(this->T.NumberOfMeshes); // shared by both children
     size_t sizes[2] = { 0, 0 };
     for (size_t k = 0; k < count; ++k)
     {
@@ -264,20 +261,17 @@ private:
         {
           continue; // no surface at all: pruned whatever its indicator
         }
-        // Inputs that left the cell are decided, by a ray inside the parent (ISINSIDE); in exact
-        // mode by the winding number at a grid point of the child.
+        // Inputs that left the cell are decided (ISINSIDE) by the winding number at a grid
+        // point of the child.
         const Vec3 probe = child.Bounds.Center();
         ImplicitPoint exactProbe;
         Vec3 gridProbe;
-        if (this->T.Exact)
+        for (int i = 0; i < 3; ++i)
         {
-          for (int i = 0; i < 3; ++i)
-          {
-            double at = std::floor(probe[i]);
-            at = std::min(std::max(at, child.Region.lo[i]), child.Region.hi[i] - 1);
-            gridProbe[i] = at;
-            exactProbe.P.x[i] = static_cast<int64_t>(at);
-          }
+          double at = std::floor(probe[i]);
+          at = std::min(std::max(at, child.Region.lo[i]), child.Region.hi[i] - 1);
+          gridProbe[i] = at;
+          exactProbe.P.x[i] = static_cast<int64_t>(at);
         }
         size_t k = 0;
         for (int m = 0; m < this->T.NumberOfMeshes; ++m)
@@ -295,17 +289,7 @@ private:
           if (!active)
           {
             child.Indicator.Known.Set(m, true);
-            if (this->T.Exact)
-            {
-              child.Indicator.Value.Set(
-                m, this->T.Winding.Inside(this->T, m, exactProbe, gridProbe));
-              continue;
-            }
-            if (targets[m].Facet < 0)
-            {
-              targets[m] = FindRayTarget(this->T, cell.Facets, cell.Region, m);
-            }
-            child.Indicator.Value.Set(m, IsInside(this->T, targets[m], probe));
+            child.Indicator.Value.Set(m, this->T.Winding.Inside(this->T, m, exactProbe, gridProbe));
           }
         }
       }

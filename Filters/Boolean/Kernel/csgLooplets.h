@@ -11,10 +11,6 @@
 
 namespace csg
 {
-/** Canonical direction of the line that facet `f` shares with facet `g` (an input edge of the
- * same input, or the intersection n_f x n_g with a facet of another input). */
-Vec3 LineDirection(const Topology& topology, int32_t f, int32_t g);
-
 /**
  * f around one vertex: the bits of the other inputs fixed by the vertex's indicator vector, a
  * table of f over the bits of the vertex's own one, two or three inputs. isFinal fills it; the

@@ -8,7 +8,6 @@
 #include "csgProgress.h"
 #include "csgResultCheck.h"
 #include "csgTopologyPass.h"
-#include "csgWeld.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
@@ -107,161 +106,8 @@ void MergeBuffers(const Topology& t, std::vector<ExplorationBuffers>& buffers,
   }
 }
 
-/** Output vertices in the input frame, recomputed from the facets that define them (§6.4.1),
- * which reverts the jitter exactly. Where the input frame is degenerate (inputs sharing planes
- * or vertices), the point is taken at the jittered solution's place on the same edge, or mapped
- * back from the working frame for a third-order vertex; the weld that follows merges what
- * then coincides. */
-Vec3 InputFramePosition(const Topology& t, const Jitter& jitter, const OutputVertex& v)
-{
-  if (v.Order == 1)
-  {
-    return t.OriginalPoints[v.A];
-  }
-  if (v.Order == 2)
-  {
-    const int32_t a = t.FacetPoints[v.B], b = t.SlotEnd(v.A, v.B);
-    const int32_t lo = std::min(a, b), hi = std::max(a, b);
-    const Vec3 &p = t.OriginalPoints[lo], &q = t.OriginalPoints[hi];
-    const double sp = t.OriginalPlanes[v.C].Eval(p), sq = t.OriginalPlanes[v.C].Eval(q);
-    double u = sp / (sp - sq);
-    if (!std::isfinite(u))
-    {
-      const Vec3 edge = t.Points[hi] - t.Points[lo];
-      u = Dot(v.Position - t.Points[lo], edge) / Dot(edge, edge);
-    }
-    return p + std::min(1.0, std::max(0.0, u)) * (q - p);
-  }
-  const Vec3 q = v.Position - jitter.Center - jitter.Translations[t.FacetMesh[v.A]];
-  const double(*r)[3] = jitter.Rotation;
-  const Vec3 mapped = Vec3(r[0][0] * q.x + r[1][0] * q.y + r[2][0] * q.z,
-                        r[0][1] * q.x + r[1][1] * q.y + r[2][1] * q.z,
-                        r[0][2] * q.x + r[1][2] * q.y + r[2][2] * q.z) +
-    jitter.Center;
-  Vec3 x;
-  // Far from where the working frame put it means the planes are nearly dependent here.
-  const bool solved =
-    IntersectPlanes(t.OriginalPlanes[v.A], t.OriginalPlanes[v.B], t.OriginalPlanes[v.C], x);
-  return solved && Norm(x - mapped) <= 1e-3 * t.Bounds.Diagonal() ? x : mapped;
-}
-
-/** Points closer than `tolerance` merged (Weld), then repeated corners and the polygons that
- * lost their area dropped. Returns the number of merged points. */
-int64_t WeldPolygons(OutputPolygons& polygons, double tolerance)
-{
-  std::vector<uint8_t> keep;
-  const int64_t merged = Weld(polygons.Points, polygons.Offsets, polygons.Ids, tolerance, keep);
-  if (merged == 0)
-  {
-    return 0;
-  }
-  OutputPolygons welded;
-  welded.Ids.reserve(polygons.Ids.size());
-  welded.Offsets.reserve(polygons.Offsets.size());
-  welded.Facet.reserve(polygons.Facet.size());
-  welded.Flipped.reserve(polygons.Flipped.size());
-  std::vector<int64_t> corners; // of one polygon, repeats dropped
-  for (size_t p = 0; p + 1 < polygons.Offsets.size(); ++p)
-  {
-    if (!keep[p])
-    {
-      continue;
-    }
-    const int64_t begin = polygons.Offsets[p], end = polygons.Offsets[p + 1];
-    corners.clear();
-    for (int64_t k = begin; k < end; ++k)
-    {
-      if (polygons.Ids[k] != polygons.Ids[k + 1 < end ? k + 1 : begin])
-      {
-        corners.push_back(polygons.Ids[k]);
-      }
-    }
-    welded.Add(corners.data(), corners.size(), polygons.Facet[p], polygons.Flipped[p]);
-  }
-  welded.Points = std::move(polygons.Points);
-  polygons = std::move(welded);
-  return merged;
-}
-
 /**
- * The polygons within three rings of the marked `points`: those using one, those using a
- * point of those (a T-junction's long edge ends there), and those around them again, so that
- * a repair there sees every polygon that meets what it may change.
- */
-std::vector<uint8_t> NearPoints(const OutputPolygons& p, std::vector<uint8_t> points)
-{
-  const size_t count = p.Facet.size();
-  std::vector<uint8_t> near(count, 0);
-  for (int ring = 0; ring < 3; ++ring)
-  {
-    for (size_t k = 0; k < count; ++k)
-    {
-      for (int64_t c = p.Offsets[k]; !near[k] && c < p.Offsets[k + 1]; ++c)
-      {
-        near[k] = points[p.Ids[c]];
-      }
-    }
-    for (size_t k = 0; k < count; ++k)
-    {
-      for (int64_t c = p.Offsets[k]; near[k] && c < p.Offsets[k + 1]; ++c)
-      {
-        points[p.Ids[c]] = 1;
-      }
-    }
-  }
-  return near;
-}
-
-/** The `selected` polygons, moved out of `p` (with its points, to hand back). */
-OutputPolygons TakePolygons(OutputPolygons& p, const std::vector<uint8_t>& selected)
-{
-  OutputPolygons taken, left;
-  taken.Points = std::move(p.Points);
-  for (size_t k = 0; k < selected.size(); ++k)
-  {
-    (selected[k] ? taken : left).AddFrom(p, k);
-  }
-  p = std::move(left);
-  return taken;
-}
-
-/**
- * Repairs what collapsed. Around flat polygons, two ways: drop them all and split edges at
- * the points that lie on them, or keep those that zip T-junctions shut. Neither always closes
- * the surface; the zipped one is kept only where it leaves fewer edges unmatched, since flat
- * polygons trouble the booleans that take the result further. Only the polygons near flat
- * ones take part in that; T-junctions elsewhere are then closed over the whole result.
- */
-void RepairCollapses(OutputPolygons& output, double diagonal, double weldTolerance)
-{
-  const double tinyArea = 1e-12 * diagonal * diagonal;
-  const std::vector<uint8_t> flat = FlatPolygonPoints(output, tinyArea);
-  if (flat.empty())
-  {
-    CloseTJunctions(output, 1e-4 * diagonal, weldTolerance);
-    return;
-  }
-  OutputPolygons near = TakePolygons(output, NearPoints(output, flat));
-  OutputPolygons zipped = near;
-  DropDanglingSlivers(zipped, tinyArea);
-  DropFlatPolygons(near, tinyArea);
-  for (OutputPolygons* repair : { &zipped, &near })
-  {
-    CloseTJunctions(*repair, 1e-4 * diagonal, weldTolerance);
-    DropExcessSlivers(*repair, tinyArea);
-  }
-  OutputPolygons& kept = CountUnmatchedEdges(zipped) < CountUnmatchedEdges(near) ? zipped : near;
-  output.Points = std::move(kept.Points);
-  for (size_t k = 0; k + 1 < kept.Offsets.size(); ++k)
-  {
-    output.AddFrom(kept, k);
-  }
-  CloseTJunctions(output, 1e-4 * diagonal, weldTolerance);
-  DropExcessSlivers(output, tinyArea);
-}
-
-/**
- * Exact mode: a polygon and the reverse of it over the same points bound nothing and are
+ * A polygon and the reverse of it over the same points bound nothing and are
  * removed, both. They arise where the perturbation separates two vertices that are one output
  * point: an edge of one input through an edge of another crosses both facets along it, and
  * both facets then have the same infinitesimal sliver at that point, facing opposite ways.
@@ -368,39 +214,35 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   }
 
   Topology topology;
-  Jitter jitter;
-  result.ErrorMessage =
-    BuildTopology(inputs, options.Jitter, options.Seed, options.Exact, topology, jitter);
+  result.ErrorMessage = BuildTopology(inputs, topology);
   if (!result.ErrorMessage.empty())
   {
     return;
   }
-  if (options.Exact)
+  const InputShells shells = ClassifyShells(topology, inputs, options.RoundedResults);
+  result.ErrorMessage = shells.Error;
+  if (!result.ErrorMessage.empty())
   {
-    const InputShells shells = ClassifyShells(topology, options.RoundedResults);
-    result.ErrorMessage = shells.Error;
+    return;
+  }
+  stats.SnapCrossings = shells.SnapCrossings;
+  if (shells.Dropped > 0)
+  {
+    // Again without the shells that bound nothing; their facets keep their input cells.
+    std::vector<std::vector<int64_t>> cells;
+    const std::vector<Mesh> kept = KeptInputs(topology, shells, cells);
+    topology = Topology();
+    result.ErrorMessage = BuildTopology(kept, topology);
     if (!result.ErrorMessage.empty())
     {
       return;
     }
-    if (shells.Dropped > 0)
+    for (int32_t facet = 0; facet < topology.GetNumberOfFacets(); ++facet)
     {
-      // Again without the shells that bound nothing; their facets keep their input cells.
-      std::vector<std::vector<int64_t>> cells;
-      const std::vector<Mesh> kept = KeptInputs(topology, shells, cells);
-      topology = Topology();
-      result.ErrorMessage = BuildTopology(kept, false, 0, true, topology, jitter);
-      if (!result.ErrorMessage.empty())
-      {
-        return;
-      }
-      for (int32_t facet = 0; facet < topology.GetNumberOfFacets(); ++facet)
-      {
-        int64_t& cell = topology.FacetInputCell[facet];
-        cell = cells[topology.FacetMesh[facet]][cell];
-      }
-      stats.DroppedShells = shells.Dropped;
+      int64_t& cell = topology.FacetInputCell[facet];
+      cell = cells[topology.FacetMesh[facet]][cell];
     }
+    stats.DroppedShells = shells.Dropped;
   }
   stats.InputFacets = topology.GetNumberOfFacets();
   stats.TopologySeconds = Seconds(start);
@@ -448,7 +290,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
 
   // Only the vertices that polygons use, in the input frame.
   OutputPolygons output;
-  // Numbered in order of first use (cheap, serial), placed back in the input frame in parallel.
+  // Numbered in order of first use (cheap, serial), rounded to world coordinates in parallel.
   std::vector<int32_t> renumber(vertices.size(), -1), used;
   used.reserve(vertices.size());
   for (int32_t& id : facets.Vertices)
@@ -467,8 +309,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
       {
         const OutputVertex& v = vertices[used[k]];
         const double steps[3] = { v.Position.x, v.Position.y, v.Position.z };
-        const Vec3 x = topology.Exact ? topology.Grid.ToWorld(steps, 1.0)
-                                      : InputFramePosition(topology, jitter, v);
+        const Vec3 x = topology.Grid.ToWorld(steps, 1.0);
         output.Points[3 * k] = x.x;
         output.Points[3 * k + 1] = x.y;
         output.Points[3 * k + 2] = x.z;
@@ -478,26 +319,10 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   output.Ids.assign(facets.Vertices.begin(), facets.Vertices.end());
   output.Facet = std::move(facets.Facet);
   output.Flipped = std::move(facets.Flipped);
-  const double diagonal = topology.WorldDiagonal();
-  const double weldTolerance = 1e-10 * diagonal;
-  // Exact mode: points are already one per output position; a weld could only merge distinct
-  // ones.
-  stats.CollapsedVertices = topology.Exact ? 0 : WeldPolygons(output, weldTolerance);
-  // Exact mode: the sheets' overlay splits edges at exact points and so leaves nothing to weld.
-  const bool cancelled = topology.Exact
-    ? CancelCoincidentSheets(
-        topology, output, [&](int64_t id) -> const OutputVertex& { return vertices[used[id]]; })
-    : CancelCoincidentSheets(topology, output);
-  const int64_t opposite = topology.Exact ? CancelOppositePolygons(output) : 0;
-  if (cancelled && !topology.Exact)
-  {
-    // The overlay's new points may fall on points of polygons outside the shared planes.
-    stats.CollapsedVertices += WeldPolygons(output, weldTolerance);
-  }
-  if (stats.CollapsedVertices > 0 || (cancelled && !topology.Exact))
-  {
-    RepairCollapses(output, diagonal, weldTolerance);
-  }
+  // Points are one per output position; the sheets' overlay splits edges at exact points.
+  const bool cancelled = CancelCoincidentSheets(
+    topology, output, [&](int64_t id) -> const OutputVertex& { return vertices[used[id]]; });
+  const int64_t opposite = CancelOppositePolygons(output);
   result.Points = std::move(output.Points);
   result.PolygonOffsets = std::move(output.Offsets);
   result.PolygonVertices = std::move(output.Ids);
@@ -509,7 +334,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
     result.InputIndex.push_back(topology.FacetMesh[facet]);
     result.InputCellId.push_back(topology.FacetInputCell[facet]);
   }
-  if (stats.CollapsedVertices > 0 || cancelled || opposite > 0)
+  if (cancelled || opposite > 0)
   {
     DropUnusedPoints(result);
   }

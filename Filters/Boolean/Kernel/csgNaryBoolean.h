@@ -16,19 +16,14 @@ namespace csg
 {
 struct NaryBooleanOptions
 {
-  int NumberOfThreads = 0; // 0: all hardware threads
-  /** Exact predicates on the inputs snapped to one grid, degeneracies decided by symbolic
-   * perturbation (the default). False: the floating-point kernel, with the jitter below. */
-  bool Exact = true;
-  bool Jitter = true; // floating-point kernel: random per-mesh translation + global rotation
-  uint64_t Seed = 0;  // seed of the jitter
-  int LeafSize = 20;  // F_max: brute-force CSGVERTICES at or below this many facets
+  int NumberOfThreads = 0;     // 0: all hardware threads
+  int LeafSize = 20;           // F_max: brute-force CSGVERTICES at or below this many facets
   int ParallelThreshold = 80;  // cells with fewer facets are explored sequentially
   bool OutputTriangles = true; // false keeps convex output facets as polygons
-  /** Per input (absent: 0), exact mode: 1 where the input is this kernel's own result rounded
-   * to doubles, as the next boolean of a chain gets it. Rounding may make it cross itself by
-   * a rounding unit where it has slivers; such an input is not searched for self-crossings
-   * (its shells still follow the positive rule). */
+  /** Per input (absent: 0): 1 where the input is this kernel's own result rounded to
+   * doubles, as the next boolean of a chain gets it. Rounding may make it cross itself by a
+   * rounding unit where it has slivers; such an input is not searched for self-crossings (its
+   * shells still follow the positive rule). */
   std::vector<uint8_t> RoundedResults;
   /** Called with a fraction in [0, 1]; returning false aborts (the result is then empty). */
   std::function<bool(double)> Progress;
@@ -40,7 +35,7 @@ struct NaryBooleanStatistics
   double KdVerticesSeconds = 0; // KD exploration with vertex classification (§6)
   double FacetsSeconds = 0;     // looplets, facet assembly and tessellation (§5)
   double TotalSeconds = 0;
-  double VoxelSize = 0;     // volumetric: the level sets' voxel (0: the exact or float kernel)
+  double VoxelSize = 0;     // volumetric: the level sets' voxel (0: the exact kernel)
   double ErrorEstimate = 0; // volumetric: how far the surface may lie from the true one
   int64_t InputFacets = 0;
   int64_t KdNodes = 0;       // cells visited
@@ -52,10 +47,10 @@ struct NaryBooleanStatistics
   int64_t Looplets = 0;
   int64_t OutputFacets = 0;       // loops with holes, before tessellation
   int64_t Errors = 0;             // inconsistencies met (unclosed loops, failed tessellations, ...)
-  int64_t CollapsedVertices = 0;  // merged where degenerate inputs made features vanish
-  int64_t CollapsedFacets = 0;    // exact mode: pieces of no area once rounded, left out
-  int64_t DroppedShells = 0;      // exact mode: input shells bounding nothing (positive rule)
-  int64_t PredicatesFiltered = 0; // exact mode: side tests the floating-point filter decided
+  int64_t CollapsedFacets = 0;    // pieces of no area once rounded, left out
+  int64_t DroppedShells = 0;      // input shells bounding nothing (positive rule)
+  int64_t SnapCrossings = 0;      // facet pairs of one input the snap made cross (csgInputShells)
+  int64_t PredicatesFiltered = 0; // side tests the floating-point filter decided
   int64_t PredicatesExact = 0;    // ... and those it could not, decided in integers
   int Threads = 1;
 };

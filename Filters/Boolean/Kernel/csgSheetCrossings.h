@@ -10,7 +10,7 @@
 namespace csg
 {
 /**
- * Exact mode, before the coincident sheets' overlay: the edges of the boundary (SheetBoundary)
+ * Before the coincident sheets' overlay: the edges of the boundary (SheetBoundary)
  * of each group of output polygons on one exact plane (`groups`, polygon indices) are split
  * where a corner of the boundary lies inside one, and where two cross, at a new point (their
  * crossing, rounded as vertices are).

@@ -200,11 +200,11 @@ struct Projection
 /**
  * Lawson flips towards the constrained Delaunay triangulation of the loops: a sweep or ear
  * clipping leaves fans of long slivers (a plate face with many holes: triangles from its
- * corners across many rims), where later booleans cut nearly flat triangles whose predicates
- * the jitter cannot decide. An edge shared by two triangles is flipped when the two angles
- * facing it sum to more than pi, which maximises the smallest angle; loop edges stay.
- * Corners carry their twin (the corner across their edge), found once by sorting, and a flip
- * mends the twins it moves: no hash tables, since most calls see a handful of triangles.
+ * corners across many rims), which later booleans cut into nearly flat pieces. An edge shared by
+ * two triangles is flipped when the two angles facing it sum to more than pi, which maximises the
+ * smallest angle; loop edges stay. Corners carry their twin (the corner across their edge), found
+ * once by sorting, and a flip mends the twins it moves: no hash tables, since most calls see a
+ * handful of triangles.
  */
 void FlipToDelaunay(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
   const Vec3* points, const Vec3& normal, int32_t* triangles, size_t count)

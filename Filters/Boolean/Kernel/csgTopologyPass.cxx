@@ -405,35 +405,15 @@ void PairAroundEdge(
 {
   // The facet lies to the left of the direction it walks the edge in, seen from outside:
   // it leaves the edge along n x (b - a), or its reverse.
-  std::vector<size_t> order(count);
-  if (t.Exact)
+  std::vector<const IntPlane*> planes(count);
+  std::vector<uint8_t> forward(count);
+  for (size_t k = 0; k < count; ++k)
   {
-    std::vector<const IntPlane*> planes(count);
-    std::vector<uint8_t> forward(count);
-    for (size_t k = 0; k < count; ++k)
-    {
-      planes[k] = &t.IntPlanes[slotFacet[uses[k].slot]];
-      forward[k] = uses[k].forward;
-    }
-    order = OrderAboutEdge(t.GridPoints[uses[0].lo], t.GridPoints[uses[0].hi], planes, forward);
+    planes[k] = &t.IntPlanes[slotFacet[uses[k].slot]];
+    forward[k] = uses[k].forward;
   }
-  else
-  {
-    const Vec3 &a = t.Points[uses[0].lo], &b = t.Points[uses[0].hi];
-    const Vec3 axis = Normalized(b - a);
-    // A frame about the edge: u across it, v = axis x u.
-    const Vec3 any = std::fabs(axis.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-    const Vec3 u = Normalized(Cross(axis, any)), v = Cross(axis, u);
-    std::vector<double> angle(count);
-    for (size_t k = 0; k < count; ++k)
-    {
-      const Vec3 inward =
-        Cross(t.Planes[slotFacet[uses[k].slot]].n, uses[k].forward ? axis : -axis);
-      angle[k] = std::atan2(Dot(inward, v), Dot(inward, u));
-    }
-    std::iota(order.begin(), order.end(), size_t(0));
-    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) { return angle[x] < angle[y]; });
-  }
+  const std::vector<size_t> order =
+    OrderAboutEdge(t.GridPoints[uses[0].lo], t.GridPoints[uses[0].hi], planes, forward);
   // Turning about the axis, the wedge after a facet is inside when its normal points back,
   // which is where it walks the edge b -> a: n . (axis x (n x axis)) >= 0.
   const size_t first = uses[order[0]].forward ? 1 : 0;
@@ -615,8 +595,7 @@ std::string FirstError(const std::vector<std::string>& errors)
 }
 }
 
-std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed, bool exact,
-  Topology& topology, Jitter& transform)
+std::string BuildTopology(const std::vector<Mesh>& inputs, Topology& topology)
 {
   const int n = static_cast<int>(inputs.size());
   topology = Topology();
@@ -679,8 +658,6 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
       topology.OriginalPoints[p] = topology.Grid.ToWorld(topology.GridPoints[p]);
     }
   });
-  topology.Exact = exact;
-  transform = MakeJitter(jitter && !exact, seed, n, inputBounds);
   const std::vector<Box> worldBounds = bounds; // for the message of an input the grid flattens
   topology.Points.resize(topology.OriginalPoints.size());
   tbb::parallel_for(0, n, [&](int m) {
@@ -688,9 +665,8 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
     for (int32_t p = pointBegin[m]; p < pointBegin[m + 1]; ++p)
     {
       const GridPoint& q = topology.GridPoints[p];
-      topology.Points[p] = exact ? Vec3(static_cast<double>(q.x[0]), static_cast<double>(q.x[1]),
-                                     static_cast<double>(q.x[2]))
-                                 : transform.Apply(m, topology.OriginalPoints[p]);
+      topology.Points[p] =
+        Vec3(static_cast<double>(q.x[0]), static_cast<double>(q.x[1]), static_cast<double>(q.x[2]));
       bounds[m].Add(topology.Points[p]);
     }
   });
@@ -758,7 +734,6 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
 
   // Planes and bounds, in parallel; a facet without area has no orientation to classify with.
   topology.Planes.resize(facets);
-  topology.OriginalPlanes.resize(facets);
   topology.FacetBounds.resize(facets);
   std::vector<int32_t> slotFacet(topology.FacetPoints.size());
   std::vector<uint8_t> degenerate(facets, 0);
@@ -769,7 +744,6 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
         const int32_t* ids = &topology.FacetPoints[topology.Begin(f)];
         const int32_t size = topology.Size(f);
         topology.Planes[f] = FacetPlane(topology.Points.data(), ids, size);
-        topology.OriginalPlanes[f] = FacetPlane(topology.OriginalPoints.data(), ids, size);
         degenerate[f] = WithoutArea(topology, ids, size);
         for (int32_t k = 0; k < size; ++k)
         {
@@ -787,10 +761,7 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
       ", and no neighbour can take its corners in");
   }
 
-  if (exact)
-  {
-    ExactPlanes(topology);
-  }
+  ExactPlanes(topology);
 
   // Edge adjacency and vertex-facet incidence.
   topology.FacetNeighbors.assign(topology.FacetPoints.size(), -1);
@@ -801,7 +772,7 @@ std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t
     LinkPointFacets(topology, m, pointBegin[m], pointBegin[m + 1]);
   });
   error = FirstError(errors);
-  if (error.empty() && exact)
+  if (error.empty())
   {
     topology.Winding.Build(topology);
   }

@@ -3,7 +3,6 @@
 #define csgTopologyPass_h
 
 #include "csgGeometry.h"
-#include "csgJitter.h"
 #include "csgMesh.h"
 #include "csgPlaneGeometry.h"
 #include "csgWindingNumbers.h"
@@ -17,10 +16,10 @@ namespace csg
 {
 /**
  * All inputs as one set of convex facets (QuickCSG §5.1): planes, edge adjacency and
- * vertex-facet incidence, in the jittered working frame and in the input frame. The input
- * points are snapped once to the grid fitted to the joint box (OriginalPoints are the
- * snapped positions, GridPoints the same in steps), and input polygons are classified on it
- * exactly.
+ * vertex-facet incidence. The input points are snapped once to the grid fitted to the joint
+ * box (OriginalPoints are the snapped positions, GridPoints the same in steps); the working
+ * frame is the grid (Points are GridPoints in steps), each facet has its exact plane, and
+ * every predicate is exact with symbolic perturbation.
  * Facet f has corners FacetPoints[FacetOffsets[f] .. FacetOffsets[f+1]) counter-clockwise seen
  * from outside; the slot k of a corner also names the edge from corner k to corner k+1, and
  * FacetNeighbors[slot] is the facet across it.
@@ -28,22 +27,18 @@ namespace csg
 struct Topology
 {
   int NumberOfMeshes = 0;
-  std::vector<Vec3> Points;         // working frame
+  std::vector<Vec3> Points;         // working frame: grid steps
   std::vector<Vec3> OriginalPoints; // input frame, snapped
   SnapGrid Grid;
   std::vector<GridPoint> GridPoints;
-  /** Exact mode: the working frame is the grid (Points are GridPoints in steps), each facet
-   * has its exact plane, and the predicates are exact with symbolic perturbation. */
-  bool Exact = false;
   std::vector<IntPlane> IntPlanes;
   WindingNumbers Winding;
   std::vector<int32_t> PointMesh;
   std::vector<int32_t> FacetOffsets{ 0 };
   std::vector<int32_t> FacetPoints;
   std::vector<int32_t> FacetNeighbors;
-  std::vector<Plane> Planes;         // working frame
-  std::vector<Plane> OriginalPlanes; // input frame
-  std::vector<Box> FacetBounds;      // working frame
+  std::vector<Plane> Planes;    // working frame
+  std::vector<Box> FacetBounds; // working frame
   std::vector<int32_t> FacetMesh;
   std::vector<int64_t> FacetInputCell;
   std::vector<int32_t> MeshFacetBegin; // facets of mesh m: [MeshFacetBegin[m], MeshFacetBegin[m+1])
@@ -52,11 +47,8 @@ struct Topology
   Box Bounds;                       // working frame
 
   int32_t GetNumberOfFacets() const { return static_cast<int32_t>(FacetOffsets.size()) - 1; }
-  /** The diagonal of Bounds in world units (the working frame of exact mode is in steps). */
-  double WorldDiagonal() const
-  {
-    return Exact ? std::ldexp(Bounds.Diagonal(), -Grid.GetExponent()) : Bounds.Diagonal();
-  }
+  /** The diagonal of Bounds in world units (the working frame is in steps). */
+  double WorldDiagonal() const { return std::ldexp(Bounds.Diagonal(), -Grid.GetExponent()); }
   int32_t Begin(int32_t f) const { return FacetOffsets[f]; }
   int32_t End(int32_t f) const { return FacetOffsets[f + 1]; }
   int32_t Size(int32_t f) const { return FacetOffsets[f + 1] - FacetOffsets[f]; }
@@ -82,12 +74,10 @@ struct Topology
 /**
  * Validates the inputs (finite coordinates, valid ids, closed and consistently oriented),
  * triangulates the polygons that are not exactly planar and convex on the grid, absorbs
- * those without area into their neighbours, and fills `topology`. With `exact` the jitter
- * is off and the working frame is the grid (Topology::Exact). Returns an empty string on
+ * those without area into their neighbours, and fills `topology`. Returns an empty string on
  * success, else a message naming the input.
  */
-std::string BuildTopology(const std::vector<Mesh>& inputs, bool jitter, uint64_t seed, bool exact,
-  Topology& topology, Jitter& transform);
+std::string BuildTopology(const std::vector<Mesh>& inputs, Topology& topology);
 }
 
 #endif

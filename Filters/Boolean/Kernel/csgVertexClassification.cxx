@@ -9,32 +9,7 @@ namespace csg
 {
 namespace
 {
-/** Range of `facets` (ascending) that belongs to input `mesh`. */
-std::pair<const int32_t*, const int32_t*> MeshRange(
-  const Topology& t, const FacetList& facets, int mesh)
-{
-  const int32_t* begin = facets.data();
-  const int32_t* end = begin + facets.size();
-  return { std::lower_bound(begin, end, t.MeshFacetBegin[mesh]),
-    std::lower_bound(begin, end, t.MeshFacetBegin[mesh + 1]) };
-}
-
-bool InsideConvexFacet(const Topology& t, int32_t f, const Vec3& x)
-{
-  const Vec3& n = t.Planes[f].n;
-  for (int32_t s = t.Begin(f); s < t.End(f); ++s)
-  {
-    const Vec3& p = t.Points[t.FacetPoints[s]];
-    const Vec3& q = t.Points[t.SlotEnd(f, s)];
-    if (Dot(Cross(q - p, x - p), n) < 0)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-/** Exact mode: is the vertex (at `approximate`) strictly inside convex facet f (it lies on
+/** Is the vertex (at `approximate`) strictly inside convex facet f (it lies on
  * f's plane)? The sides of its EdgePlanes. */
 bool InsideFacetExact(const Topology& t, int32_t f, const ImplicitPoint& x, const Vec3& approximate)
 {
@@ -52,7 +27,7 @@ bool InsideFacetExact(const Topology& t, int32_t f, const ImplicitPoint& x, cons
   return true;
 }
 
-/** Exact mode: does the cell own the vertex (lo <= x < hi, perturbed)? Its rounded position,
+/** Does the cell own the vertex (lo <= x < hi, perturbed)? Its rounded position,
  * within a step of it, settles the sides it is far from. */
 bool OwnsExact(const KdCell& cell, const ImplicitPoint& x, const Vec3& approximate)
 {
@@ -77,42 +52,6 @@ bool OwnsExact(const KdCell& cell, const ImplicitPoint& x, const Vec3& approxima
   return true;
 }
 
-/**
- * Does the segment lo -> hi (point ids, lo < hi) cross facet f? The side of each facet edge is
- * one signed volume computed with the edge's points in ascending order, so the two facets
- * sharing that edge get exactly opposite answers and a crossing is never found twice or lost.
- */
-bool SegmentCrossesFacet(
-  const Topology& t, int32_t lo, int32_t hi, double sLo, double sHi, int32_t f)
-{
-  const Vec3 &A = t.Points[lo], &B = t.Points[hi];
-  const bool upward = sHi > sLo;
-  for (int32_t s = t.Begin(f); s < t.End(f); ++s)
-  {
-    int32_t p = t.FacetPoints[s], q = t.SlotEnd(f, s);
-    const bool forward = p < q;
-    if (!forward)
-    {
-      std::swap(p, q);
-    }
-    const Vec3 &P = t.Points[p], &Q = t.Points[q];
-    double volume = Dot(Cross(Q - P, A - P), B - P);
-    if (!forward)
-    {
-      volume = -volume;
-    }
-    if (!upward)
-    {
-      volume = -volume;
-    }
-    if (volume < 0 || (volume == 0 && !forward))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 struct Classifier
 {
   const Topology& T;
@@ -122,7 +61,6 @@ struct Classifier
   IndicatorVector Indicator;
   // Scratch kept per thread from one leaf to the next.
   std::vector<int>& Undecided;
-  std::vector<RayTarget>& Targets; // per undecided input, found on first use
 
   Classifier(
     const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
@@ -132,7 +70,6 @@ struct Classifier
     , Out(out)
     , Indicator(cell.Indicator.Value)
     , Undecided(ThreadScratch<int>())
-    , Targets(ThreadScratch<RayTarget>())
   {
     this->Undecided.clear();
     for (int m = 0; m < t.NumberOfMeshes; ++m)
@@ -142,7 +79,6 @@ struct Classifier
         this->Undecided.push_back(m);
       }
     }
-    this->Targets.assign(this->Undecided.size(), RayTarget());
   }
 
   template <class Item>
@@ -152,26 +88,17 @@ struct Classifier
     return scratch;
   }
 
-  /** Exact mode: the vertex being considered. */
+  /** The vertex being considered, exactly. */
   const ImplicitPoint* Exact = nullptr;
 
   /** Sets the bits of the undecided inputs other than the vertex's own `inputs`. */
   void LocalIndicator(const Vec3& x, const int* inputs, int count)
   {
-    for (size_t k = 0; k < this->Undecided.size(); ++k)
+    for (const int m : this->Undecided)
     {
-      const int m = this->Undecided[k];
-      if (std::find(inputs, inputs + count, m) == inputs + count && this->Exact)
+      if (std::find(inputs, inputs + count, m) == inputs + count)
       {
         this->Indicator.Set(m, this->T.Winding.Inside(this->T, m, *this->Exact, x));
-      }
-      else if (std::find(inputs, inputs + count, m) == inputs + count)
-      {
-        if (this->Targets[k].Facet < 0)
-        {
-          this->Targets[k] = FindRayTarget(this->T, this->Cell.Facets, this->Cell.Region, m);
-        }
-        this->Indicator.Set(m, IsInside(this->T, this->Targets[k], x));
       }
     }
   }
@@ -195,9 +122,10 @@ struct Classifier
   {
     const int32_t index = static_cast<int32_t>(this->Out.Vertices.size());
     this->Out.Vertices.push_back(v);
-    if (this->Exact)
+    if (v.Order > 1)
     {
-      // Exact mode: the output position, the same for every vertex at the same point.
+      // The output position, the same for every vertex at the same point (an input vertex is
+      // a grid point: its own).
       this->Out.Vertices.back().Position = RoundedPosition(*this->Exact);
     }
     GenerateLooplets(this->T, v, index, local, this->Out.Looplets);
@@ -231,27 +159,23 @@ struct Classifier
   {
     const int m = this->T.PointMesh[p];
     const OutputVertex v{ this->T.Points[p], 1, p };
-    ImplicitPoint exact;
-    if (this->T.Exact)
-    {
-      exact = ExactVertex(this->T, v);
-      this->Exact = &exact;
-    }
+    const ImplicitPoint exact = ExactVertex(this->T, v);
+    this->Exact = &exact;
     this->Consider(v, &m, 1);
     this->Exact = nullptr;
   }
 
-  void Order2(const Vec3& x, int32_t owner, int32_t slot, int32_t f2, const ImplicitPoint* exact)
+  void Order2(const Vec3& x, int32_t owner, int32_t slot, int32_t f2, const ImplicitPoint& exact)
   {
     const int m[2] = { this->T.FacetMesh[owner], this->T.FacetMesh[f2] };
-    this->Exact = exact;
+    this->Exact = &exact;
     this->Consider(OutputVertex{ x, 2, owner, slot, f2 }, m, 2);
   }
 
-  void Order3(const Vec3& x, int32_t fa, int32_t fb, int32_t fc, const ImplicitPoint* exact)
+  void Order3(const Vec3& x, int32_t fa, int32_t fb, int32_t fc, const ImplicitPoint& exact)
   {
     const int m[3] = { this->T.FacetMesh[fa], this->T.FacetMesh[fb], this->T.FacetMesh[fc] };
-    this->Exact = exact;
+    this->Exact = &exact;
     this->Consider(OutputVertex{ x, 3, fa, fb, fc }, m, 3);
   }
 };
@@ -277,20 +201,11 @@ void OwnedPoints(const Topology& t, const KdCell& cell, std::vector<int32_t>& po
 bool Straddles(const Topology& t, int32_t f, int32_t by)
 {
   bool below = false, above = false;
-  if (t.Exact)
-  {
-    for (int32_t s = t.Begin(f); s < t.End(f) && !(below && above); ++s)
-    {
-      (PerturbedSide(t.IntPlanes[by], t.GridPoints[t.FacetPoints[s]], t.FacetMesh[f]) < 0 ? below
-                                                                                          : above) =
-        true;
-    }
-    return below && above;
-  }
-  const Plane& plane = t.Planes[by];
   for (int32_t s = t.Begin(f); s < t.End(f) && !(below && above); ++s)
   {
-    (plane.Eval(t.Points[t.FacetPoints[s]]) < 0 ? below : above) = true;
+    (PerturbedSide(t.IntPlanes[by], t.GridPoints[t.FacetPoints[s]], t.FacetMesh[f]) < 0 ? below
+                                                                                        : above) =
+      true;
   }
   return below && above;
 }
@@ -463,82 +378,6 @@ void ClipFacet(const Topology& t, int32_t f, const Box& box, std::vector<Vec3>& 
   polygon.assign(from->begin(), from->begin() + count);
 }
 
-RayTarget FindRayTarget(const Topology& t, const FacetList& facets, const Box& region, int mesh)
-{
-  const auto range = MeshRange(t, facets, mesh);
-  RayTarget target;
-  target.Begin = range.first;
-  target.End = range.second;
-  thread_local std::vector<Vec3> polygon;
-  for (const int32_t* f = range.first; f != range.second; ++f)
-  {
-    if (region.Contains(t.FacetBounds[*f]))
-    {
-      polygon.clear();
-      for (int32_t s = t.Begin(*f); s < t.End(*f); ++s)
-      {
-        polygon.push_back(t.Points[t.FacetPoints[s]]);
-      }
-    }
-    else
-    {
-      ClipFacet(t, *f, region, polygon);
-    }
-    if (!polygon.empty())
-    {
-      for (const Vec3& p : polygon)
-      {
-        target.Aim = target.Aim + p;
-      }
-      target.Aim = (1.0 / polygon.size()) * target.Aim;
-      target.Facet = *f;
-      return target;
-    }
-  }
-  // Round-off kept a facet that only touches the region: aim at its centroid.
-  target.Facet = *range.first;
-  for (int32_t s = t.Begin(target.Facet); s < t.End(target.Facet); ++s)
-  {
-    target.Aim = target.Aim + t.Points[t.FacetPoints[s]];
-  }
-  target.Aim = (1.0 / t.Size(target.Facet)) * target.Aim;
-  return target;
-}
-
-bool IsInside(const Topology& t, const RayTarget& target, const Vec3& x)
-{
-  const Vec3 direction = target.Aim - x;
-  // Nearest crossing of the segment x -> aim; the target facet itself is crossed at its end.
-  double nearest = 2.0;
-  bool inside = Dot(direction, t.Planes[target.Facet].n) > 0;
-  Box segment;
-  segment.Add(x);
-  segment.Add(target.Aim);
-  for (const int32_t* f = target.Begin; f != target.End; ++f)
-  {
-    if (!segment.Overlaps(t.FacetBounds[*f]))
-    {
-      continue;
-    }
-    const Plane& plane = t.Planes[*f];
-    const double sx = plane.Eval(x), sa = plane.Eval(target.Aim);
-    if ((sx < 0) == (sa < 0) && *f != target.Facet)
-    {
-      continue;
-    }
-    const double denominator = sx - sa;
-    const double u = denominator != 0 ? sx / denominator : 1.0;
-    if (u >= nearest || u < 0 ||
-      (*f != target.Facet && !InsideConvexFacet(t, *f, x + u * direction)))
-    {
-      continue;
-    }
-    nearest = u;
-    inside = Dot(direction, plane.n) > 0;
-  }
-  return inside;
-}
-
 void CopyVertices(
   const Topology& t, const BooleanFunction& f, const KdCell& cell, ExplorationBuffers& out)
 {
@@ -576,7 +415,6 @@ void CsgVertices(
   for (size_t i = 0; i < facets.size(); ++i)
   {
     const int32_t f2 = facets[i];
-    const Plane& plane = t.Planes[f2];
     auto crosses = [&](size_t k) { return crossing.Get(i, k) && crossing.Get(k, i); };
     crossing.ForEach(i, -1, -1, [&](size_t j) {
       if (!crossing.Get(j, i))
@@ -584,30 +422,27 @@ void CsgVertices(
         return;
       }
       const int32_t f1 = facets[j], begin = t.Begin(f1), end = t.End(f1);
-      // Each corner's side of f2's plane once, carried along the edges around f1 (exact mode:
-      // perturbed signs, never 0).
+      // Each corner's side of f2's plane once, carried along the edges around f1 (perturbed
+      // signs, never 0).
       auto sideOf = [&](int32_t point) {
-        return t.Exact ? PerturbedSide(t.IntPlanes[f2], t.GridPoints[point], t.PointMesh[point])
-                       : plane.Eval(t.Points[point]);
+        return PerturbedSide(t.IntPlanes[f2], t.GridPoints[point], t.PointMesh[point]);
       };
       int32_t a = t.FacetPoints[begin];
-      const double first = sideOf(a);
-      double sa = first;
+      const int first = sideOf(a);
+      int sa = first;
       for (int32_t slot = begin; slot < end; ++slot)
       {
         const int32_t b = slot + 1 < end ? t.FacetPoints[slot + 1] : t.FacetPoints[begin];
-        const double sb = slot + 1 < end ? sideOf(b) : first;
+        const int sb = slot + 1 < end ? sideOf(b) : first;
         const int32_t from = a;
-        const double sFrom = sa;
+        const int sFrom = sa;
         a = b;
         sa = sb;
         if ((sFrom < 0) == (sb < 0))
         {
           continue;
         }
-        const bool forward = from < b;
-        const int32_t lo = forward ? from : b, hi = forward ? b : from;
-        const double sLo = forward ? sFrom : sb, sHi = forward ? sb : sFrom;
+        const int32_t lo = std::min(from, b), hi = std::max(from, b);
         // The cheap tests first. The edge is taken from the lower of its facets that cross
         // f2 in the cell; f3 is of f1's input: if in the cell, among the facets just below f1.
         const int32_t f3 = t.FacetNeighbors[slot];
@@ -621,38 +456,23 @@ void CsgVertices(
             continue;
           }
         }
-        // Most crossings of f2's plane are outside the cell: in exact mode, the crossing's
-        // bounds (the edge's, f2's and the cell's) reject most before it is computed.
-        ImplicitPoint exact;
-        Vec3 x;
-        if (t.Exact)
-        {
-          Box bounds;
-          bounds.Add(t.Points[lo]);
-          bounds.Add(t.Points[hi]);
-          if (bounds.Intersection(t.FacetBounds[f2]).Intersection(cell.Region).Empty())
-          {
-            continue;
-          }
-          exact = ExactVertex(t, OutputVertex{ Vec3(), 2, f1, slot, f2 });
-          x = ApproximatePosition(exact);
-        }
-        else
-        {
-          x = t.Points[lo] + (sLo / (sLo - sHi)) * (t.Points[hi] - t.Points[lo]);
-        }
-        if (t.Exact ? !OwnsExact(cell, exact, x) : !cell.Owns(x))
+        // Most crossings of f2's plane are outside the cell: the crossing's bounds (the
+        // edge's, f2's and the cell's) reject most before it is computed.
+        Box bounds;
+        bounds.Add(t.Points[lo]);
+        bounds.Add(t.Points[hi]);
+        if (bounds.Intersection(t.FacetBounds[f2]).Intersection(cell.Region).Empty())
         {
           continue;
         }
-        if (t.Exact ? !InsideFacetExact(t, f2, exact, x)
-                    : !SegmentCrossesFacet(t, lo, hi, sLo, sHi, f2))
+        const ImplicitPoint exact = ExactVertex(t, OutputVertex{ Vec3(), 2, f1, slot, f2 });
+        const Vec3 x = ApproximatePosition(exact);
+        if (!OwnsExact(cell, exact, x) || !InsideFacetExact(t, f2, exact, x))
         {
           continue;
         }
         const int32_t owner = std::min(f1, f3);
-        classifier.Order2(
-          x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2, t.Exact ? &exact : nullptr);
+        classifier.Order2(x, owner, owner == f1 ? slot : t.EdgeSlot(f3, f1), f2, exact);
       }
     });
   }
@@ -669,35 +489,26 @@ void CsgVertices(
       const auto after = static_cast<std::ptrdiff_t>(j);
       crossing.ForEach(i, after, after, [&](size_t k) {
         const int32_t fc = facets[k];
-        Vec3 x;
-        if (t.Exact)
+        // The vertex would be in the three facets' bounds and the cell's.
+        if (t.FacetBounds[fa]
+              .Intersection(t.FacetBounds[fb])
+              .Intersection(t.FacetBounds[fc])
+              .Intersection(cell.Region)
+              .Empty() ||
+          !MeetInPoint(t.IntPlanes[fa], t.IntPlanes[fb], t.IntPlanes[fc]))
         {
-          // The vertex would be in the three facets' bounds and the cell's.
-          if (t.FacetBounds[fa]
-                .Intersection(t.FacetBounds[fb])
-                .Intersection(t.FacetBounds[fc])
-                .Intersection(cell.Region)
-                .Empty() ||
-            !MeetInPoint(t.IntPlanes[fa], t.IntPlanes[fb], t.IntPlanes[fc]))
-          {
-            return;
-          }
-          const ImplicitPoint exact = ExactVertex(t, OutputVertex{ Vec3(), 3, fa, fb, fc });
-          if (CertainlyOutside(exact, cell.Region))
-          {
-            return;
-          }
-          x = ApproximatePosition(exact);
-          if (OwnsExact(cell, exact, x) && InsideFacetExact(t, fa, exact, x) &&
-            InsideFacetExact(t, fb, exact, x) && InsideFacetExact(t, fc, exact, x))
-          {
-            classifier.Order3(x, fa, fb, fc, &exact);
-          }
+          return;
         }
-        else if (IntersectPlanes(t.Planes[fa], t.Planes[fb], t.Planes[fc], x) && cell.Owns(x) &&
-          InsideConvexFacet(t, fa, x) && InsideConvexFacet(t, fb, x) && InsideConvexFacet(t, fc, x))
+        const ImplicitPoint exact = ExactVertex(t, OutputVertex{ Vec3(), 3, fa, fb, fc });
+        if (CertainlyOutside(exact, cell.Region))
         {
-          classifier.Order3(x, fa, fb, fc, nullptr);
+          return;
+        }
+        const Vec3 x = ApproximatePosition(exact);
+        if (OwnsExact(cell, exact, x) && InsideFacetExact(t, fa, exact, x) &&
+          InsideFacetExact(t, fb, exact, x) && InsideFacetExact(t, fc, exact, x))
+        {
+          classifier.Order3(x, fa, fb, fc, exact);
         }
       });
     });

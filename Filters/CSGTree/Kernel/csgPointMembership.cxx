@@ -381,8 +381,7 @@ std::string ClassifyPoints(const Mesh& solid, const std::vector<Vec3>& points,
   counts = MembershipCounts();
   classes.clear();
   Topology topology;
-  Jitter none;
-  const std::string refused = BuildTopology({ solid }, false, 0, true, topology, none);
+  const std::string refused = BuildTopology({ solid }, topology);
   if (!refused.empty())
   {
     return refused;

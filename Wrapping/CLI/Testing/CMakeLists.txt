@@ -77,7 +77,8 @@ vtkcsg_add_cli_test(Help ARGS --help)
 vtkcsg_add_cli_test(BooleanHelp ARGS boolean --help)
 vtkcsg_add_cli_test(UnknownOption ARGS boolean --case t1 --frobnicate FAIL "unknown option")
 vtkcsg_add_cli_test(UnknownCase ARGS boolean --case t0 FAIL "unknown case")
-vtkcsg_add_cli_test(SeedWithoutFloat ARGS boolean --case sphere-sphere --seed 3 FAIL "add --float")
+# The floating-point kernel is gone: its options are unknown now.
+vtkcsg_add_cli_test(FloatKernelGone ARGS boolean --case sphere-sphere --float FAIL "unknown option")
 vtkcsg_add_cli_test(BadExpression
   ARGS boolean --case sphere-sphere -e "0 |" -o bad.stl FAIL "column")
 vtkcsg_add_cli_test(ExpressionNamesMissingInput
@@ -93,8 +94,6 @@ vtkcsg_add_cli_test(VolumetricSphereSphere
     --stats sphere-sphere-volumetric.json
   STATS sphere-sphere-volumetric.json VOLUME 1.9507 2.0303 KEYS voxel_size error_estimate
   FILES sphere-sphere-volumetric.ply)
-vtkcsg_add_cli_test(VolumetricWithFloat
-  ARGS boolean --case sphere-sphere --volumetric auto --float FAIL "kernel of its own")
 vtkcsg_add_cli_test(VolumetricBadVoxel
   ARGS boolean --case sphere-sphere --volumetric -1 FAIL "positive voxel size")
 
@@ -119,24 +118,29 @@ vtkcsg_add_cli_test(SphereSphere
 vtkcsg_add_cli_test(SphereSpherePolygonsSTL
   ARGS boolean --case sphere-sphere --polygons -o sphere-sphere.stl --stats polygons.json
   STATS polygons.json)
-# The exact predicates (the default) and the floating-point kernel: the same volume, the
-# filter's figures printed.
+# The exact predicates: the polyhedra's volume, the filter's figures printed.
 vtkcsg_add_cli_test(SphereSphereExact
-  ARGS boolean --case sphere-sphere --exact -o sphere-sphere-exact.vtp --stats exact.json
+  ARGS boolean --case sphere-sphere -o sphere-sphere-exact.vtp --stats exact.json
   STATS exact.json VOLUME 1.99051448 1.99051449 STDOUT "exact_fallbacks +[0-9]+ of [0-9]+ predicates")
-vtkcsg_add_cli_test(SphereSphereFloat
-  ARGS boolean --case sphere-sphere --float --seed 3 -o sphere-sphere-float.vtp --stats float.json
-  STATS float.json VOLUME 1.99051448 1.99051449)
 # An exact result as an exact input: the City scene's first tower (cylinder | cone), which
 # has edges of 7.6e-13, under the next grid's step; the snap merges their ends.
 vtkcsg_add_cli_test(ExactResultReadBack
-  ARGS boolean -e 0 --exact -o exact-tower.vtp --stats exact-tower.json
+  ARGS boolean -e 0 -o exact-tower.vtp --stats exact-tower.json
     "${CMAKE_CURRENT_SOURCE_DIR}/Data/exact-tower.off"
   STATS exact-tower.json VOLUME 1236.6285521 1236.6285522)
 # The result read back (OFF) is itself a valid closed input.
 vtkcsg_add_cli_test(ReadBack
   ARGS boolean -e 0 -o read-back.vtp --stats read-back.json sphere-sphere.off
   STATS read-back.json REQUIRES sphere-sphere)
+# T1's union of 50 tori read back: its slivers are within a step of the next boolean's grid,
+# whose snap makes some cross (refused as crossing itself until the snap's crossings were
+# told from the input's): the same volume.
+vtkcsg_add_cli_test(T1
+  ARGS boolean --case t1 -o t1.off --stats t1.json STATS t1.json VOLUME 4.8902598 4.8902600
+  SETUP t1)
+vtkcsg_add_cli_test(T1ReadBack
+  ARGS boolean -e 0 -o t1-read-back.vtp --stats t1-read-back.json t1.off
+  STATS t1-read-back.json VOLUME 4.8902598 4.8902600 STDOUT "snap_crossings" REQUIRES t1)
 
 # CSG scenes: a box minus a sphere, and the same as an OpenSCAD export.
 file(WRITE "${vtkcsg_cli_work}/tiny.csg.json"

@@ -90,44 +90,37 @@ void Compare(const std::string& name, const csg::Mesh& a, const csg::Mesh& b)
     {
       continue;
     }
-    // CGAL's result once; both kernels against it.
     SurfaceMesh ca = ToSurfaceMesh(a), cb = ToSurfaceMesh(b), reference;
     const bool done = op.Label[0] == 'u' ? PMP::corefine_and_compute_union(ca, cb, reference)
       : op.Label[0] == 'i'               ? PMP::corefine_and_compute_intersection(ca, cb, reference)
                                          : PMP::corefine_and_compute_difference(ca, cb, reference);
     CSG_CHECK(done, "%s %s: CGAL failed", name.c_str(), op.Label);
-    for (bool exact : { false, true })
+    const csg::NaryBooleanResult result = csg::ComputeNaryBoolean({ a, b }, *f, {});
+    CSG_CHECK(result.Ok && result.Statistics.Errors == 0, "%s %s: ok %d, %lld errors, %s",
+      name.c_str(), op.Label, result.Ok, (long long)result.Statistics.Errors,
+      result.ErrorMessage.c_str());
+    if (!result.Ok)
     {
-      csg::NaryBooleanOptions options;
-      options.Exact = exact;
-      const csg::NaryBooleanResult result = csg::ComputeNaryBoolean({ a, b }, *f, options);
-      CSG_CHECK(result.Ok && result.Statistics.Errors == 0, "%s %s: ok %d, %lld errors, %s",
-        name.c_str(), op.Label, result.Ok, (long long)result.Statistics.Errors,
-        result.ErrorMessage.c_str());
-      if (!result.Ok)
-      {
-        continue;
-      }
-      const auto topology =
-        csgtest::CheckTopology(result.Points, result.PolygonOffsets, result.PolygonVertices);
-      CSG_CHECK(
-        topology.IsClosedManifold(), "%s %s: output not a closed manifold", name.c_str(), op.Label);
-
-      const SurfaceMesh ours =
-        ToSurfaceMesh(result.Points, result.PolygonOffsets, result.PolygonVertices);
-      const double volume = PMP::volume(ours), expected = PMP::volume(reference);
-      CSG_CHECK(std::abs(volume - expected) <= 1e-9 * std::abs(expected),
-        "%s %s: volume %.15g, CGAL %.15g", name.c_str(), op.Label, volume, expected);
-      const double tolerance = 1e-9 * Diagonal(reference);
-      const double away = MaxDistance(ours, reference), missed = MaxDistance(reference, ours);
-      CSG_CHECK(away <= tolerance, "%s %s: an output vertex is %g from CGAL's surface",
-        name.c_str(), op.Label, away);
-      CSG_CHECK(missed <= tolerance, "%s %s: a CGAL vertex is %g from the output", name.c_str(),
-        op.Label, missed);
-      std::printf("%-16s %-12s %-6s %6lld triangles  volume %.12f (CGAL %.12f)\n", name.c_str(),
-        op.Label, exact ? "exact" : "jitter", (long long)result.GetNumberOfPolygons(), volume,
-        expected);
+      continue;
     }
+    const auto topology =
+      csgtest::CheckTopology(result.Points, result.PolygonOffsets, result.PolygonVertices);
+    CSG_CHECK(
+      topology.IsClosedManifold(), "%s %s: output not a closed manifold", name.c_str(), op.Label);
+
+    const SurfaceMesh ours =
+      ToSurfaceMesh(result.Points, result.PolygonOffsets, result.PolygonVertices);
+    const double volume = PMP::volume(ours), expected = PMP::volume(reference);
+    CSG_CHECK(std::abs(volume - expected) <= 1e-9 * std::abs(expected),
+      "%s %s: volume %.15g, CGAL %.15g", name.c_str(), op.Label, volume, expected);
+    const double tolerance = 1e-9 * Diagonal(reference);
+    const double away = MaxDistance(ours, reference), missed = MaxDistance(reference, ours);
+    CSG_CHECK(away <= tolerance, "%s %s: an output vertex is %g from CGAL's surface", name.c_str(),
+      op.Label, away);
+    CSG_CHECK(missed <= tolerance, "%s %s: a CGAL vertex is %g from the output", name.c_str(),
+      op.Label, missed);
+    std::printf("%-16s %-12s %6lld triangles  volume %.12f (CGAL %.12f)\n", name.c_str(), op.Label,
+      (long long)result.GetNumberOfPolygons(), volume, expected);
   }
 }
 }

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // CAD inputs share planes: a box stacked on a box, a pocket flush with a face, boxes
 // overlapping by half, solids of one input touching along an edge (boxes on a coarse grid:
-// TestGridBoxSweep). The jitter makes the KD exploration generic; after it is reverted the
-// result must be the regularized boolean: exact volume, a closed 2-manifold with shared points,
-// and no zero-thickness skin left over a flush pocket, whatever the jitter's seed, and the
-// same with the exact predicates (the "seed" past the jitter's).
+// TestGridBoxSweep). The symbolic perturbation of the exact predicates makes the KD exploration
+// generic; the result must still be the regularized boolean: exact volume, a closed 2-manifold
+// with shared points, and no zero-thickness skin left over a flush pocket.
 #include "csgNaryBoolean.h"
 #include "csgPaperCases.h"
 #include "csgTestCheck.h"
@@ -15,18 +14,11 @@
 
 namespace
 {
-/** Seeds 0 to 11 jitter; this one runs the exact predicates. */
-constexpr uint64_t ExactSeed = 12;
-
-csg::NaryBooleanResult Run(
-  const std::vector<csg::Mesh>& inputs, const char* expression, uint64_t seed)
+csg::NaryBooleanResult Run(const std::vector<csg::Mesh>& inputs, const char* expression)
 {
   csg::ParseError error;
   auto f = csg::BooleanFunction::Parse(expression, static_cast<int>(inputs.size()), &error);
-  csg::NaryBooleanOptions options;
-  options.Seed = seed;
-  options.Exact = seed == ExactSeed;
-  return csg::ComputeNaryBoolean(inputs, *f, options);
+  return csg::ComputeNaryBoolean(inputs, *f, {});
 }
 
 csg::Mesh Box(double x0, double y0, double z0, double x1, double y1, double z1)
@@ -38,23 +30,20 @@ csg::Mesh Box(double x0, double y0, double z0, double x1, double y1, double z1)
 void Check(const std::string& name, const std::vector<csg::Mesh>& inputs, const char* expression,
   double volume, int genus0Shells)
 {
-  for (uint64_t seed = 0; seed <= ExactSeed; ++seed)
-  {
-    const csg::NaryBooleanResult r = Run(inputs, expression, seed);
-    const csgtest::TopologyReport t =
-      csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices);
-    const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
-    CSG_CHECK(r.Ok && r.Statistics.Errors == 0, "%s seed %d: %lld errors", name.c_str(), int(seed),
-      (long long)r.Statistics.Errors);
-    CSG_CHECK(std::abs(v - volume) <= 1e-12, "%s seed %d: volume %.15g, expected %.15g",
-      name.c_str(), int(seed), v, volume);
-    CSG_CHECK(t.IsClosedManifold(),
-      "%s seed %d: not a closed manifold (unmatched %lld, repeated %lld, duplicate points %lld)",
-      name.c_str(), int(seed), (long long)t.UnmatchedEdges, (long long)t.RepeatedEdges,
-      (long long)t.DuplicatePoints);
-    CSG_CHECK(t.EulerCharacteristic() == 2 * genus0Shells, "%s seed %d: Euler characteristic %lld",
-      name.c_str(), int(seed), (long long)t.EulerCharacteristic());
-  }
+  const csg::NaryBooleanResult r = Run(inputs, expression);
+  const csgtest::TopologyReport t =
+    csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices);
+  const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
+  CSG_CHECK(r.Ok && r.Statistics.Errors == 0, "%s: %lld errors", name.c_str(),
+    (long long)r.Statistics.Errors);
+  CSG_CHECK(
+    std::abs(v - volume) <= 1e-12, "%s: volume %.15g, expected %.15g", name.c_str(), v, volume);
+  CSG_CHECK(t.IsClosedManifold(),
+    "%s: not a closed manifold (unmatched %lld, repeated %lld, duplicate points %lld)",
+    name.c_str(), (long long)t.UnmatchedEdges, (long long)t.RepeatedEdges,
+    (long long)t.DuplicatePoints);
+  CSG_CHECK(t.EulerCharacteristic() == 2 * genus0Shells, "%s: Euler characteristic %lld",
+    name.c_str(), (long long)t.EulerCharacteristic());
 }
 }
 
@@ -95,17 +84,13 @@ void CheckTouchingCubes()
   } cases[] = { { "0 | 1", 2.25 }, { "0 - 1", 1.75 }, { "0 & 1", 0.25 }, { "1 - 0", 0.25 } };
   for (const auto& c : cases)
   {
-    for (uint64_t seed : { uint64_t(0), uint64_t(1), uint64_t(2), uint64_t(3), ExactSeed })
-    {
-      const csg::NaryBooleanResult r = Run({ touching, across }, c.Expression, seed);
-      const int64_t unbalanced = csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices);
-      const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
-      CSG_CHECK(
-        r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - c.Volume) <= 1e-12,
-        "touching cubes %s seed %d: %s, %lld errors, %lld unbalanced edges, volume %.15g",
-        c.Expression, int(seed), r.ErrorMessage.c_str(), (long long)r.Statistics.Errors,
-        (long long)unbalanced, v);
-    }
+    const csg::NaryBooleanResult r = Run({ touching, across }, c.Expression);
+    const int64_t unbalanced = csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices);
+    const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
+    CSG_CHECK(
+      r.Ok && r.Statistics.Errors == 0 && unbalanced == 0 && std::abs(v - c.Volume) <= 1e-12,
+      "touching cubes %s: %s, %lld errors, %lld unbalanced edges, volume %.15g", c.Expression,
+      r.ErrorMessage.c_str(), (long long)r.Statistics.Errors, (long long)unbalanced, v);
   }
 }
 
@@ -124,21 +109,18 @@ int main()
   // pocket's top may remain (it would be a skin of zero thickness over the opening).
   const csg::Mesh pocket = Box(0.25, 0.25, 0.5, 0.75, 0.75, 1);
   Check("flush pocket", { cube, pocket }, "0 - 1", 1 - 0.125, 1);
-  for (uint64_t seed = 0; seed <= ExactSeed; ++seed)
+  const csg::NaryBooleanResult r = Run({ cube, pocket }, "0 - 1");
+  int skin = 0;
+  for (int64_t p = 0; p < r.GetNumberOfPolygons(); ++p)
   {
-    const csg::NaryBooleanResult r = Run({ cube, pocket }, "0 - 1", seed);
-    int skin = 0;
-    for (int64_t p = 0; p < r.GetNumberOfPolygons(); ++p)
+    bool top = r.InputIndex[p] == 1;
+    for (int64_t k = r.PolygonOffsets[p]; k < r.PolygonOffsets[p + 1] && top; ++k)
     {
-      bool top = r.InputIndex[p] == 1;
-      for (int64_t k = r.PolygonOffsets[p]; k < r.PolygonOffsets[p + 1] && top; ++k)
-      {
-        top = r.Points[3 * r.PolygonVertices[k] + 2] == 1.0;
-      }
-      skin += top;
+      top = r.Points[3 * r.PolygonVertices[k] + 2] == 1.0;
     }
-    CSG_CHECK(skin == 0, "flush pocket seed %d: %d polygons of a skin", int(seed), skin);
+    skin += top;
   }
+  CSG_CHECK(skin == 0, "flush pocket: %d polygons of a skin", skin);
   CheckTouchingCubes();
   return csgtest::Finish("TestCoplanarInputs");
 }

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Manifold's boolean regression pairs (../shared/data/meshes/manifold-test-models, read as
-// published, doubles kept): union, difference and intersection with the jitter and with the
-// exact predicates. Never a silent wrong answer: each result is either refused (not Ok, one
-// message, no polygons) or closed with the volume of CGAL's corefinement (exact predicates
-// and constructions) within 1e-6, where CGAL takes the pair (closed, not self-intersecting).
+// published, doubles kept): union, difference and intersection. Never a silent wrong answer:
+// each result is either refused (not Ok, one message, no polygons) or closed with the volume
+// of CGAL's corefinement (exact predicates and constructions) within 1e-6, where CGAL takes
+// the pair (closed, not self-intersecting).
 // Reports SKIPPED (CTest: SKIP_RETURN_CODE) when the data is absent. Prints how many come
 // back whole, each refusal's message, and why CGAL gives no reference where it does not.
 #include "csgNaryBoolean.h"
@@ -110,7 +110,7 @@ int main()
   }
   const char* operations[][2] = { { "0 | 1", "union" }, { "0 - 1", "difference" },
     { "0 & 1", "intersection" } };
-  int whole[2] = { 0, 0 }, refused[2] = { 0, 0 }, compared = 0;
+  int whole = 0, refused = 0, compared = 0;
   for (const auto& pair : pairs)
   {
     Polygons a, b;
@@ -139,37 +139,26 @@ int main()
       }
       csg::ParseError error;
       const auto f = csg::BooleanFunction::Parse(op[0], 2, &error);
-      for (int exact = 0; exact < 2; ++exact)
+      const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, {});
+      if (!r.Ok)
       {
-        csg::NaryBooleanOptions options;
-        options.Exact = exact == 1;
-        const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, options);
-        const char* mode = exact ? "exact" : "jitter";
-        if (!r.Ok)
-        {
-          ++refused[exact];
-          CSG_CHECK(!r.ErrorMessage.empty() && r.GetNumberOfPolygons() == 0 && r.Points.empty(),
-            "%s %s %s: refused without a message or with polygons", pair[0], op[1], mode);
-          std::printf(
-            "%-28s %-12s %-6s refused: %s\n", pair[0], op[1], mode, r.ErrorMessage.c_str());
-          continue;
-        }
-        ++whole[exact];
-        // Closed and oriented: every directed edge walked as often as its reverse (solids may
-        // touch along an edge).
-        CSG_CHECK(csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) == 0,
-          "%s %s %s: not closed", pair[0], op[1], mode);
-        const double volume = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
-        CSG_CHECK(
-          std::isnan(expected) || std::fabs(volume - expected) <= 1e-6 * std::fabs(expected),
-          "%s %s %s: volume %.12g, CGAL %.12g", pair[0], op[1], mode, volume, expected);
-        std::printf(
-          "%-28s %-12s %-6s volume %.12g (CGAL %.12g)\n", pair[0], op[1], mode, volume, expected);
+        ++refused;
+        CSG_CHECK(!r.ErrorMessage.empty() && r.GetNumberOfPolygons() == 0 && r.Points.empty(),
+          "%s %s: refused without a message or with polygons", pair[0], op[1]);
+        std::printf("%-28s %-12s refused: %s\n", pair[0], op[1], r.ErrorMessage.c_str());
+        continue;
       }
+      ++whole;
+      // Closed and oriented: every directed edge walked as often as its reverse (solids may
+      // touch along an edge).
+      CSG_CHECK(csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) == 0,
+        "%s %s: not closed", pair[0], op[1]);
+      const double volume = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
+      CSG_CHECK(std::isnan(expected) || std::fabs(volume - expected) <= 1e-6 * std::fabs(expected),
+        "%s %s: volume %.12g, CGAL %.12g", pair[0], op[1], volume, expected);
+      std::printf("%-28s %-12s volume %.12g (CGAL %.12g)\n", pair[0], op[1], volume, expected);
     }
   }
-  std::printf(
-    "whole: %d with the jitter, %d exact, of 24; refused: %d and %d; %d CGAL references\n",
-    whole[0], whole[1], refused[0], refused[1], compared);
+  std::printf("whole: %d of 24; refused: %d; %d CGAL references\n", whole, refused, compared);
   return csgtest::Finish("TestDegenerateCorpus");
 }

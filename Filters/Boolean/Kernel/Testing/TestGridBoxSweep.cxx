@@ -5,11 +5,10 @@
 // with the same boolean function) and a closed surface (every directed edge walked as often as
 // its reverse; solids touching along an edge are fine). Also a sweep tool:
 //
-//   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated|exact|rotated-exact]]]
+//   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated]]]
 //
-// Without arguments: fixed regression cases (the jitter may refuse one the fuzzer found, never
-// answer it wrong), then 100 cases of 6 boxes on a 4-grid and of 8 on
-// a 6-grid, once with the jitter and once with the exact predicates (`exact`).
+// Without arguments: fixed regression cases, then 100 cases of 6 boxes on a 4-grid and of 8
+// on a 6-grid.
 //
 // `rotated` turns every box by one rotation with rational entries: the faces stay coplanar
 // but their coordinates are no longer exact in floating point.
@@ -27,16 +26,7 @@
 namespace
 {
 using csgtest::Boxes;
-
-/** Every boolean runs with the exact predicates instead of the jitter. */
-bool ExactMode = false;
-
-bool ExactAndClosed(const std::string& name, const Boxes& corners, const std::string& expression,
-  uint64_t seed, bool rotated, double absolute, double relative, double& seconds)
-{
-  return csgtest::ExactAndClosed(
-    name, corners, expression, seed, rotated, ExactMode, absolute, relative, seconds);
-}
+using csgtest::ExactAndClosed;
 
 /** `cases` random sets of boxes, five expressions each; the number of booleans that fail. */
 int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
@@ -61,8 +51,8 @@ int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
     }
     for (const std::string& expression : expressions)
     {
-      failures += !ExactAndClosed("case " + std::to_string(c), corners, expression,
-        static_cast<uint64_t>(c), rotated, 1e-9, 1e-9, seconds);
+      failures += !ExactAndClosed(
+        "case " + std::to_string(c), corners, expression, rotated, 1e-9, 1e-9, seconds);
     }
   }
   std::printf(
@@ -71,7 +61,7 @@ int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
   return failures;
 }
 
-/** Fixed cases, eight jitter seeds each, to the last bit of the volume. */
+/** Fixed cases, to the last bit of the volume. */
 int Regressions()
 {
   // Cases that left T-junctions along non-manifold edges, points of the coincident-sheet
@@ -138,15 +128,11 @@ int Regressions()
   double seconds = 0;
   for (const auto& c : grid)
   {
-    for (uint64_t seed = 0; seed < 8; ++seed)
-    {
-      failures += !ExactAndClosed(c.Name, c.Inputs, c.Expression, seed, false, 1e-12, 0, seconds);
-    }
+    failures += !ExactAndClosed(c.Name, c.Inputs, c.Expression, false, 1e-12, 0, seconds);
   }
-  // Found by csgFuzzBoolean. The jitter may refuse them (its result fails its own check), but
-  // never return them wrong; the exact predicates must get them right. Inputs 4 and 5 the
-  // same box; coincident sheets (a gap the perturbation opened between coplanar facets) whose
-  // overlay placed a crossing 7e-9 off (1, 2, 2); and one that left an edge open.
+  // Found by csgFuzzBoolean: inputs 4 and 5 the same box; coincident sheets (a gap the
+  // perturbation opened between coplanar facets) whose overlay placed a crossing 7e-9 off
+  // (1, 2, 2); and one that left an edge open.
   const struct
   {
     Boxes Inputs;
@@ -161,20 +147,12 @@ int Regressions()
     { { { 4, 3, 0, 5, 4, 3 }, { 0, 2, 0, 5, 3, 4 }, { 0, 0, 3, 2, 4, 4 }, { 0, 0, 0, 5, 3, 1 } },
       "union - atleast(2, 0..3)" },
   };
-  int refused = 0;
   for (const auto& c : found)
   {
-    for (uint64_t seed = 0; seed < 8; ++seed)
-    {
-      const csgtest::Answer answer = csgtest::CheckBoxes(
-        "fuzz", c.Inputs, c.Expression, seed, false, ExactMode, 1e-12, 0, seconds);
-      refused += !ExactMode && answer == csgtest::Answer::Refused;
-      failures += answer != csgtest::Answer::Exact;
-    }
+    failures += !ExactAndClosed("fuzz", c.Inputs, c.Expression, false, 1e-12, 0, seconds);
   }
-  std::printf("%d of %zu fixed cases not exact and closed, %d of them refused by the jitter\n",
-    failures, 8 * (std::size(grid) + std::size(found)), refused);
-  failures -= refused;
+  std::printf(
+    "%d of %zu fixed cases not exact and closed\n", failures, std::size(grid) + std::size(found));
   return failures;
 }
 }
@@ -185,27 +163,18 @@ int main(int argc, char* argv[])
   {
     const int cases = std::atoi(argv[1]), boxes = std::atoi(argv[2]), grid = std::atoi(argv[3]);
     const unsigned seed = argc >= 5 ? static_cast<unsigned>(std::atoi(argv[4])) : 7u;
-    const std::string mode = argc == 6 ? argv[5] : "";
-    const bool rotated = mode == "rotated" || mode == "rotated-exact";
-    ExactMode = mode == "exact" || mode == "rotated-exact";
-    if (cases >= 1 && boxes >= 2 && grid >= 2 && (argc < 6 || rotated || ExactMode))
+    const bool rotated = argc == 6 && std::string(argv[5]) == "rotated";
+    if (cases >= 1 && boxes >= 2 && grid >= 2 && (argc < 6 || rotated))
     {
       return Sweep(cases, boxes, grid, seed, rotated) == 0 ? 0 : 1;
     }
   }
   if (argc != 1)
   {
-    std::fprintf(stderr,
-      "usage: %s [CASES BOXES GRID [SEED [rotated|exact|rotated-exact]]] (at least 1, 2, 2)\n",
-      argv[0]);
+    std::fprintf(
+      stderr, "usage: %s [CASES BOXES GRID [SEED [rotated]]] (at least 1, 2, 2)\n", argv[0]);
     return 2;
   }
-  int failures = 0;
-  for (bool exact : { false, true })
-  {
-    ExactMode = exact;
-    std::printf("%s:\n", exact ? "exact predicates" : "jitter");
-    failures += Regressions() + Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false);
-  }
+  const int failures = Regressions() + Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false);
   return failures == 0 ? 0 : 1;
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The positive winding rule on an input's shells: nested shells of one orientation, cavities,
 // inside-out shells in the open, against analytic volumes; inputs that cross themselves
-// refused, exactly where CGAL finds a self-intersection (noisy spheres, pushed-in corners).
+// refused, exactly where CGAL finds a self-intersection (noisy spheres, pushed-in corners), and
+// not where only the snap makes them cross (faces a fraction of a grid step apart).
 #include "csgNaryBoolean.h"
 #include "csgPaperCases.h"
 #include "csgTestCheck.h"
@@ -195,6 +196,90 @@ void TestPushedCorner()
   CSG_CHECK(SelfIntersects(m), "the pushed-in box does not cross itself for CGAL");
   ExpectRefused("pushed corner", { m }, "crosses itself");
 }
+
+/**
+ * Two boxes of one input turned by a rational rotation, facing each other across a gap of a
+ * fraction of a grid step: apart on their own coordinates (for CGAL too), the snap may make
+ * the facing faces cross. Such crossings are the snap's, counted and not refused, and the
+ * result is the two boxes within what the snap moves (half a step per corner).
+ */
+void TestSnapCrossings()
+{
+  const double rotation[3][3] = { { 0.36, 0.48, -0.8 }, { -0.8, 0.6, 0 }, { 0.48, 0.64, 0.6 } };
+  auto turned = [&](csg::Mesh m) {
+    for (size_t p = 0; p < m.Points.size(); p += 3)
+    {
+      const double x = m.Points[p], y = m.Points[p + 1], z = m.Points[p + 2];
+      for (int r = 0; r < 3; ++r)
+      {
+        m.Points[p + r] = rotation[r][0] * x + rotation[r][1] * y + rotation[r][2] * z;
+      }
+    }
+    return m;
+  };
+  int64_t snapCrossings = 0;
+  for (double gap : { 1e-14, 3e-14, 1e-13, 2e-13 })
+  {
+    // B's facing face inside A's, so that their corners do not snap together.
+    const double a[2][3] = { { 0, 0, 0 }, { 1, 1, 1 } },
+                 b[2][3] = { { 1 + gap, 0.25, 0.25 }, { 2, 0.75, 0.75 } };
+    const csg::Mesh m =
+      Together({ turned(csg::MakeBox(a[0], a[1])), turned(csg::MakeBox(b[0], b[1])) });
+    const std::string name = "boxes " + std::to_string(gap) + " apart";
+    CSG_CHECK(!SelfIntersects(m), "%s cross for CGAL", name.c_str());
+    const csg::NaryBooleanResult r = Run({ m }, "0");
+    CSG_CHECK(r.Ok, "%s: refused: %s", name.c_str(), r.ErrorMessage.c_str());
+    if (!r.Ok)
+    {
+      continue;
+    }
+    const double v = csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices);
+    const double expected = 1 + 0.25 * (1 - gap);
+    CSG_CHECK(std::fabs(v - expected) <= 1e-11, "%s: volume %.17g, expected %.17g", name.c_str(), v,
+      expected);
+    snapCrossings += r.Statistics.SnapCrossings;
+  }
+  // The snap made some of them cross, or the case says nothing.
+  CSG_CHECK(snapCrossings > 0, "no snap crossing met");
+}
+
+/**
+ * A result read back: T1's union of 50 tori has slivers within a grid step of each other,
+ * which the next boolean's snap makes cross. Booleans with a box through it obey
+ * V(A | B) + V(A & B) = V(A) + V(B) and V(A - B) = V(A) - V(A & B).
+ */
+void TestResultReadBack()
+{
+  const csg::PaperCase t1 = csg::MakePaperCase("t1");
+  csg::ParseError error;
+  const auto f = csg::BooleanFunction::Parse(t1.Expression, 50, &error);
+  const csg::NaryBooleanResult first = csg::ComputeNaryBoolean(t1.Inputs, *f, {});
+  CSG_CHECK(first.Ok, "t1: %s", first.ErrorMessage.c_str());
+  csg::Mesh a;
+  a.Points = first.Points;
+  a.FacetOffsets = first.PolygonOffsets;
+  a.FacetVertices = first.PolygonVertices;
+  const double lo[3] = { -0.3, -0.3, -0.3 }, hi[3] = { 0.6, 0.6, 0.6 };
+  const csg::Mesh b = csg::MakeBox(lo, hi);
+  double volume[3] = { 0, 0, 0 };
+  const char* expressions[3] = { "0 | 1", "0 & 1", "0 - 1" };
+  int64_t snapCrossings = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const csg::NaryBooleanResult r = Run({ a, b }, expressions[k]);
+    CSG_CHECK(r.Ok, "t1 read back, %s: %s", expressions[k], r.ErrorMessage.c_str());
+    volume[k] = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
+    snapCrossings = std::max(snapCrossings, r.Statistics.SnapCrossings);
+  }
+  const double va = csgtest::Volume(a.Points, a.FacetOffsets, a.FacetVertices),
+               vb = 0.9 * 0.9 * 0.9;
+  CSG_CHECK(std::fabs(volume[0] + volume[1] - va - vb) <= 1e-12 * (va + vb),
+    "t1 read back: |A | B| + |A & B| = %.17g, |A| + |B| = %.17g", volume[0] + volume[1], va + vb);
+  CSG_CHECK(std::fabs(volume[2] - (va - volume[1])) <= 1e-12 * va,
+    "t1 read back: |A - B| = %.17g, |A| - |A & B| = %.17g", volume[2], va - volume[1]);
+  CSG_CHECK(volume[1] > 0.01 && volume[1] < va - 0.01, "t1 read back: the box misses it");
+  CSG_CHECK(snapCrossings > 0, "t1 read back: no snap crossing met");
+}
 }
 
 int main()
@@ -202,5 +287,7 @@ int main()
   TestNestedShells();
   TestSelfCrossingsAgainstCGAL();
   TestPushedCorner();
+  TestSnapCrossings();
+  TestResultReadBack();
   return csgtest::Finish("TestInputShells");
 }

@@ -27,9 +27,6 @@ struct Run
   csgtest::TopologyReport Topology;
 };
 
-/** Every boolean runs with the exact predicates instead of the jitter (the second pass). */
-bool ExactMode = false;
-
 /** The boolean of `inputs`, checked to succeed without errors into a closed 2-manifold
  * (`manifold` false for xor, whose pieces meet along the intersection curves). */
 Run Compute(const std::string& label, const std::vector<csg::Mesh>& inputs,
@@ -46,7 +43,6 @@ Run Compute(const std::string& label, const std::vector<csg::Mesh>& inputs,
   }
   csg::NaryBooleanOptions options;
   options.NumberOfThreads = threads;
-  options.Exact = ExactMode;
   run.Result = csg::ComputeNaryBoolean(inputs, *f, options);
   const csg::NaryBooleanResult& r = run.Result;
   CSG_CHECK(r.Ok && r.Statistics.Errors == 0, "%s: ok %d, %lld errors, %s", label.c_str(), r.Ok,
@@ -476,15 +472,11 @@ void TestThreadInvariance()
 
 int main()
 {
-  for (bool exact : { false, true })
-  {
-    ExactMode = exact;
-    TestOverlappingBoxes();
-    TestConvexPairs();
-    TestAnalyticNonConvex();
-    TestIdentities();
-    TestMinTwo();
-    TestThreadInvariance();
-  }
+  TestOverlappingBoxes();
+  TestConvexPairs();
+  TestAnalyticNonConvex();
+  TestIdentities();
+  TestMinTwo();
+  TestThreadInvariance();
   return csgtest::Finish("TestNaryBooleanIdentities");
 }

@@ -142,9 +142,7 @@ int main()
   {
     csg::ParseError error;
     auto f = csg::BooleanFunction::Parse(c.Expression, 2, &error);
-    csg::NaryBooleanOptions exact;
-    exact.Exact = true;
-    const csg::NaryBooleanResult r = csg::ComputeNaryBoolean({ cube, corner }, *f, exact);
+    const csg::NaryBooleanResult r = csg::ComputeNaryBoolean({ cube, corner }, *f, {});
     const double v = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
     CSG_CHECK(r.Ok && std::abs(v - c.Volume) < 1e-12, "sub-step edge, %s: volume %.15g (%s)",
       c.Expression, v, r.ErrorMessage.c_str());

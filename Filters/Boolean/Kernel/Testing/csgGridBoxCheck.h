@@ -21,23 +21,13 @@ namespace csgtest
 {
 using Boxes = std::vector<std::array<int, 6>>;
 
-/** How a kernel answered: right, refused with a message (its self-check failed), or wrong. */
-enum class Answer
-{
-  Exact,
-  Refused,
-  Wrong
-};
-
 /**
- * How the boolean `expression` of the boxes (integer corners; `rotated`: all turned by one
- * rotation with rational entries), computed with the exact predicates or the jitter, came out:
- * Exact when its volume is within max(absolute, relative x cells) of the unit cells inside and
- * it is closed; prints why not under `name`.
+ * Whether the boolean `expression` of the boxes (integer corners; `rotated`: all turned by one
+ * rotation with rational entries) is closed, has no polygon without area, and has a volume
+ * within max(absolute, relative x cells) of the unit cells inside; prints why not under `name`.
  */
-inline Answer CheckBoxes(const std::string& name, const Boxes& corners,
-  const std::string& expression, uint64_t seed, bool rotated, bool exact, double absolute,
-  double relative, double& seconds)
+inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
+  const std::string& expression, bool rotated, double absolute, double relative, double& seconds)
 {
   const double rotation[3][3] = { { 0.36, 0.48, -0.8 }, { -0.8, 0.6, 0 }, { 0.48, 0.64, 0.6 } };
   const int boxes = static_cast<int>(corners.size());
@@ -78,39 +68,27 @@ inline Answer CheckBoxes(const std::string& name, const Boxes& corners,
       }
     }
   }
-  csg::NaryBooleanOptions options;
-  options.Seed = seed;
-  options.Exact = exact;
   const auto start = std::chrono::steady_clock::now();
-  const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, options);
+  const csg::NaryBooleanResult r = csg::ComputeNaryBoolean(inputs, *f, {});
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double volume = r.Ok ? csgtest::Volume(r.Points, r.PolygonOffsets, r.PolygonVertices) : NAN;
   const int64_t unmatched =
     r.Ok ? csgtest::UnbalancedEdges(r.PolygonOffsets, r.PolygonVertices) : -1;
-  // The exact predicates also leave no polygon without area (fins the rounding flattened).
-  const int64_t flat = r.Ok && exact
+  // No polygon without area either (a fin the rounding flattened).
+  const int64_t flat = r.Ok
     ? csgtest::CheckTopology(r.Points, r.PolygonOffsets, r.PolygonVertices).DegenerateFacets
-    : 0;
+    : -1;
   if (r.Ok && r.Statistics.Errors == 0 && unmatched == 0 && flat == 0 &&
     std::fabs(volume - cells) <= std::max(absolute, relative * cells))
   {
-    return Answer::Exact;
+    return true;
   }
-  std::printf("%s seed %llu %-20s volume %.12g of %g, %lld unmatched edges, %lld without area, "
+  std::printf("%s %-20s volume %.12g of %g, %lld unmatched edges, %lld without area, "
               "%lld errors %s\n",
-    name.c_str(), (unsigned long long)seed, expression.c_str(), volume, cells, (long long)unmatched,
-    (long long)flat, (long long)r.Statistics.Errors, r.ErrorMessage.c_str());
+    name.c_str(), expression.c_str(), volume, cells, (long long)unmatched, (long long)flat,
+    (long long)r.Statistics.Errors, r.ErrorMessage.c_str());
   std::fflush(stdout); // before a fuzz target aborts
-  return !r.Ok && !r.ErrorMessage.empty() ? Answer::Refused : Answer::Wrong;
-}
-
-/** Whether CheckBoxes gives Exact. */
-inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
-  const std::string& expression, uint64_t seed, bool rotated, bool exact, double absolute,
-  double relative, double& seconds)
-{
-  return CheckBoxes(name, corners, expression, seed, rotated, exact, absolute, relative, seconds) ==
-    Answer::Exact;
+  return false;
 }
 
 }

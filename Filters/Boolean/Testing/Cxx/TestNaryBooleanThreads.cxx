@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The output, as a set of triangles, does not depend on the number of threads,
-// and the same seed gives the same result.
+// and running again gives the same result.
 #include "vtkNaryBooleanPolyDataFilter.h"
 #include "vtkNaryBooleanTestUtilities.h"
 
@@ -65,7 +65,6 @@ int TestNaryBooleanThreads(int, char*[])
   boolean->AddInputData(MakeSphere(0, 0, 0, 1));
   boolean->AddInputData(MakeSphere(0.6, 0.1, 0, 0.8));
   boolean->AddInputData(MakeSphere(-0.3, 0.5, 0.2, 0.7));
-  boolean->SetSeed(7);
 
   bool ok = true;
   for (const char* expression : { "union", "0 - 1 - 2", "min2" })

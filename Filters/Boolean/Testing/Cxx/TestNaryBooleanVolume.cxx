@@ -44,8 +44,8 @@ struct VolumeCase
 
 bool CheckResult(vtkNaryBooleanPolyDataFilter* boolean, const VolumeCase& expected, int inputs)
 {
-  const std::string name = "'" + expected.Expression + "'" +
-    (boolean->GetOutputTriangles() ? "" : " (polygons)") + (boolean->GetExact() ? " (exact)" : "");
+  const std::string name =
+    "'" + expected.Expression + "'" + (boolean->GetOutputTriangles() ? "" : " (polygons)");
   boolean->SetExpression(expected.Expression.c_str());
   vtkNew<ErrorObserver> observer;
   const unsigned long tag = boolean->AddObserver(vtkCommand::ErrorEvent, observer);
@@ -99,8 +99,8 @@ bool CheckResult(vtkNaryBooleanPolyDataFilter* boolean, const VolumeCase& expect
   return ok;
 }
 
-/** Every check with the jitter, or with the exact predicates. */
-bool CheckAll(bool exact)
+/** Whether every check passes. */
+bool CheckAll()
 {
   const Box a{ { 0, 0, 0 }, { 2, 2, 2 } };
   const Box b{ { 1, 1, 1 }, { 3, 3, 3 } };
@@ -109,7 +109,6 @@ bool CheckAll(bool exact)
                bc = Intersect(b, c).Volume(), abc = Intersect(Intersect(a, b), c).Volume();
 
   vtkNew<vtkNaryBooleanPolyDataFilter> boolean;
-  boolean->SetExact(exact);
   for (const Box& box : { a, b })
   {
     boolean->AddInputData(
@@ -152,7 +151,6 @@ bool CheckAll(bool exact)
   vtkPolyData* strips = stripper->GetOutput();
   ok &= Check(strips->GetNumberOfStrips() > 0, "vtkStripper makes strips");
   vtkNew<vtkNaryBooleanPolyDataFilter> fromStrips;
-  fromStrips->SetExact(exact);
   fromStrips->AddInputData(strips);
   fromStrips->AddInputData(MakeBox(b.Min[0], b.Max[0], b.Min[1], b.Max[1], b.Min[2], b.Max[2]));
   ok &= CheckResult(fromStrips, { "0 - 1", a.Volume() - ab, true, true }, 2);
@@ -171,11 +169,9 @@ bool CheckAll(bool exact)
   // A pipeline: boxes touching along an edge unite into a surface that walks the edge twice
   // each way, which the next filter takes in.
   vtkNew<vtkNaryBooleanPolyDataFilter> touching;
-  touching->SetExact(exact);
   touching->AddInputData(MakeBox(0, 1, 0, 1, 0, 1));
   touching->AddInputData(MakeBox(1, 2, 1, 2, 0, 1));
   vtkNew<vtkNaryBooleanPolyDataFilter> chained;
-  chained->SetExact(exact);
   chained->AddInputConnection(touching->GetOutputPort());
   chained->AddInputData(MakeBox(0.5, 1.5, 0.5, 1.5, 0.25, 0.75));
   chained->SetExpression("0 - 1");
@@ -183,14 +179,12 @@ bool CheckAll(bool exact)
   vtkDataArray* errors = chained->GetOutput()->GetFieldData()->GetArray("Errors");
   const double volume = vtkCSGTesting::Volume(chained->GetOutput());
   ok &= Check(errors && errors->GetComponent(0, 0) == 0 && std::abs(volume - 1.75) <= 1e-9,
-    "touching boxes, then a box across their edge subtracted: volume " + std::to_string(volume) +
-      (exact ? " (exact)" : ""));
+    "touching boxes, then a box across their edge subtracted: volume " + std::to_string(volume));
   return ok;
 }
 }
 
 int TestNaryBooleanVolume(int, char*[])
 {
-  const bool jitter = CheckAll(false), exact = CheckAll(true);
-  return jitter && exact ? EXIT_SUCCESS : EXIT_FAILURE;
+  return CheckAll() ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Coplanar facets of different primitives (issue 5, the Satellites dish below Resolution 24):
 // a sphere minus the same sphere moved along its axis has, at an even number of rings, both
-// equatorial bands in the same vertical planes, overlapping; the jitter leaves each band's
-// edge crossing the other's plane at an arbitrary point that one facet along the edge has and
-// the other lacked. Three boxes of OpenSCAD's background-modifier2 test touch face to face.
-// Meshes must be closed 2-manifolds; volumes obey V(A - B) = V(A | B) - V(B), and the boxes'
-// union is the sum of their volumes (both up to what the jitter leaves of degenerate points).
+// equatorial bands in the same vertical planes, overlapping (a jittering kernel left each
+// band's edge crossing the other's plane at a point one facet along the edge had and the other
+// lacked). Three boxes of OpenSCAD's background-modifier2 test touch face to face. Meshes must
+// be closed 2-manifolds; volumes obey V(A - B) = V(A | B) - V(B) to 1e-10 relative (the dish
+// is a thin shell, its rounding large beside its volume), and the boxes' union is the sum of
+// their volumes to 1e-12.
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
 #include "csgTreeToMesh.h"
@@ -56,7 +57,7 @@ int main()
       Closed(sum) ? "closed" : "not closed");
     const double expected = csg::MeshVolume(sum.Surface) - csg::MeshVolume(b.Surface);
     const double volume = csg::MeshVolume(difference.Surface);
-    CSG_CHECK(std::fabs(volume - expected) <= 1e-6 * expected,
+    CSG_CHECK(std::fabs(volume - expected) <= 1e-10 * expected,
       "dish at %d segments: volume %.12g, expected %.12g", resolution, volume, expected);
   }
 
@@ -73,9 +74,7 @@ int main()
   const csg::TreeToMeshResult r = Mesh(boxes, 32);
   const double volume = csg::MeshVolume(r.Surface),
                expected = 70.0 * 50 * 2 + 2.0 * 52 * 30 + 70.0 * 2 * 30;
-  // Points where the shared faces meet come back from the working frame (their planes are
-  // dependent in the input frame), off by up to about a jitter length: 1e-6, not rounding.
-  CSG_CHECK(Closed(r) && std::fabs(volume - expected) <= 1e-6 * expected,
+  CSG_CHECK(Closed(r) && std::fabs(volume - expected) <= 1e-12 * expected,
     "touching boxes: %s, volume %.12g, expected %.12g", Closed(r) ? "closed" : "not closed", volume,
     expected);
   return csgtest::Finish("TestCoincidentFacets");

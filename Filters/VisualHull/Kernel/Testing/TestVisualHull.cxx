@@ -42,10 +42,9 @@ std::vector<csg::Silhouette> Silhouettes(
 }
 
 csg::VisualHullResult Hull(const std::vector<csg::Camera>& cameras,
-  const std::vector<csg::Silhouette>& silhouettes, size_t count, bool exact = false)
+  const std::vector<csg::Silhouette>& silhouettes, size_t count)
 {
   csg::VisualHullOptions options;
-  options.Boolean.Exact = exact;
   options.NearDepth = 0.5 * Distance;
   options.FarDepth = 2 * Distance;
   options.Boolean.NumberOfThreads = 2;
@@ -121,7 +120,7 @@ void TestConvergence(const char* name, const csg::Mesh& object)
 /** The exact kernel meets the symmetric views' cones exactly: edges of one cone through edges
  * of another (views 45 degrees apart) give each facet along them the same sliver, which must
  * cancel. */
-void TestTorusGenus(bool exact)
+void TestTorusGenus()
 {
   // Views along the axis and 30 degrees off it, above and below, all seeing through the hole
   // (fewer views leave ghost components in the hull, as visual hulls do).
@@ -142,19 +141,18 @@ void TestTorusGenus(bool exact)
   {
     CSG_CHECK(s.Regions.size() == 1 && s.Regions[0].Holes.size() == 1, "the hole is not seen");
   }
-  const csg::VisualHullResult result = Hull(cameras, silhouettes, cameras.size(), exact);
+  const csg::VisualHullResult result = Hull(cameras, silhouettes, cameras.size());
   const auto t =
     csgtest::CheckTopology(result.Hull.Points, result.Hull.FacetOffsets, result.Hull.FacetVertices);
   const double ratio = csg::MeshVolume(result.Hull) / csg::MeshVolume(torus);
-  std::printf("torus N=%zu (%s): volume ratio %.4f, %lld triangles, Euler %lld, %d component(s), "
+  std::printf("torus N=%zu: volume ratio %.4f, %lld triangles, Euler %lld, %d component(s), "
               "boolean %.3f s (topology %.3f, kd vertices %.3f, facets %.3f), %lld cone facets\n",
-    cameras.size(), exact ? "exact" : "jitter", ratio, (long long)result.Hull.GetNumberOfFacets(),
+    cameras.size(), ratio, (long long)result.Hull.GetNumberOfFacets(),
     (long long)t.EulerCharacteristic(), csgtest::Components(result.Hull),
     result.Statistics.BooleanSeconds, result.Statistics.Boolean.TopologySeconds,
     result.Statistics.Boolean.KdVerticesSeconds, result.Statistics.Boolean.FacetsSeconds,
     (long long)result.Statistics.ConeFacets);
-  CSG_CHECK(
-    t.IsClosedManifold(), "torus hull (%s) not a closed manifold", exact ? "exact" : "jitter");
+  CSG_CHECK(t.IsClosedManifold(), "torus hull not a closed manifold");
   CSG_CHECK(t.EulerCharacteristic() == 0 && csgtest::Components(result.Hull) == 1,
     "torus hull: Euler %lld, %d components (genus 1 expected)", (long long)t.EulerCharacteristic(),
     csgtest::Components(result.Hull));
@@ -174,7 +172,6 @@ int main()
     ellipsoid.Points[i] *= (i % 3 == 0 ? 1.0 : i % 3 == 1 ? 0.75 : 0.5);
   }
   TestConvergence("ellipsoid", ellipsoid);
-  TestTorusGenus(false);
-  TestTorusGenus(true);
+  TestTorusGenus();
   return csgtest::Finish("TestVisualHull");
 }
