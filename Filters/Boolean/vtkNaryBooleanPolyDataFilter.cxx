@@ -69,6 +69,7 @@ void ConvertResult(const csg::NaryBooleanResult& result,
   AddFieldArray<vtkIntArray>(fieldData, "Threads", { s.Threads });
   AddFieldArray<vtkIdTypeArray>(fieldData, "InputFacets", { s.InputFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "CollapsedFacets", { s.CollapsedFacets });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "InvertedFacets", { s.InvertedFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "DroppedShells", { s.DroppedShells });
   AddFieldArray<vtkIdTypeArray>(fieldData, "SnapCrossings", { s.SnapCrossings });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesFiltered", { s.PredicatesFiltered });

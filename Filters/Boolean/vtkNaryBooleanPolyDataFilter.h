@@ -26,6 +26,7 @@
  * `FacetsSeconds`, `TotalSeconds`, `KdNodes`, `KdLeaves`, `KdPrunedCells`,
  * `KdCopiedCells`, `KdMaxDepth`, `VerticesByOrder` (3 tuples), `Looplets`,
  * `Threads`, `InputFacets`, `CollapsedFacets` (pieces of no area once rounded),
+ * `InvertedFacets` (triangles rounding turned over, kept so that the surface stays closed),
  * `DroppedShells` (input shells that bound nothing by the positive winding rule),
  * `SnapCrossings` (facet pairs of one input that cross only once snapped to the grid),
  * `PredicatesFiltered` and `PredicatesExact` (side tests the floating-point filter decided,

@@ -226,7 +226,8 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
     count("VerticesByOrder", 2) };
   figures["looplets"] = count("Looplets");
   figures["predicates"] = { { "filtered", count("PredicatesFiltered") },
-    { "exact", count("PredicatesExact") }, { "collapsed_facets", count("CollapsedFacets") } };
+    { "exact", count("PredicatesExact") }, { "collapsed_facets", count("CollapsedFacets") },
+    { "inverted_facets", count("InvertedFacets") } };
   figures["threads"] = count("Threads");
   figures["dropped_shells"] = count("DroppedShells");
   figures["snap_crossings"] = count("SnapCrossings");

@@ -123,6 +123,7 @@ nb::dict BooleanStatistics(const csg::NaryBooleanStatistics& s)
     nb::make_tuple(s.VerticesByOrder[0], s.VerticesByOrder[1], s.VerticesByOrder[2]);
   stats["looplets"] = s.Looplets;
   stats["collapsed_facets"] = s.CollapsedFacets;
+  stats["inverted_facets"] = s.InvertedFacets;
   stats["predicates_filtered"] = s.PredicatesFiltered;
   stats["predicates_exact"] = s.PredicatesExact;
   stats["threads"] = s.Threads;

@@ -121,7 +121,13 @@ bool Triangulate(const std::vector<int32_t>& loopOffsets, const std::vector<int3
       const Vertex vertex = t.insert(point(id));
       if (t.number_of_vertices() == before)
       {
-        return false; // another id at this position
+        if (!splits)
+        {
+          return false; // another id at this position
+        }
+        // Exact points that are one (vertices apart only by the perturbation) are one vertex.
+        vertices.emplace(id, vertex);
+        continue;
       }
       vertex->info() = id;
       vertices.emplace(id, vertex);
@@ -142,7 +148,7 @@ bool Triangulate(const std::vector<int32_t>& loopOffsets, const std::vector<int3
       {
         const int32_t a = loopPoints[c];
         const int32_t b = loopPoints[c + 1 < loopOffsets[l + 1] ? c + 1 : loopOffsets[l]];
-        if (a != b)
+        if (vertices[a] != vertices[b])
         {
           t.insert_constraint(vertices[a], vertices[b]);
         }
@@ -154,7 +160,7 @@ bool Triangulate(const std::vector<int32_t>& loopOffsets, const std::vector<int3
       {
         const int32_t a = loopPoints[c];
         const int32_t b = loopPoints[c + 1 < loopOffsets[l + 1] ? c + 1 : loopOffsets[l]];
-        if (a != b)
+        if (vertices[a] != vertices[b])
         {
           if (!winding.Add(t, vertices[a], vertices[b], 1) && !splits)
           {

@@ -28,8 +28,9 @@ bool TriangulateWinding(const std::vector<int32_t>& loopOffsets,
   bool negative, std::vector<int32_t>& triangles);
 
 /** The same on the exact points of the vertices, `vertex(id)` (points inside edges then split
- * them), where rounding made the loops cross, touch or turn; the triangles are then on the
- * rounded positions as they are (some may be flipped by a fraction of a lattice unit). */
+ * them; ids at one point are one, named by the first), where rounding made the loops cross,
+ * touch or turn; the triangles are then on the rounded positions as they are (some may be
+ * flipped by a fraction of a lattice unit). */
 bool TriangulateWindingExactly(const std::vector<int32_t>& loopOffsets,
   const std::vector<int32_t>& loopPoints, const std::function<ImplicitPoint(int32_t)>& vertex,
   const Vec3& normal, bool negatives, bool negative, std::vector<int32_t>& triangles);

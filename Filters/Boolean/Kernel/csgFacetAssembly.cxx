@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <numeric>
 #include <tuple>
 
@@ -33,7 +35,25 @@ struct FacetOutput
   int64_t Loops = 0;
   int64_t Errors = 0;
   int64_t Collapsed = 0;
+  int64_t Inverted = 0;
   int64_t PredicatesFiltered = 0, PredicatesExact = 0;
+
+  /** Where the polygons end, to take back those added after it. */
+  struct Mark
+  {
+    size_t Polygons;
+    int64_t Collapsed, Inverted;
+  };
+  Mark Save() const { return { this->Facet.size(), this->Collapsed, this->Inverted }; }
+  void Restore(const Mark& m)
+  {
+    this->Offsets.resize(m.Polygons + 1);
+    this->Vertices.resize(this->Offsets.back());
+    this->Facet.resize(m.Polygons);
+    this->Flipped.resize(m.Polygons);
+    this->Collapsed = m.Collapsed;
+    this->Inverted = m.Inverted;
+  }
 };
 
 struct InKey
@@ -187,6 +207,8 @@ public:
     this->Visited.assign(count, 0);
     this->LoopOffsets.assign(1, 0);
     this->LoopPoints.clear();
+    this->UnmergedOffsets.assign(1, 0);
+    this->UnmergedPoints.clear();
     for (int32_t start = 0; start < count; ++start)
     {
       if (this->Visited[start])
@@ -218,6 +240,9 @@ public:
         this->LoopPoints.resize(loopBegin);
         continue;
       }
+      this->UnmergedPoints.insert(
+        this->UnmergedPoints.end(), this->LoopPoints.begin() + loopBegin, this->LoopPoints.end());
+      this->UnmergedOffsets.push_back(static_cast<int32_t>(this->UnmergedPoints.size()));
       if (this->Merge(loopBegin) < 3)
       {
         // One point per output position, the same in every facet so that edges
@@ -532,6 +557,7 @@ private:
     // coincide only in the input frame (an edge through another input's diagonal) may give
     // zero-area triangles there, which the topology pass takes back in as they are.
     const Vec3 normal = flipped ? -this->T.Planes[facet].n : this->T.Planes[facet].n;
+    const FacetOutput::Mark start = out.Save();
     this->CutFins(out);
     if (this->LoopOffsets.size() < 2)
     {
@@ -566,17 +592,17 @@ private:
       }
       tessellated = tessellate();
     }
-    if (tessellated && !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
+    if (!tessellated || !SameBoundary(this->LoopOffsets, this->LoopPoints, this->Tessellated))
     {
-      // Loops of no area in part that no fin or touch above explains give fewer
-      // triangles. As polygons they would not be simple, which consumers triangulate wrong:
-      // an inconsistency, so that the result fails its check.
-      ++out.Errors;
-      this->AddLoops(out);
-      return;
-    }
-    if (!tessellated)
-    {
+      // Rounding made the loops overlap, or left loops of no area in part that no fin or touch
+      // above explains: what the fins and touches gave goes, for the loops before merging.
+      out.Restore(start);
+      if (this->TessellateUnmerged(normal, out))
+      {
+        return;
+      }
+      // As polygons the loops would not be simple, which consumers triangulate wrong: an
+      // inconsistency, so that the result fails its check.
       ++out.Errors;
       this->AddLoops(out);
       return;
@@ -585,6 +611,104 @@ private:
     {
       this->AddPolygon(&this->Tessellated[k], 3, out);
     }
+  }
+
+  /**
+   * Where rounding made the merged loops overlap (two crossings of one facet with sheets a
+   * rounding unit apart, merged at their ends but not between them): the loops as the
+   * exploration found them, which do not overlap, triangulated on their exact points, each
+   * corner then the first vertex at its output position. Triangles that leaves with a repeated
+   * corner go (their other two edges cancel); those rounding turned over stay, counted, so that
+   * the surface stays closed. What the tiles then leave of the loops' boundary (pieces rounding
+   * collapsed, an edge walked in pieces through a point on it where loops touch at ε = 0) is
+   * closed by polygons of no area, so that each facet walks what its neighbours walk.
+   */
+  bool TessellateUnmerged(const Vec3& normal, FacetOutput& out)
+  {
+    this->Tessellated.clear();
+    if (!TriangulateWindingExactly(
+          this->UnmergedOffsets, this->UnmergedPoints,
+          [&](int32_t id) { return ExactVertex(this->T, this->Vertices[id]); }, normal, false,
+          false, this->Tessellated))
+    {
+      return false;
+    }
+    using Edge = std::pair<int32_t, int32_t>;
+    std::vector<Edge> loopEdges, tileEdges;
+    for (size_t l = 0; l + 1 < this->UnmergedOffsets.size(); ++l)
+    {
+      const int32_t begin = this->UnmergedOffsets[l], end = this->UnmergedOffsets[l + 1];
+      for (int32_t k = begin; k < end; ++k)
+      {
+        loopEdges.emplace_back(this->Same[this->UnmergedPoints[k]],
+          this->Same[this->UnmergedPoints[k + 1 < end ? k + 1 : begin]]);
+      }
+    }
+    const FacetOutput::Mark before = out.Save();
+    for (size_t k = 0; k < this->Tessellated.size(); k += 3)
+    {
+      const int32_t triangle[3] = { this->Same[this->Tessellated[k]],
+        this->Same[this->Tessellated[k + 1]], this->Same[this->Tessellated[k + 2]] };
+      if (triangle[0] == triangle[1] || triangle[1] == triangle[2] || triangle[2] == triangle[0])
+      {
+        continue;
+      }
+      const Vec3 &a = this->Positions[triangle[0]], &b = this->Positions[triangle[1]],
+                 &c = this->Positions[triangle[2]];
+      out.Inverted += !(Dot(Cross(b - a, c - b), normal) > 0);
+      this->AddPolygon(triangle, 3, out);
+      for (int i = 0; i < 3; ++i)
+      {
+        tileEdges.emplace_back(triangle[i], triangle[(i + 1) % 3]);
+      }
+    }
+    // What the tiles' boundary lacks of the loops' (pieces of no area once rounded, and edges
+    // walked in pieces through a point on them): cycles, each closed by a polygon.
+    const std::vector<Edge> loops = Boundary(loopEdges), tiles = Boundary(tileEdges);
+    std::vector<Edge> gaps;
+    std::set_difference(
+      loops.begin(), loops.end(), tiles.begin(), tiles.end(), std::back_inserter(gaps));
+    std::vector<Edge> extra;
+    std::set_difference(
+      tiles.begin(), tiles.end(), loops.begin(), loops.end(), std::back_inserter(extra));
+    for (const Edge& e : extra)
+    {
+      gaps.emplace_back(e.second, e.first);
+    }
+    std::sort(gaps.begin(), gaps.end());
+    std::vector<uint8_t> used(gaps.size(), 0);
+    for (size_t start = 0; start < gaps.size(); ++start)
+    {
+      if (used[start])
+      {
+        continue;
+      }
+      used[start] = 1;
+      this->Loop.assign({ gaps[start].first, gaps[start].second });
+      while (this->Loop.back() != this->Loop.front())
+      {
+        auto next =
+          std::lower_bound(gaps.begin(), gaps.end(), Edge{ this->Loop.back(), INT32_MIN });
+        while (next != gaps.end() && next->first == this->Loop.back() && used[next - gaps.begin()])
+        {
+          ++next;
+        }
+        if (next == gaps.end() || next->first != this->Loop.back())
+        {
+          out.Restore(before); // the boundaries differ by more than cycles
+          return false;
+        }
+        used[next - gaps.begin()] = 1;
+        this->Loop.push_back(next->second);
+      }
+      for (size_t k = 1; k + 2 < this->Loop.size(); ++k)
+      {
+        const int32_t piece[3] = { this->Loop[0], this->Loop[k], this->Loop[k + 1] };
+        this->AddPolygon(piece, 3, out);
+        ++out.Collapsed;
+      }
+    }
+    return true;
   }
 
   void AddPolygon(const int32_t* ids, size_t count, FacetOutput& out) const
@@ -605,6 +729,7 @@ private:
   std::vector<InKey> Keys;
   std::vector<uint8_t> Visited;
   std::vector<int32_t> LoopOffsets, LoopPoints, Loop, Tessellated;
+  std::vector<int32_t> UnmergedOffsets, UnmergedPoints; // the loops before Merge
 };
 }
 
@@ -674,6 +799,7 @@ AssembledFacets AssembleFacets(const Topology& topology, const std::vector<Outpu
     result.Loops += o.Loops;
     result.Errors += o.Errors;
     result.Collapsed += o.Collapsed;
+    result.Inverted += o.Inverted;
     result.PredicatesFiltered += o.PredicatesFiltered;
     result.PredicatesExact += o.PredicatesExact;
     vertexStart[b + 1] = vertexStart[b] + static_cast<int64_t>(o.Vertices.size());

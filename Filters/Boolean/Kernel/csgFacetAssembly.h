@@ -20,6 +20,7 @@ struct AssembledFacets
   int64_t Loops = 0;     // loops built (an output facet may have several: holes, pieces)
   int64_t Errors = 0;    // looplets left without a successor, loops that could not be tessellated
   int64_t Collapsed = 0; // loops with fewer than 3 output points (no area at ε = 0)
+  int64_t Inverted = 0;  // triangles rounding turned over, kept so that the surface is closed
   int64_t PredicatesFiltered = 0, PredicatesExact = 0; // ordering along lines
 };
 

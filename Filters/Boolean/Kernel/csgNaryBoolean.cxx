@@ -283,6 +283,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   AssembledFacets facets = AssembleFacets(topology, vertices, looplets, options.OutputTriangles);
   stats.Errors += facets.Errors;
   stats.CollapsedFacets = facets.Collapsed;
+  stats.InvertedFacets = facets.Inverted;
   stats.PredicatesFiltered += facets.PredicatesFiltered;
   stats.PredicatesExact += facets.PredicatesExact;
   stats.Looplets = facets.Looplets;

@@ -45,11 +45,12 @@ struct NaryBooleanStatistics
   int KdMaxDepth = 0;
   std::array<int64_t, 3> VerticesByOrder{ { 0, 0, 0 } };
   int64_t Looplets = 0;
-  int64_t OutputFacets = 0;       // loops with holes, before tessellation
-  int64_t Errors = 0;             // inconsistencies met (unclosed loops, failed tessellations, ...)
-  int64_t CollapsedFacets = 0;    // pieces of no area once rounded, left out
-  int64_t DroppedShells = 0;      // input shells bounding nothing (positive rule)
-  int64_t SnapCrossings = 0;      // facet pairs of one input the snap made cross (csgInputShells)
+  int64_t OutputFacets = 0;    // loops with holes, before tessellation
+  int64_t Errors = 0;          // inconsistencies met (unclosed loops, failed tessellations, ...)
+  int64_t CollapsedFacets = 0; // pieces of no area once rounded (left out, or kept to pair edges)
+  int64_t InvertedFacets = 0;  // triangles rounding turned over, kept so the surface is closed
+  int64_t DroppedShells = 0;   // input shells bounding nothing (positive rule)
+  int64_t SnapCrossings = 0;   // facet pairs of one input the snap made cross (csgInputShells)
   int64_t PredicatesFiltered = 0; // side tests the floating-point filter decided
   int64_t PredicatesExact = 0;    // ... and those it could not, decided in integers
   int Threads = 1;

@@ -40,7 +40,10 @@ void AddWalks(const OutputPolygons& polygons, int64_t k, NetWalks& net)
   for (int64_t c = begin; c < end; ++c)
   {
     const int64_t a = polygons.Ids[c], b = polygons.Ids[c + 1 < end ? c + 1 : begin];
-    net[std::minmax(a, b)] += a < b ? 1 : -1;
+    if (a != b) // a split at an end of the edge walks nothing
+    {
+      net[std::minmax(a, b)] += a < b ? 1 : -1;
+    }
   }
 }
 

@@ -8,10 +8,12 @@
 //   TestGridBoxSweep [CASES BOXES GRID [SEED [rotated]]]
 //
 // Without arguments: fixed regression cases, then 100 cases of 6 boxes on a 4-grid and of 8
-// on a 6-grid.
+// on a 6-grid, each as they are and rotated.
 //
 // `rotated` turns every box by one rotation with rational entries: the faces stay coplanar
-// but their coordinates are no longer exact in floating point.
+// but their coordinates are no longer exact in floating point, so that each box's faces are
+// two triangles a little folded, crossing the other boxes' at tiny angles, and the snap to the
+// kernel's grid moves them (the volume must be within what that move allows).
 // Prints each failure and the counts, with the seconds the booleans took.
 #include "csgGridBoxCheck.h"
 
@@ -52,7 +54,7 @@ int Sweep(int cases, int boxes, int grid, unsigned seed, bool rotated)
     for (const std::string& expression : expressions)
     {
       failures += !ExactAndClosed(
-        "case " + std::to_string(c), corners, expression, rotated, 1e-9, 1e-9, seconds);
+        "case " + std::to_string(c), corners, expression, rotated, 1e-12, 1e-12, seconds);
     }
   }
   std::printf(
@@ -175,6 +177,7 @@ int main(int argc, char* argv[])
       stderr, "usage: %s [CASES BOXES GRID [SEED [rotated]]] (at least 1, 2, 2)\n", argv[0]);
     return 2;
   }
-  const int failures = Regressions() + Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false);
+  const int failures = Regressions() + Sweep(100, 6, 4, 7, false) + Sweep(100, 8, 6, 7, false) +
+    Sweep(100, 6, 4, 7, true) + Sweep(100, 8, 6, 7, true);
   return failures == 0 ? 0 : 1;
 }

@@ -7,6 +7,7 @@
 #include "csgBooleanFunction.h"
 #include "csgNaryBoolean.h"
 #include "csgPaperCases.h"
+#include "csgPlaneGeometry.h"
 #include "csgTestTopology.h"
 
 #include <algorithm>
@@ -22,9 +23,41 @@ namespace csgtest
 using Boxes = std::vector<std::array<int, 6>>;
 
 /**
+ * How far the volume of a boolean of the inputs may move when the kernel snaps them to its
+ * grid: each point by at most half a step along each axis, so each facet by less than a step
+ * along its normal, sweeping at most its area times that.
+ */
+inline double SnapVolumeBound(const std::vector<csg::Mesh>& inputs)
+{
+  csg::Box box;
+  double area = 0;
+  for (const csg::Mesh& m : inputs)
+  {
+    for (int64_t p = 0; p < m.GetNumberOfPoints(); ++p)
+    {
+      box.Add(csg::Vec3(&m.Points[3 * p]));
+    }
+    for (int64_t f = 0; f < m.GetNumberOfFacets(); ++f)
+    {
+      csg::Vec3 twice(0, 0, 0); // Newell's normal: twice the area vector
+      for (int64_t c = m.FacetOffsets[f]; c < m.FacetOffsets[f + 1]; ++c)
+      {
+        const int64_t next = c + 1 < m.FacetOffsets[f + 1] ? c + 1 : m.FacetOffsets[f];
+        twice = twice +
+          csg::Cross(csg::Vec3(&m.Points[3 * m.FacetVertices[c]]),
+            csg::Vec3(&m.Points[3 * m.FacetVertices[next]]));
+      }
+      area += 0.5 * std::sqrt(csg::Dot(twice, twice));
+    }
+  }
+  return area * std::ldexp(1.0, -csg::SnapGrid::Fit(box).GetExponent());
+}
+
+/**
  * Whether the boolean `expression` of the boxes (integer corners; `rotated`: all turned by one
  * rotation with rational entries) is closed, has no polygon without area, and has a volume
- * within max(absolute, relative x cells) of the unit cells inside; prints why not under `name`.
+ * within max(absolute, relative x cells) of the unit cells inside (rotated: plus what snapping
+ * the inputs to the kernel's grid may move); prints why not under `name`.
  */
 inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
   const std::string& expression, bool rotated, double absolute, double relative, double& seconds)
@@ -48,6 +81,11 @@ inline bool ExactAndClosed(const std::string& name, const Boxes& corners,
         q[r] = rotation[r][0] * x + rotation[r][1] * y + rotation[r][2] * z;
       }
     }
+  }
+  if (rotated)
+  {
+    // Off the grid: exact for the inputs as snapped, which moves them.
+    absolute += SnapVolumeBound(inputs);
   }
   csg::ParseError error;
   const auto f = csg::BooleanFunction::Parse(expression, boxes, &error);
