@@ -9,19 +9,35 @@
 
 namespace csg
 {
+/** What the facet assembly counts. */
+struct FacetCounts
+{
+  int64_t Looplets = 0;  // distinct looplets assembled
+  int64_t Loops = 0;     // loops built (an output facet may have several: holes, pieces)
+  int64_t Errors = 0;    // looplets left without a successor, loops that could not be tessellated
+  int64_t Collapsed = 0; // pieces of no area once rounded (left out, or kept to pair edges)
+  int64_t Inverted = 0;  // triangles rounding turned over, kept so that the surface is closed
+  int64_t PredicatesFiltered = 0, PredicatesExact = 0; // ordering along lines
+
+  void Add(const FacetCounts& o)
+  {
+    this->Looplets += o.Looplets;
+    this->Loops += o.Loops;
+    this->Errors += o.Errors;
+    this->Collapsed += o.Collapsed;
+    this->Inverted += o.Inverted;
+    this->PredicatesFiltered += o.PredicatesFiltered;
+    this->PredicatesExact += o.PredicatesExact;
+  }
+};
+
 /** Output polygons over output vertex ids, each with the input facet and orientation it keeps. */
-struct AssembledFacets
+struct AssembledFacets : FacetCounts
 {
   std::vector<int64_t> Offsets{ 0 };
   std::vector<int32_t> Vertices;
   std::vector<int32_t> Facet;
   std::vector<uint8_t> Flipped;
-  int64_t Looplets = 0;  // distinct looplets assembled
-  int64_t Loops = 0;     // loops built (an output facet may have several: holes, pieces)
-  int64_t Errors = 0;    // looplets left without a successor, loops that could not be tessellated
-  int64_t Collapsed = 0; // loops with fewer than 3 output points (no area at ε = 0)
-  int64_t Inverted = 0;  // triangles rounding turned over, kept so that the surface is closed
-  int64_t PredicatesFiltered = 0, PredicatesExact = 0; // ordering along lines
 };
 
 /** Looplets grouped by (facet, orientation), groups in ascending order: group g is
