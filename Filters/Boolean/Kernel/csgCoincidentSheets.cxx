@@ -73,7 +73,7 @@ bool Covers(const OutputPolygons& p, int64_t k, const Vec3& normal, const Vec3& 
 }
 
 bool CancelCoincidentSheets(
-  const Topology& t, OutputPolygons& polygons, const OutputVertexOf& vertexOf)
+  const Topology& t, OutputPolygons& polygons, const OutputVertexOf& vertexOf, bool outputTriangles)
 {
   // The exact planes of the input facets the output keeps, canonical, sorted to find equal
   // ones.
@@ -249,18 +249,53 @@ bool CancelCoincidentSheets(
 
   OutputPolygons kept;
   kept.Points = std::move(polygons.Points);
+  auto keep = [&](const int64_t* ids, size_t size, int32_t facet, uint8_t flipped) {
+    if (outputTriangles && size > 3)
+    {
+      // A triangle with the splits' points on its edges, or a fin the rounding flattened:
+      // triangles on the lattice positions, else (no area) a fan, which walks the same edges.
+      // Read back into another boolean, a polygon no longer flat on its grid would be refused.
+      const Vec3& n = t.Planes[facet].n;
+      std::vector<int32_t> offsets{ 0, static_cast<int32_t>(size) }, corners(size), tiles;
+      std::vector<Vec3> at(size);
+      for (size_t c = 0; c < size; ++c)
+      {
+        corners[c] = static_cast<int32_t>(c);
+        at[c] =
+          ids[c] < originalPoints ? vertexOf(ids[c]).Position : newSteps[ids[c] - originalPoints];
+      }
+      if (!TriangulateWinding(offsets, corners, at.data(), flipped ? -n : n, false, false, tiles) ||
+        tiles.size() != 3 * (size - 2))
+      {
+        tiles.clear();
+        for (size_t c = 1; c + 1 < size; ++c)
+        {
+          tiles.insert(tiles.end(), { 0, static_cast<int32_t>(c), static_cast<int32_t>(c + 1) });
+        }
+      }
+      for (size_t c = 0; c < tiles.size(); c += 3)
+      {
+        const int64_t tile[3] = { ids[tiles[c]], ids[tiles[c + 1]], ids[tiles[c + 2]] };
+        kept.Add(tile, 3, facet, flipped);
+      }
+      return;
+    }
+    kept.Add(ids, size, facet, flipped);
+  };
   for (int64_t k = 0; k < count; ++k)
   {
     if (!removed[k] && repeated[k])
     {
       for (const std::vector<int64_t>& part : SimpleParts(polygons, k))
       {
-        kept.Add(part.data(), part.size(), polygons.Facet[k], polygons.Flipped[k]);
+        keep(part.data(), part.size(), polygons.Facet[k], polygons.Flipped[k]);
       }
     }
     else if (!removed[k])
     {
-      kept.AddFrom(polygons, static_cast<size_t>(k));
+      keep(&polygons.Ids[polygons.Offsets[k]],
+        static_cast<size_t>(polygons.Offsets[k + 1] - polygons.Offsets[k]), polygons.Facet[k],
+        polygons.Flipped[k]);
     }
   }
   for (size_t k = 0; k + 1 < added.Offsets.size(); ++k)

@@ -46,11 +46,12 @@ using OutputVertexOf = std::function<const OutputVertex&(int64_t id)>;
  * output facets of several inputs, the region's winding number decides: positive area stays
  * as kept facets, negative area as flipped ones, and where the sheets cancel nothing remains.
  * The sheets' edges are first split where they meet (SplitSheetCrossings); a plane whose
- * loops still cannot be triangulated without a new point is left as it was. Returns whether
- * anything changed.
+ * loops still cannot be triangulated without a new point is left as it was. With `triangles`,
+ * polygons the splits gave more corners are triangulated again. Returns whether anything
+ * changed.
  */
-bool CancelCoincidentSheets(
-  const Topology& topology, OutputPolygons& polygons, const OutputVertexOf& vertexOf);
+bool CancelCoincidentSheets(const Topology& topology, OutputPolygons& polygons,
+  const OutputVertexOf& vertexOf, bool triangles);
 }
 
 #endif

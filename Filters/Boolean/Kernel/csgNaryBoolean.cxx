@@ -322,7 +322,8 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   output.Flipped = std::move(facets.Flipped);
   // Points are one per output position; the sheets' overlay splits edges at exact points.
   const bool cancelled = CancelCoincidentSheets(
-    topology, output, [&](int64_t id) -> const OutputVertex& { return vertices[used[id]]; });
+    topology, output, [&](int64_t id) -> const OutputVertex& { return vertices[used[id]]; },
+    options.OutputTriangles);
   const int64_t opposite = CancelOppositePolygons(output);
   result.Points = std::move(output.Points);
   result.PolygonOffsets = std::move(output.Offsets);

@@ -335,6 +335,19 @@ else ()
   vtkcsg_add_skipped_test(CLI.ManifoldPairsAgainstManifold3d
     "no ${peers_python} (Testing/Benchmarks/setup_peers.sh) or no shared data")
 endif ()
+# OpenSCAD's candleStand example, as the shared snapshot exports it: a cascade whose
+# coincident sheets leave fins that the sheets' crossings split into polygons of many corners,
+# refused by the next boolean as self-intersecting polygons until such pieces were triangulated
+# again. OpenSCAD 2021 renders it here in 42 s to 5208.31758 (float32 STL): 1e-5 around that.
+set(candle_stand "${shared_data}/scad/openscad-csg/examples/candleStand-expected.csg")
+if (EXISTS "${candle_stand}")
+  vtkcsg_add_cli_test(OpenSCADCandleStand
+    ARGS mesh "${candle_stand}" -o candle-stand.ply --stats candle-stand.json
+    STATS candle-stand.json VOLUME 5208.265 5208.370 KEYS openscad_facets errors
+    FILES candle-stand.ply)
+else ()
+  vtkcsg_add_skipped_test(CLI.OpenSCADCandleStand "no ${candle_stand}")
+endif ()
 vtkcsg_add_cli_test(VisualHullNoDepths
   ARGS visualhull --images views-knot --cameras views-knot/cameras.json -o bad.stl FAIL "--near")
 vtkcsg_add_cli_test(VisualHullMissingCameras
