@@ -30,8 +30,8 @@ bool WithoutArea(const Topology& t, const int32_t* loop, size_t size)
 /**
  * A polygon without area (collinear corners on the grid, repeated positions among them: a
  * zero-area triangle of an input, or what a boolean's output keeps where its inputs were
- * degenerate) has no plane. It is removed and its middle corner inserted into the
- * facet across its long edge, which then has a straight corner: the surface and its closedness
+ * degenerate) has no plane. It is removed, and each facet across one of its edges takes in
+ * its corners on that edge, which are then straight corners: the surface and its closedness
  * are unchanged, and every facet left has a plane.
  */
 void AbsorbSlivers(Topology& t)
@@ -88,44 +88,66 @@ void AbsorbSlivers(Topology& t)
     {
       continue;
     }
-    // The loop runs from one end of its line to the other along one edge u -> w and comes
-    // back through the others: that long edge is shared with the facet that absorbs them.
-    size_t k = 0;
-    for (size_t e = 1; e < n; ++e)
+    // The loop walks its line back and forth, so it crosses each piece of the line between
+    // its points as often one way as the other. Each edge a -> b is walked b -> a by the facet
+    // across, which takes in the loop's points strictly between b and a, in order: then the
+    // facets across walk each piece as often each way, and the loop can go.
+    // An edge the loop walks both ways (a spike) has no facet across: it cancels itself.
+    std::vector<int32_t> across(n);
+    bool closed = true;
+    for (size_t e = 0; e < n && closed; ++e)
     {
-      if (dot(loop[e], loop[(e + 1) % n], loop[(e + 1) % n]) >
-        dot(loop[k], loop[(k + 1) % n], loop[(k + 1) % n]))
+      const auto found = owner.find({ loop[(e + 1) % n], loop[e] });
+      closed = found != owner.end() && (found->second == f || !removed[found->second]);
+      across[e] = closed ? found->second : -1;
+    }
+    if (!closed)
+    {
+      continue; // not closed there: the checks below report it
+    }
+    for (size_t e = 0; e < n; ++e)
+    {
+      owner.erase({ loop[e], loop[(e + 1) % n] });
+    }
+    for (size_t e = 0; e < n; ++e)
+    {
+      const int32_t from = loop[(e + 1) % n], to = loop[e], g = across[e];
+      if (g == f)
       {
-        k = e;
+        continue;
       }
+      std::vector<int32_t> between;
+      for (int32_t p : loop)
+      {
+        if (dot(from, p, to) > 0 && dot(to, p, from) > 0 &&
+          std::find(between.begin(), between.end(), p) == between.end())
+        {
+          between.push_back(p);
+        }
+      }
+      std::sort(between.begin(), between.end(),
+        [&](int32_t x, int32_t y) { return dot(from, x, to) < dot(from, y, to); });
+      std::vector<int32_t>& into = loops[g];
+      for (size_t k = 0; k < into.size(); ++k)
+      {
+        if (into[k] == from && into[(k + 1) % into.size()] == to)
+        {
+          into.insert(
+            into.begin() + static_cast<std::ptrdiff_t>(k + 1), between.begin(), between.end());
+          break;
+        }
+      }
+      owner.erase({ from, to });
+      int32_t previous = from;
+      for (int32_t p : between)
+      {
+        owner[{ previous, p }] = g;
+        previous = p;
+      }
+      owner[{ previous, to }] = g;
+      work.push_back(g); // it may be a sliver itself, now longer
     }
-    const int32_t u = loop[k], w = loop[(k + 1) % n];
-    const bool spans = std::all_of(
-      loop.begin(), loop.end(), [&](int32_t p) { return dot(u, p, w) >= 0 && dot(w, p, u) >= 0; });
-    const auto across = owner.find({ w, u });
-    if (!spans || across == owner.end() || across->second == f || removed[across->second])
-    {
-      continue; // points on both sides, or not closed there: the checks below report it
-    }
-    const int32_t g = across->second;
-    std::vector<int32_t> path; // w's successors up to u, exclusive
-    for (size_t e = 2; e < n; ++e)
-    {
-      path.push_back(loop[(k + e) % n]);
-    }
-    std::vector<int32_t>& into = loops[g];
-    into.insert(std::find(into.begin(), into.end(), u), path.begin(), path.end()); // w, path, u
-    int32_t previous = w;
-    for (int32_t p : path)
-    {
-      owner[{ previous, p }] = g;
-      previous = p;
-    }
-    owner[{ previous, u }] = g;
-    owner.erase({ u, w });
-    owner.erase({ w, u });
     removed[f] = 1;
-    work.push_back(g); // it may be a sliver itself, now longer
   }
   Topology repaired;
   repaired.FacetOffsets.assign(1, 0);

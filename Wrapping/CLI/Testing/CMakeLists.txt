@@ -348,6 +348,23 @@ if (EXISTS "${candle_stand}")
 else ()
   vtkcsg_add_skipped_test(CLI.OpenSCADCandleStand "no ${candle_stand}")
 endif ()
+# Cascades that leave a fin walking its line back and forth (no single edge spans it), or
+# along an edge its neighbour walks in pieces: absorbed into the facets across, each taking the
+# fin's points on its edge. Refused as "no area on the inputs' common grid" before. OpenSCAD
+# 2021's volumes (float32 STL, 38 s and 1.6 s here), 1e-5 around them.
+set(micro_8088 "${shared_data}/scad/freecad-openscad-workbench/Micro_8088_Case/test1.csg")
+set(minkowski_erosion "${shared_data}/scad/openscad-csg/tests/minkowski3-erosion-expected.csg")
+if (EXISTS "${micro_8088}" AND EXISTS "${minkowski_erosion}")
+  vtkcsg_add_cli_test(OpenSCADMicro8088
+    ARGS mesh "${micro_8088}" -o micro-8088.ply --stats micro-8088.json
+    STATS micro-8088.json VOLUME 93563.199 93565.070 KEYS openscad_facets errors)
+  vtkcsg_add_cli_test(OpenSCADMinkowskiErosion
+    ARGS mesh "${minkowski_erosion}" -o minkowski-erosion.ply --stats minkowski-erosion.json
+    STATS minkowski-erosion.json VOLUME 171.9731 171.9765 KEYS openscad_facets errors)
+else ()
+  vtkcsg_add_skipped_test(CLI.OpenSCADMicro8088 "no ${micro_8088}")
+  vtkcsg_add_skipped_test(CLI.OpenSCADMinkowskiErosion "no ${minkowski_erosion}")
+endif ()
 vtkcsg_add_cli_test(VisualHullNoDepths
   ARGS visualhull --images views-knot --cameras views-knot/cameras.json -o bad.stl FAIL "--near")
 vtkcsg_add_cli_test(VisualHullMissingCameras
