@@ -72,8 +72,8 @@ bool Covers(const OutputPolygons& p, int64_t k, const Vec3& normal, const Vec3& 
 
 }
 
-bool CancelCoincidentSheets(
-  const Topology& t, OutputPolygons& polygons, const OutputVertexOf& vertexOf, bool outputTriangles)
+bool CancelCoincidentSheets(const Topology& t, OutputPolygons& polygons,
+  const OutputVertexOf& vertexOf, bool outputTriangles, FacetCounts& counts)
 {
   // The exact planes of the input facets the output keeps, canonical, sorted to find equal
   // ones.
@@ -159,6 +159,9 @@ bool CancelCoincidentSheets(
   }
   const std::vector<uint8_t> repeated =
     SplitSheetCrossings(t, overlaid, vertexOf, polygons, newSteps);
+  auto stepsOf = [&](int64_t id) {
+    return id < originalPoints ? vertexOf(id).Position : newSteps[id - originalPoints];
+  };
   bool changed = std::find(repeated.begin(), repeated.end(), 1) != repeated.end();
   std::vector<uint8_t> removed(count, 0);
   OutputPolygons added;
@@ -184,8 +187,7 @@ bool CancelCoincidentSheets(
         {
           global.push_back(id);
           local.push_back(Point(polygons, id));
-          steps.push_back(
-            id < originalPoints ? vertexOf(id).Position : newSteps[id - originalPoints]);
+          steps.push_back(stepsOf(id));
         }
         loopPoints.push_back(found.first->second);
       }
@@ -261,16 +263,25 @@ bool CancelCoincidentSheets(
       for (size_t c = 0; c < size; ++c)
       {
         corners[c] = static_cast<int32_t>(c);
-        at[c] =
-          ids[c] < originalPoints ? vertexOf(ids[c]).Position : newSteps[ids[c] - originalPoints];
+        at[c] = stepsOf(ids[c]);
       }
-      if (!TriangulateWinding(offsets, corners, at.data(), flipped ? -n : n, false, false, tiles) ||
+      const Vec3 facing = flipped ? -n : n;
+      if (!TriangulateWinding(offsets, corners, at.data(), facing, false, false, tiles) ||
         tiles.size() != 3 * (size - 2))
       {
         tiles.clear();
         for (size_t c = 1; c + 1 < size; ++c)
         {
           tiles.insert(tiles.end(), { 0, static_cast<int32_t>(c), static_cast<int32_t>(c + 1) });
+        }
+        // The fan's triangles are counted as the tessellator counts its own: without area,
+        // or turned over.
+        for (size_t c = 0; c < tiles.size(); c += 3)
+        {
+          const Vec3 &a = at[tiles[c]], &b = at[tiles[c + 1]], &d = at[tiles[c + 2]];
+          const double turn = Dot(Cross(b - a, d - b), facing);
+          counts.Collapsed += turn == 0;
+          counts.Inverted += turn < 0;
         }
       }
       for (size_t c = 0; c < tiles.size(); c += 3)

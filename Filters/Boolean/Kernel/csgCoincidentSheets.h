@@ -2,6 +2,7 @@
 #ifndef csgCoincidentSheets_h
 #define csgCoincidentSheets_h
 
+#include "csgFacetAssembly.h"
 #include "csgKdCell.h"
 #include "csgTopologyPass.h"
 
@@ -47,11 +48,12 @@ using OutputVertexOf = std::function<const OutputVertex&(int64_t id)>;
  * as kept facets, negative area as flipped ones, and where the sheets cancel nothing remains.
  * The sheets' edges are first split where they meet (SplitSheetCrossings); a plane whose
  * loops still cannot be triangulated without a new point is left as it was. With `triangles`,
- * polygons the splits gave more corners are triangulated again. Returns whether anything
+ * polygons the splits gave more corners are triangulated again (where only a fan can, its
+ * triangles without area or turned over are added to `counts`). Returns whether anything
  * changed.
  */
 bool CancelCoincidentSheets(const Topology& topology, OutputPolygons& polygons,
-  const OutputVertexOf& vertexOf, bool triangles);
+  const OutputVertexOf& vertexOf, bool triangles, FacetCounts& counts);
 }
 
 #endif

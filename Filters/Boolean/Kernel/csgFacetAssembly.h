@@ -31,14 +31,19 @@ struct FacetCounts
   }
 };
 
-/** Output polygons over output vertex ids, each with the input facet and orientation it keeps. */
-struct AssembledFacets : FacetCounts
+/** Output polygons over output vertex ids, each with the input facet and orientation it keeps;
+ * polygon k is Vertices[Offsets[k], Offsets[k + 1]). */
+template <class Offset>
+struct FacetPolygons : FacetCounts
 {
-  std::vector<int64_t> Offsets{ 0 };
+  std::vector<Offset> Offsets{ 0 };
   std::vector<int32_t> Vertices;
   std::vector<int32_t> Facet;
   std::vector<uint8_t> Flipped;
 };
+
+/** All the facets' polygons (offsets past 2^31 on large results). */
+using AssembledFacets = FacetPolygons<int64_t>;
 
 /** Looplets grouped by (facet, orientation), groups in ascending order: group g is
  * Looplets[Offsets[g], Offsets[g + 1]), in any order inside (AssembleFacets sorts each). */

@@ -34,25 +34,52 @@ bool StrictlyConvex(
   return true;
 }
 
+using Edge = std::pair<int32_t, int32_t>;
+
 /** Directed edges (a, b), each cancelled by one (b, a), sorted: what a surface's boundary
  * walks. */
-std::vector<std::pair<int32_t, int32_t>> Boundary(std::vector<std::pair<int32_t, int32_t>> edges)
+std::vector<Edge> Boundary(std::vector<Edge> edges)
 {
   std::sort(edges.begin(), edges.end());
-  std::vector<std::pair<int32_t, int32_t>> left;
-  for (const auto& e : edges)
+  std::vector<Edge> left;
+  for (auto run = edges.begin(); run != edges.end();)
   {
-    const std::pair<int32_t, int32_t> reverse{ e.second, e.first };
-    const auto it = std::equal_range(edges.begin(), edges.end(), reverse);
-    const auto same = std::equal_range(edges.begin(), edges.end(), e);
+    const auto runEnd = std::upper_bound(run, edges.end(), *run);
+    const auto reverse =
+      std::equal_range(edges.begin(), edges.end(), Edge{ run->second, run->first });
     // Of k uses and r reverses, |k - r| remain in the direction used more.
-    if (same.second - same.first > it.second - it.first && e.first != e.second)
+    if (runEnd - run > reverse.second - reverse.first && run->first != run->second)
     {
-      left.push_back(e);
+      left.push_back(*run);
+    }
+    run = runEnd;
+  }
+  return left;
+}
+
+/** The directed edges the loops walk, each corner as `id` gives it. */
+template <class Id>
+std::vector<Edge> LoopEdges(
+  const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints, Id id)
+{
+  std::vector<Edge> edges;
+  for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
+  {
+    const int32_t begin = loopOffsets[l], end = loopOffsets[l + 1];
+    for (int32_t k = begin; k < end; ++k)
+    {
+      edges.emplace_back(id(loopPoints[k]), id(loopPoints[k + 1 < end ? k + 1 : begin]));
     }
   }
-  left.erase(std::unique(left.begin(), left.end()), left.end());
-  return left;
+  return edges;
+}
+
+void AddTriangleEdges(const int32_t* triangle, std::vector<Edge>& edges)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    edges.emplace_back(triangle[k], triangle[(k + 1) % 3]);
+  }
 }
 
 /** Whether the triangles have the loops' boundary: a tessellation that lost part of it (a
@@ -60,23 +87,13 @@ std::vector<std::pair<int32_t, int32_t>> Boundary(std::vector<std::pair<int32_t,
 bool SameBoundary(const std::vector<int32_t>& loopOffsets, const std::vector<int32_t>& loopPoints,
   const std::vector<int32_t>& triangles)
 {
-  std::vector<std::pair<int32_t, int32_t>> loops, tiles;
-  for (size_t l = 0; l + 1 < loopOffsets.size(); ++l)
-  {
-    for (int32_t k = loopOffsets[l]; k < loopOffsets[l + 1]; ++k)
-    {
-      loops.emplace_back(
-        loopPoints[k], loopPoints[k + 1 < loopOffsets[l + 1] ? k + 1 : loopOffsets[l]]);
-    }
-  }
+  std::vector<Edge> tiles;
   for (size_t t = 0; t < triangles.size(); t += 3)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      tiles.emplace_back(triangles[t + k], triangles[t + (k + 1) % 3]);
-    }
+    AddTriangleEdges(&triangles[t], tiles);
   }
-  return Boundary(loops) == Boundary(tiles);
+  return Boundary(LoopEdges(loopOffsets, loopPoints, [](int32_t id) { return id; })) ==
+    Boundary(tiles);
 }
 }
 
@@ -382,17 +399,7 @@ bool LoopTessellator::TessellateUnmerged(const Vec3& normal, FacetOutput& out)
   {
     return false;
   }
-  using Edge = std::pair<int32_t, int32_t>;
-  std::vector<Edge> loopEdges, tileEdges;
-  for (size_t l = 0; l + 1 < this->UnmergedOffsets.size(); ++l)
-  {
-    const int32_t begin = this->UnmergedOffsets[l], end = this->UnmergedOffsets[l + 1];
-    for (int32_t k = begin; k < end; ++k)
-    {
-      loopEdges.emplace_back(this->Same[this->UnmergedPoints[k]],
-        this->Same[this->UnmergedPoints[k + 1 < end ? k + 1 : begin]]);
-    }
-  }
+  std::vector<Edge> tileEdges;
   const FacetOutput::Mark before = out.Save();
   for (size_t k = 0; k < this->Tessellated.size(); k += 3)
   {
@@ -406,14 +413,13 @@ bool LoopTessellator::TessellateUnmerged(const Vec3& normal, FacetOutput& out)
                &c = this->Positions[triangle[2]];
     out.Inverted += !(Dot(Cross(b - a, c - b), normal) > 0);
     this->AddPolygon(triangle, 3, out);
-    for (int i = 0; i < 3; ++i)
-    {
-      tileEdges.emplace_back(triangle[i], triangle[(i + 1) % 3]);
-    }
+    AddTriangleEdges(triangle, tileEdges);
   }
   // What the tiles' boundary lacks of the loops' (pieces of no area once rounded, and edges
   // walked in pieces through a point on them): cycles, each closed by a polygon.
-  const std::vector<Edge> loops = Boundary(loopEdges), tiles = Boundary(tileEdges);
+  const std::vector<Edge> loops = Boundary(LoopEdges(this->UnmergedOffsets, this->UnmergedPoints,
+                            [&](int32_t id) { return this->Same[id]; })),
+                          tiles = Boundary(tileEdges);
   std::vector<Edge> gaps;
   std::set_difference(
     loops.begin(), loops.end(), tiles.begin(), tiles.end(), std::back_inserter(gaps));

@@ -17,13 +17,8 @@ namespace csg
 {
 /** What one block of facet groups outputs; blocks are fixed ranges of groups, so concatenating
  * them in order gives the same polygons whatever the thread count. */
-struct FacetOutput : FacetCounts
+struct FacetOutput : FacetPolygons<int32_t>
 {
-  std::vector<int32_t> Offsets{ 0 };
-  std::vector<int32_t> Vertices;
-  std::vector<int32_t> Facet;
-  std::vector<uint8_t> Flipped;
-
   /** Where the polygons end, to take back those added after it. */
   struct Mark
   {

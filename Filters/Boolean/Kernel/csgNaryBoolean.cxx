@@ -321,9 +321,12 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   output.Facet = std::move(facets.Facet);
   output.Flipped = std::move(facets.Flipped);
   // Points are one per output position; the sheets' overlay splits edges at exact points.
+  FacetCounts sheetCounts;
   const bool cancelled = CancelCoincidentSheets(
     topology, output, [&](int64_t id) -> const OutputVertex& { return vertices[used[id]]; },
-    options.OutputTriangles);
+    options.OutputTriangles, sheetCounts);
+  stats.CollapsedFacets += sheetCounts.Collapsed;
+  stats.InvertedFacets += sheetCounts.Inverted;
   const int64_t opposite = CancelOppositePolygons(output);
   result.Points = std::move(output.Points);
   result.PolygonOffsets = std::move(output.Offsets);
