@@ -68,6 +68,7 @@ void ConvertResult(const csg::TreeToMeshResult& result, vtkPolyData* output)
 
   vtkFieldData* fieldData = output->GetFieldData();
   AddFieldArray<vtkIdTypeArray>(fieldData, "Booleans", { result.Booleans });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "WholeTreeAtOnce", { result.WholeTreeAtOnce ? 1 : 0 });
   AddFieldArray<vtkIdTypeArray>(fieldData, "Errors", { result.Errors });
   AddFieldArray<vtkDoubleArray>(fieldData, "Seconds", { result.Seconds });
 }

@@ -20,9 +20,10 @@
  * the primitive face each facet lies on, so a pixel picked in the preview maps
  * to facets of the mesh, and `Flipped` (unsigned char, 1 where the facet faces
  * away from its primitive's outside, e.g. inside a difference). Field data:
- * `Booleans` (n-ary operations run), `Errors` (kernel inconsistencies, summed)
- * and `Seconds`. Facets are triangles where a boolean ran; a tree of one
- * primitive keeps its tessellation's polygons.
+ * `Booleans` (n-ary operations run), `Errors` (kernel inconsistencies, summed),
+ * `WholeTreeAtOnce` (1 where a boolean refused an intermediate result and the
+ * tree was meshed again as one n-ary function) and `Seconds`. Facets are triangles where a boolean
+ * ran; a tree of one primitive keeps its tessellation's polygons.
  *
  * Progress events come from the thread that runs RequestData; setting
  * AbortExecute from an observer stops the kernel and leaves the output empty.
@@ -75,6 +76,9 @@ public:
    * The grouping factor G (default 8, the paper's optimum on OpenSCAD models):
    * a subtree is computed once it holds G meshes or more; 2 is binary
    * evaluation, 0 means infinity (the whole tree as one n-ary function).
+   * Intermediate results are rounded to doubles; where that leaves one the next
+   * boolean refuses (a fin flat on its grid), the whole tree is computed again
+   * as one n-ary function, exact until the end.
    */
   vtkSetClampMacro(GroupingFactor, int, 0, VTK_INT_MAX);
   vtkGetMacro(GroupingFactor, int);

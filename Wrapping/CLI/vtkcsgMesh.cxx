@@ -139,6 +139,7 @@ int RunMesh(int argc, char* argv[])
   stats["openscad_facets"] = args.Resolution == 0 && !tree->GetOpenSCADFacets().empty();
   stats["resolution"] = mesher->GetResolution();
   stats["booleans"] = static_cast<long long>(FieldValue(output, "Booleans"));
+  stats["whole_tree_at_once"] = FieldValue(output, "WholeTreeAtOnce") != 0;
   stats["errors"] = static_cast<long long>(FieldValue(output, "Errors"));
   stats["kernel_s"] = FieldValue(output, "Seconds");
   stats["time_s"] = elapsed.count();
@@ -146,7 +147,11 @@ int RunMesh(int argc, char* argv[])
   stats["output_points"] = static_cast<long long>(output->GetNumberOfPoints());
   stats["volume"] = volume;
   std::cout << std::setprecision(6) << "primitives         " << stats["primitives"] << "\n"
-            << "booleans           " << stats["booleans"] << " (grouping " << args.Grouping << ")\n"
+            << "booleans           " << stats["booleans"] << " (grouping " << args.Grouping
+            << (stats["whole_tree_at_once"].get<bool>()
+                   ? "; a rounded intermediate result refused: the whole tree again at once"
+                   : "")
+            << ")\n"
             << "time_s             " << stats["time_s"].get<double>() << "\n"
             << "output_triangles   " << stats["output_triangles"] << "\n"
             << "errors             " << stats["errors"] << "\n"

@@ -216,7 +216,8 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           A subtree is computed once it holds G meshes or more: 2 is binary evaluation, 0 means
-          infinity (the whole tree as one n-ary function).
+          infinity (the whole tree as one n-ary function). Where a boolean refuses a rounded
+          intermediate result, the whole tree is computed again as one n-ary function.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"

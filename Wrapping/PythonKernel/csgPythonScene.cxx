@@ -194,6 +194,7 @@ nb::dict Mesh(const PythonScene& scene, int resolution, double chordTolerance, i
   result["face_id"] = OwningArray(std::move(faceId), { triangles });
   result["flipped"] = OwningArray(std::move(flipped), { triangles });
   result["booleans"] = r.Booleans;
+  result["whole_tree_at_once"] = r.WholeTreeAtOnce;
   result["seconds"] = r.Seconds;
   return result;
 }

@@ -4,6 +4,7 @@
 #include "csgTessellation.h"
 #include "csgTreeOptimizer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <numeric>
@@ -59,13 +60,53 @@ enum Token : int32_t
   Minus = -5
 };
 
+/** An expression over meshes 0, 1, ... */
+struct Expression
+{
+  std::vector<int32_t> Tokens{ 0 };
+  int Precedence = 3; // of its outermost operator: 1 | and -, 2 &, 3 a mesh
+};
+
+/** op(l, r), r's meshes numbered after l's `offset` ones, with parentheses only where the
+ * grammar needs them (| and - left-associative, & binding tighter), so that long chains
+ * such as an OpenSCAD difference of many holes stay flat. */
+Expression Join(NodeType op, const Expression& l, const Expression& r, int32_t offset)
+{
+  Expression out;
+  out.Precedence = op == NodeType::Intersection ? 2 : 1;
+  const bool wrapLeft = l.Precedence < out.Precedence, wrapRight = r.Precedence <= out.Precedence;
+  out.Tokens.clear();
+  if (wrapLeft)
+  {
+    out.Tokens.push_back(Open);
+  }
+  out.Tokens.insert(out.Tokens.end(), l.Tokens.begin(), l.Tokens.end());
+  if (wrapLeft)
+  {
+    out.Tokens.push_back(Close);
+  }
+  out.Tokens.push_back(op == NodeType::Union ? Or : (op == NodeType::Intersection ? And : Minus));
+  if (wrapRight)
+  {
+    out.Tokens.push_back(Open);
+  }
+  for (int32_t t : r.Tokens)
+  {
+    out.Tokens.push_back(t >= 0 ? t + offset : t);
+  }
+  if (wrapRight)
+  {
+    out.Tokens.push_back(Close);
+  }
+  return out;
+}
+
 /** A subtree not computed yet: its meshes and the expression over them; or nothing at all. */
 struct Partial
 {
   bool Empty = false;
   std::vector<int32_t> Solids; // indices into the pool
-  std::vector<int32_t> Expression;
-  int Precedence = 3; // of the expression's outermost operator: 1 | and -, 2 &, 3 a mesh
+  Expression Function;
 };
 
 std::string Text(const std::vector<int32_t>& tokens)
@@ -97,6 +138,13 @@ std::string Text(const std::vector<int32_t>& tokens)
   return s;
 }
 
+Partial Nothing()
+{
+  Partial p;
+  p.Empty = true;
+  return p;
+}
+
 class Evaluator
 {
 public:
@@ -117,20 +165,8 @@ public:
 
   Partial Leaf(int32_t node)
   {
-    const int32_t primitive = this->S.Nodes[node].Primitive;
-    const std::vector<TessellationOptions>& own = this->Options.PrimitiveTessellation;
-    Solid solid;
-    solid.Surface = TessellatePrimitive(this->S.Primitives[primitive],
-      primitive < static_cast<int32_t>(own.size()) ? own[primitive] : this->Options.Tessellation,
-      this->FiniteBounds, solid.FaceId);
-    solid.PrimitiveId.assign(solid.FaceId.size(), primitive);
-    solid.SourceFacet.resize(solid.FaceId.size());
-    std::iota(solid.SourceFacet.begin(), solid.SourceFacet.end(), 0);
-    solid.Flipped.assign(solid.FaceId.size(), 0);
-    this->Pool.push_back(std::move(solid));
     Partial p;
-    p.Solids = { static_cast<int32_t>(this->Pool.size()) - 1 };
-    p.Expression = { 0 };
+    p.Solids = { this->AddLeaf(node) };
     return p;
   }
 
@@ -141,41 +177,12 @@ public:
     {
       const bool keepsLeft = r.Empty && op != NodeType::Intersection;
       const bool keepsRight = l.Empty && op == NodeType::Union;
-      out = keepsLeft ? std::move(l) : (keepsRight ? std::move(r) : Partial{ true, {}, {} });
+      out = keepsLeft ? std::move(l) : (keepsRight ? std::move(r) : Nothing());
       return true;
     }
+    out.Function = Join(op, l.Function, r.Function, static_cast<int32_t>(l.Solids.size()));
     out.Solids = std::move(l.Solids);
-    const int32_t offset = static_cast<int32_t>(out.Solids.size());
     out.Solids.insert(out.Solids.end(), r.Solids.begin(), r.Solids.end());
-    // Parentheses only where the grammar needs them (| and - left-associative, & binding
-    // tighter), so that long chains such as an OpenSCAD difference of many holes stay flat.
-    const int precedence = op == NodeType::Intersection ? 2 : 1;
-    const bool wrapLeft = l.Precedence < precedence, wrapRight = r.Precedence <= precedence;
-    out.Expression.clear();
-    if (wrapLeft)
-    {
-      out.Expression.push_back(Open);
-    }
-    out.Expression.insert(out.Expression.end(), l.Expression.begin(), l.Expression.end());
-    if (wrapLeft)
-    {
-      out.Expression.push_back(Close);
-    }
-    out.Expression.push_back(
-      op == NodeType::Union ? Or : (op == NodeType::Intersection ? And : Minus));
-    if (wrapRight)
-    {
-      out.Expression.push_back(Open);
-    }
-    for (int32_t t : r.Expression)
-    {
-      out.Expression.push_back(t >= 0 ? t + offset : t);
-    }
-    if (wrapRight)
-    {
-      out.Expression.push_back(Close);
-    }
-    out.Precedence = precedence;
     const int g = this->Options.GroupingFactor;
     return g <= 0 || static_cast<int>(out.Solids.size()) < g || this->Evaluate(out);
   }
@@ -187,34 +194,14 @@ public:
     {
       return true;
     }
-    ParseError parseError;
-    const auto f =
-      BooleanFunction::Parse(Text(p.Expression), static_cast<int>(p.Solids.size()), &parseError);
-    if (!f)
+    NaryBooleanResult r;
+    if (!this->Run(p.Solids, p.Function, r))
     {
-      this->Result.ErrorMessage = "internal expression error: " + parseError.Message;
-      return false;
-    }
-    std::vector<Mesh> inputs;
-    inputs.reserve(p.Solids.size());
-    NaryBooleanOptions options = this->Options.Boolean;
-    options.RoundedResults.clear();
-    for (int32_t s : p.Solids)
-    {
-      inputs.push_back(this->Pool[s].Surface);
-      options.RoundedResults.push_back(this->Pool[s].Rounded);
-    }
-    const NaryBooleanResult r = ComputeNaryBoolean(inputs, *f, options);
-    ++this->Result.Booleans;
-    this->Result.Errors += r.Statistics.Errors;
-    if (!r.Ok)
-    {
-      this->Result.ErrorMessage = r.ErrorMessage;
       return false;
     }
     if (r.GetNumberOfPolygons() == 0)
     {
-      p = Partial{ true, {}, {} };
+      p = Nothing();
       return true;
     }
     Solid solid;
@@ -238,23 +225,72 @@ public:
     }
     this->Pool.push_back(std::move(solid));
     p.Solids = { static_cast<int32_t>(this->Pool.size()) - 1 };
-    p.Expression = { 0 };
-    p.Precedence = 3;
+    p.Function = Expression();
     return true;
   }
 
   Solid Take(int32_t solid) { return std::move(this->Pool[solid]); }
 
+  bool RoundedRefused = false; // a boolean refused an input that was a rounded result
+
 private:
+  /** The leaf's closed polyhedron, added to the pool. */
+  int32_t AddLeaf(int32_t node)
+  {
+    const int32_t primitive = this->S.Nodes[node].Primitive;
+    const std::vector<TessellationOptions>& own = this->Options.PrimitiveTessellation;
+    Solid solid;
+    solid.Surface = TessellatePrimitive(this->S.Primitives[primitive],
+      primitive < static_cast<int32_t>(own.size()) ? own[primitive] : this->Options.Tessellation,
+      this->FiniteBounds, solid.FaceId);
+    solid.PrimitiveId.assign(solid.FaceId.size(), primitive);
+    solid.SourceFacet.resize(solid.FaceId.size());
+    std::iota(solid.SourceFacet.begin(), solid.SourceFacet.end(), 0);
+    solid.Flipped.assign(solid.FaceId.size(), 0);
+    this->Pool.push_back(std::move(solid));
+    return static_cast<int32_t>(this->Pool.size()) - 1;
+  }
+
+  /** The n-ary boolean of pool solids. A refusal with a rounded input sets RoundedRefused. */
+  bool Run(const std::vector<int32_t>& solids, const Expression& function, NaryBooleanResult& r)
+  {
+    ParseError parseError;
+    const auto f =
+      BooleanFunction::Parse(Text(function.Tokens), static_cast<int>(solids.size()), &parseError);
+    if (!f)
+    {
+      this->Result.ErrorMessage = "internal expression error: " + parseError.Message;
+      return false;
+    }
+    std::vector<Mesh> inputs;
+    inputs.reserve(solids.size());
+    NaryBooleanOptions options = this->Options.Boolean;
+    options.RoundedResults.clear();
+    bool rounded = false;
+    for (int32_t s : solids)
+    {
+      inputs.push_back(this->Pool[s].Surface);
+      options.RoundedResults.push_back(this->Pool[s].Rounded);
+      rounded = rounded || this->Pool[s].Rounded;
+    }
+    r = ComputeNaryBoolean(inputs, *f, options);
+    ++this->Result.Booleans;
+    this->Result.Errors += r.Statistics.Errors;
+    this->Result.ErrorMessage = r.ErrorMessage;
+    this->RoundedRefused = !r.Ok && rounded && r.ErrorMessage != "aborted";
+    return r.Ok;
+  }
+
   const Scene& S;
   const TreeToMeshOptions& Options;
   TreeToMeshResult& Result;
   Box FiniteBounds;
   std::vector<Solid> Pool;
 };
-}
 
-TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options)
+/** The tree bottom-up with the options' grouping factor; `roundedRefused` says whether it
+ * failed on a rounded intermediate result. */
+TreeToMeshResult Cascade(const Scene& scene, const TreeToMeshOptions& options, bool& roundedRefused)
 {
   TreeToMeshResult result;
   const auto start = std::chrono::steady_clock::now();
@@ -300,6 +336,7 @@ TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options
       done.push_back(std::move(combined));
       return true;
     });
+  roundedRefused = evaluator.RoundedRefused;
   if (!evaluated)
   {
     return result;
@@ -307,6 +344,7 @@ TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options
   Partial& root = done.back();
   if (!evaluator.Evaluate(root))
   {
+    roundedRefused = evaluator.RoundedRefused;
     return result;
   }
   if (!root.Empty)
@@ -320,6 +358,29 @@ TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options
   result.Ok = true;
   result.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}
+
+TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options)
+{
+  const auto start = std::chrono::steady_clock::now();
+  bool roundedRefused = false;
+  TreeToMeshResult result = Cascade(scene, options, roundedRefused);
+  if (result.Ok || !roundedRefused || options.GroupingFactor <= 0)
+  {
+    return result;
+  }
+  // Rounded to doubles, an intermediate result may have a fin flat on the next boolean's
+  // grid, or cross itself by a rounding unit: the whole tree in one n-ary boolean has no
+  // rounding before the end.
+  TreeToMeshOptions atOnce = options;
+  atOnce.GroupingFactor = 0;
+  TreeToMeshResult whole = Cascade(scene, atOnce, roundedRefused);
+  whole.Booleans += result.Booleans;
+  whole.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  whole.WholeTreeAtOnce = true;
+  return whole;
 }
 
 TessellationOptions OpenSCADTessellation(const OpenSCADFacets& facets)

@@ -39,6 +39,7 @@ struct TreeToMeshResult
   std::vector<int32_t> FaceId;      // ... and face id, so a picked pixel maps to facets
   std::vector<uint8_t> Flipped;     // per facet: orientation reversed from its primitive's
   int64_t Booleans = 0;             // n-ary operations run
+  bool WholeTreeAtOnce = false;     // the cascade refused a rounded result: computed again at once
   int64_t Errors = 0;               // kernel inconsistencies, summed
   double Seconds = 0;
 };
@@ -47,9 +48,11 @@ struct TreeToMeshResult
  * One CSG model, both ways: the tree that the ray tracer previews, as its exact mesh. Each
  * leaf becomes a closed polyhedron; the tree becomes n-ary expressions over them, evaluated
  * bottom-up with grouping factor G (iterative: trees may be deep). Empty intermediate results
- * are folded symbolically (A | {} = A, A & {} = {}, ...). After each boolean, the pieces of
- * each primitive facet are merged and tessellated again as one region, so that the next one
- * does not cut the slivers of the last one's tessellation.
+ * are folded symbolically (A | {} = A, A & {} = {}, ...). Where a boolean refuses an
+ * intermediate result (rounded to doubles, it may have a fin flat on the next grid), the
+ * whole tree is computed again as one n-ary boolean, with no rounding before the end. After each
+ * boolean, the pieces of each primitive facet are merged and tessellated again as one region, so
+ * that the next one does not cut the slivers of the last one's tessellation.
  */
 TreeToMeshResult TreeToMesh(const Scene& scene, const TreeToMeshOptions& options);
 

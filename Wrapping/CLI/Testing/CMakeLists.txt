@@ -335,36 +335,39 @@ else ()
   vtkcsg_add_skipped_test(CLI.ManifoldPairsAgainstManifold3d
     "no ${peers_python} (Testing/Benchmarks/setup_peers.sh) or no shared data")
 endif ()
+# A model of the shared OpenSCAD corpus through `vtkcsg mesh`: its volume within [min, max]
+# (around OpenSCAD 2021's, from float32 STL) and the mesh written; skipped without the data.
+function (vtkcsg_add_openscad_model_test name model min max)
+  set(path "${shared_data}/scad/${model}")
+  if (EXISTS "${path}")
+    vtkcsg_add_cli_test(${name} ARGS mesh "${path}" -o ${name}.ply --stats ${name}.json
+      STATS ${name}.json VOLUME ${min} ${max} KEYS openscad_facets whole_tree_at_once errors
+      FILES ${name}.ply)
+  else ()
+    vtkcsg_add_skipped_test(CLI.${name} "no ${path}")
+  endif ()
+endfunction ()
 # OpenSCAD's candleStand example, as the shared snapshot exports it: a cascade whose
 # coincident sheets leave fins that the sheets' crossings split into polygons of many corners,
 # refused by the next boolean as self-intersecting polygons until such pieces were triangulated
 # again. OpenSCAD 2021 renders it here in 42 s to 5208.31758 (float32 STL): 1e-5 around that.
-set(candle_stand "${shared_data}/scad/openscad-csg/examples/candleStand-expected.csg")
-if (EXISTS "${candle_stand}")
-  vtkcsg_add_cli_test(OpenSCADCandleStand
-    ARGS mesh "${candle_stand}" -o candle-stand.ply --stats candle-stand.json
-    STATS candle-stand.json VOLUME 5208.265 5208.370 KEYS openscad_facets errors
-    FILES candle-stand.ply)
-else ()
-  vtkcsg_add_skipped_test(CLI.OpenSCADCandleStand "no ${candle_stand}")
-endif ()
+vtkcsg_add_openscad_model_test(OpenSCADCandleStand
+  openscad-csg/examples/candleStand-expected.csg 5208.265 5208.370)
 # Cascades that leave a fin walking its line back and forth (no single edge spans it), or
 # along an edge its neighbour walks in pieces: absorbed into the facets across, each taking the
 # fin's points on its edge. Refused as "no area on the inputs' common grid" before. OpenSCAD
 # 2021's volumes (float32 STL, 38 s and 1.6 s here), 1e-5 around them.
-set(micro_8088 "${shared_data}/scad/freecad-openscad-workbench/Micro_8088_Case/test1.csg")
-set(minkowski_erosion "${shared_data}/scad/openscad-csg/tests/minkowski3-erosion-expected.csg")
-if (EXISTS "${micro_8088}" AND EXISTS "${minkowski_erosion}")
-  vtkcsg_add_cli_test(OpenSCADMicro8088
-    ARGS mesh "${micro_8088}" -o micro-8088.ply --stats micro-8088.json
-    STATS micro-8088.json VOLUME 93563.199 93565.070 KEYS openscad_facets errors)
-  vtkcsg_add_cli_test(OpenSCADMinkowskiErosion
-    ARGS mesh "${minkowski_erosion}" -o minkowski-erosion.ply --stats minkowski-erosion.json
-    STATS minkowski-erosion.json VOLUME 171.9731 171.9765 KEYS openscad_facets errors)
-else ()
-  vtkcsg_add_skipped_test(CLI.OpenSCADMicro8088 "no ${micro_8088}")
-  vtkcsg_add_skipped_test(CLI.OpenSCADMinkowskiErosion "no ${minkowski_erosion}")
-endif ()
+vtkcsg_add_openscad_model_test(OpenSCADMicro8088
+  freecad-openscad-workbench/Micro_8088_Case/test1.csg 93563.199 93565.070)
+vtkcsg_add_openscad_model_test(OpenSCADMinkowskiErosion
+  openscad-csg/tests/minkowski3-erosion-expected.csg 171.9731 171.9765)
+# Cascades whose rounded intermediate results the next boolean refuses (a fin flat on its grid;
+# 63 inconsistencies in example024's rotated Menger sponge): the whole tree is then meshed as
+# one n-ary boolean. OpenSCAD 2021's volumes (float32 STL, 36 s for example024), 1e-4 around.
+vtkcsg_add_openscad_model_test(OpenSCADExample024
+  openscad-csg/examples/example024-expected.csg 203201.31 203241.96)
+vtkcsg_add_openscad_model_test(OpenSCADModuleRecursion
+  openscad-csg/tests/module-recursion-expected.csg 0.2253178 0.2253628)
 vtkcsg_add_cli_test(VisualHullNoDepths
   ARGS visualhull --images views-knot --cameras views-knot/cameras.json -o bad.stl FAIL "--near")
 vtkcsg_add_cli_test(VisualHullMissingCameras

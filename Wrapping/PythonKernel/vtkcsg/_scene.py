@@ -61,7 +61,8 @@ class Scene:
         if return_info:
             info = {"primitive_id": r["primitive_id"], "face_id": r["face_id"],
                     "flipped": r["flipped"].astype(bool),
-                    "stats": {"booleans": r["booleans"], "seconds": r["seconds"]}}
+                    "stats": {"booleans": r["booleans"], "whole_tree_at_once": r["whole_tree_at_once"],
+                              "seconds": r["seconds"]}}
             return r["points"], r["faces"], info
         return r["points"], r["faces"]
 
