@@ -56,3 +56,7 @@ target_link_libraries(csgCropBenchmark PRIVATE csgTreeKernel "${PCL_FILTERS_LIBR
   "${PCL_IO_LIBRARY}" "${PCL_COMMON_LIBRARY}" Eigen3::Eigen)
 target_compile_definitions(csgCropBenchmark PRIVATE VTKCSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VTKCSG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# OpenSCAD's hull() of 10^6 points against CGAL's convex_hull_3 on all of them (a program too).
+add_executable(csgHullBenchmark csgHullBenchmark.cxx)
+target_link_libraries(csgHullBenchmark PRIVATE csgTreeKernel CGAL::CGAL TBB::tbb)

@@ -2,6 +2,7 @@
 #include "csgOpenSCADMeshNodes.h"
 
 #include "csgExactTriangulation.h"
+#include "csgHullCandidates.h"
 #include "csgTreeToMesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -223,8 +224,9 @@ std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points)
   {
     return nullptr;
   }
+  const std::vector<Point3> candidates = HullCandidates(input);
   CGAL::Surface_mesh<Point3> hull;
-  CGAL::convex_hull_3(input.begin(), input.end(), hull);
+  CGAL::convex_hull_3(candidates.begin(), candidates.end(), hull);
   // CGAL numbers the hull by memory addresses and splits faces into triangles as it goes: the
   // faces joined back (exact coplanarity), corners sorted, each face triangulated again from its
   // first corner (a constrained Delaunay triangulation: no slivers), triangles sorted, so that

@@ -53,7 +53,8 @@ bool SolidPoints(const Scene& scene, const std::vector<OpenSCADFacets>& facets, 
   std::vector<double>& points, std::string& error);
 
 /**
- * The convex hull of `points` (x y z ...) with CGAL's convex_hull_3, exact predicates; null
+ * The convex hull of `points` (x y z ...) with CGAL's convex_hull_3, exact predicates, on the
+ * points HullCandidates leaves (those that may be hull vertices); null
  * when they span no volume (OpenSCAD's hull of flat or no points renders nothing).
  */
 std::shared_ptr<const MeshLeaf> ConvexHull(const std::vector<double>& points);

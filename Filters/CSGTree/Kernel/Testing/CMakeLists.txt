@@ -18,3 +18,5 @@ add_test(NAME CSGTree.TestSceneOpenSCADSharedData COMMAND CSGTreeTestSceneOpenSC
 set_tests_properties(CSGTree.TestSceneOpenSCADSharedData
   PROPERTIES SKIP_RETURN_CODE ${vtkcsg_skip_return_code})
 vtkcsg_label_tests(kernel)
+# The hull's throw-away is checked against CGAL's hull of all the points.
+target_link_libraries(CSGTreeTestHullCandidates PRIVATE CGAL::CGAL)
