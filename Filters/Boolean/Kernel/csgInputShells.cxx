@@ -24,12 +24,17 @@ using FacetPair = std::pair<int32_t, int32_t>;
 
 /** Some corner of facet f strictly on each side of `plane`, exactly. Facets that only touch
  * each other's plane (at a corner or along an edge) meet without crossing: two that cross
- * straddle each other's planes strictly. */
-bool StrictlyStraddles(const Topology& t, int32_t f, const IntPlane& plane)
+ * straddle each other's planes strictly. `onPlane`, a corner known to be on it (shared with
+ * the plane's facet, -1 if none), is skipped: its side would need the exact fallback. */
+bool StrictlyStraddles(const Topology& t, int32_t f, const IntPlane& plane, int32_t onPlane)
 {
   bool below = false, above = false;
-  for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+  for (int32_t s = t.Begin(f); s < t.End(f) && !(below && above); ++s)
   {
+    if (t.FacetPoints[s] == onPlane)
+    {
+      continue;
+    }
     const int side = Side(plane, t.GridPoints[t.FacetPoints[s]]);
     below = below || side < 0;
     above = above || side > 0;
@@ -265,8 +270,8 @@ void CrossingCandidates(const Topology& t, int m, tbb::concurrent_vector<FacetPa
       const int32_t f = std::min(*x.handle(), *y.handle()), g = std::max(*x.handle(), *y.handle());
       int32_t corner = -1;
       const int shared = SharedCorners(t, f, g, corner);
-      if (shared > 1 || !StrictlyStraddles(t, g, t.IntPlanes[f]) ||
-        !StrictlyStraddles(t, f, t.IntPlanes[g]))
+      if (shared > 1 || !StrictlyStraddles(t, g, t.IntPlanes[f], corner) ||
+        !StrictlyStraddles(t, f, t.IntPlanes[g], corner))
       {
         return;
       }
