@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgMeshLeaf.h"
 
-#include "csgTessellation.h"
+#include "csgExactTriangulation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -135,7 +135,6 @@ std::shared_ptr<const MeshLeaf> MeshLeaf::Make(Mesh polygons, std::string* error
       Vec3(polygons.Points[3 * i], polygons.Points[3 * i + 1], polygons.Points[3 * i + 2]);
     leaf->Box_.Add(points[i]);
   }
-  Tessellator tessellator;
   std::vector<int32_t> loopOffsets, loop, triangles;
   for (int64_t f = 0; f < facetCount; ++f)
   {
@@ -150,8 +149,8 @@ std::shared_ptr<const MeshLeaf> MeshLeaf::Make(Mesh polygons, std::string* error
     {
       loopOffsets = { 0, static_cast<int32_t>(n) };
       loop.assign(ids, ids + n);
-      if (!tessellator.Tessellate(
-            loopOffsets, loop, points.data(), PolygonNormal(points, ids, n), triangles))
+      if (!TriangulateWinding(loopOffsets, loop, points.data(), PolygonNormal(points, ids, n),
+            false, false, triangles))
       {
         return fail("facet " + std::to_string(f) + " is not a simple polygon");
       }

@@ -2,10 +2,10 @@
 #include "csgOpenSCADMinkowski.h"
 
 #include "csgBooleanFunction.h"
+#include "csgExactTriangulation.h"
 #include "csgGeometry.h"
 #include "csgNaryBoolean.h"
 #include "csgOpenSCADMeshNodes.h"
-#include "csgTessellation.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -96,7 +96,6 @@ bool ConvexPieces(const Mesh& surface, std::vector<std::vector<double>>& pieces,
       Exact::Point_3(surface.Points[i], surface.Points[i + 1], surface.Points[i + 2])));
   }
   // Nef polyhedra take planar facets only: each polygon goes in as triangles of its plane.
-  Tessellator tessellator;
   std::vector<Vec3> points;
   std::vector<int32_t> triangles;
   bool manifold = true;
@@ -121,7 +120,7 @@ bool ConvexPieces(const Mesh& surface, std::vector<std::vector<double>>& pieces,
     {
       triangles = loop;
     }
-    else if (!tessellator.Tessellate({ 0, n }, loop, points.data(), Normalized(normal), triangles))
+    else if (!TriangulateWinding({ 0, n }, loop, points.data(), normal, false, false, triangles))
     {
       error = "a facet does not tessellate";
       return false;

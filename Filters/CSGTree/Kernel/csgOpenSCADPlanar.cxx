@@ -79,11 +79,14 @@ Planar FromClipper(const ClipperLib::Paths& paths, double scale)
   return shape;
 }
 
-/** The region of `shape`'s outlines under the fill rule, as Clipper's clean outlines. */
+/** The region of `shape`'s outlines under the fill rule, as Clipper's clean outlines: strictly
+ * simple, so that no corner lies on another outline's edge, which the exact triangulation of
+ * the caps refuses (it would need the corner on the edge). */
 Planar Sanitize(const Planar& shape, ClipperLib::PolyFillType fill)
 {
   const double scale = ClipperScale({ &shape });
   ClipperLib::Clipper clipper;
+  clipper.StrictlySimple(true);
   clipper.AddPaths(ToClipper(shape, scale), ClipperLib::ptSubject, true);
   ClipperLib::Paths out;
   clipper.Execute(ClipperLib::ctUnion, out, fill, fill);

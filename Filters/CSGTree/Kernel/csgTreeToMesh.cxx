@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgTreeToMesh.h"
 
-#include "csgTessellation.h"
+#include "csgFacetRegions.h"
 #include "csgTreeOptimizer.h"
 
 #include <algorithm>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "csgSilhouetteCone.h"
 
-#include "csgTessellation.h"
+#include "csgExactTriangulation.h"
 
 #include <algorithm>
-#include <map>
+#include <cmath>
 
 namespace csg
 {
@@ -15,68 +15,6 @@ bool Fail(const std::string& message, std::string* error)
   if (error)
   {
     *error = message;
-  }
-  return false;
-}
-
-double Orient(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
-
-/**
- * GLU may join three collinear corners of different loop edges into a zero-area triangle,
- * which has no plane for the boolean. Its long edge is interior (the loops do not touch), so
- * flipping that edge with the neighbouring triangle leaves two proper triangles. Exact: the
- * pixel coordinates are multiples of half a pixel. False if flips do not converge.
- */
-bool FlipZeroAreaTriangles(const std::vector<Vec3>& pixels, std::vector<int32_t>& triangles)
-{
-  const size_t count = triangles.size() / 3;
-  for (size_t flips = 0; flips <= count; ++flips)
-  {
-    size_t t = 0;
-    while (t < count &&
-      Orient(
-        pixels[triangles[3 * t]], pixels[triangles[3 * t + 1]], pixels[triangles[3 * t + 2]]) != 0)
-    {
-      ++t;
-    }
-    if (t == count)
-    {
-      return true;
-    }
-    // Rotate to (p, m, r) with m between p and r: the long edge is r -> p.
-    int32_t* tri = &triangles[3 * t];
-    for (int k = 0; k < 3; ++k)
-    {
-      const Vec3 &p = pixels[tri[0]], &m = pixels[tri[1]], &r = pixels[tri[2]];
-      if (Dot(p - m, r - m) < 0)
-      {
-        break;
-      }
-      std::rotate(tri, tri + 1, tri + 3);
-    }
-    const int32_t p = tri[0], m = tri[1], r = tri[2];
-    std::map<std::pair<int32_t, int32_t>, size_t> edgeTriangle;
-    for (size_t u = 0; u < count; ++u)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        edgeTriangle[{ triangles[3 * u + k], triangles[3 * u + (k + 1) % 3] }] = u;
-      }
-    }
-    const auto neighbour = edgeTriangle.find({ p, r });
-    if (neighbour == edgeTriangle.end())
-    {
-      return false;
-    }
-    int32_t* other = &triangles[3 * neighbour->second];
-    const int32_t d = other[0] != p && other[0] != r ? other[0]
-      : other[1] != p && other[1] != r               ? other[1]
-                                                     : other[2];
-    tri[0] = p, tri[1] = m, tri[2] = d;
-    other[0] = m, other[1] = r, other[2] = d;
   }
   return false;
 }
@@ -118,9 +56,10 @@ bool MakeSilhouetteCone(const Camera& camera, const Silhouette& silhouette, doub
   // Outer loops are counter-clockwise around +z in the (u, v, 0) plane, holes clockwise:
   // the positive winding rule of the tessellator is the silhouette's inside.
   std::vector<int32_t> triangles;
-  Tessellator tessellator;
-  if (!tessellator.Tessellate(loopOffsets, loopPoints, pixels.data(), Vec3(0, 0, 1), triangles) ||
-    !FlipZeroAreaTriangles(pixels, triangles))
+  // A constrained Delaunay triangulation with exact predicates (pixel coordinates are
+  // multiples of half a pixel): no triangle without area, which would give no plane.
+  if (!TriangulateWinding(
+        loopOffsets, loopPoints, pixels.data(), Vec3(0, 0, 1), false, false, triangles))
   {
     return Fail("the silhouette polygons cannot be triangulated (crossing loops)", error);
   }

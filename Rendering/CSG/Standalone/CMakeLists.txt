@@ -1,7 +1,7 @@
 # csgEglBenchmark: vtkOpenGLCSGMapper's GLSL traversal on a headless EGL context, without VTK.
 # Part of the project's build, or alone on a machine without VTK (a GPU box):
 #   cmake -S Rendering/CSG/Standalone -B build-egl && cmake --build build-egl
-# It needs EGL and GLVND's libOpenGL, TBB, GLU and nlohmann-json (the kernels'), a C++17
+# It needs EGL and GLVND's libOpenGL, TBB and nlohmann-json (the kernels'), a C++17
 # compiler. The shaders are the files of ../glsl, encoded at build time.
 cmake_minimum_required(VERSION 3.16)
 if (NOT TARGET csgRenderingKernel)

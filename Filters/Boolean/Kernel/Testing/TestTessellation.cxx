@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Tessellation of output facets: a face with many holes comes out locally Delaunay (no fans of
-// slivers from its corners), covers its loops exactly, keeps loop edges once; loops crossing by
-// a rounding error still tessellate; the pieces of one face merge into one region again.
+// Triangulation of planar loops (TriangulateWinding, exact predicates): a face with many holes
+// comes out locally Delaunay (no fans of slivers from its corners), covers its loops exactly,
+// keeps loop edges once; the pieces of one face merge into one region again; loops that would
+// need a new point are refused.
 #include "csgExactTriangulation.h"
-#include "csgTessellation.h"
+#include "csgFacetRegions.h"
 #include "csgTestCheck.h"
 #include "csgTestTopology.h"
 
@@ -123,24 +124,9 @@ Shape Examine(const Loops& loops, const std::vector<int32_t>& triangles)
 
 int main()
 {
-  csg::Tessellator tessellator;
   const csg::Vec3 up(0, 0, 1);
 
-  // Many holes: GLU's sweep alone fans out from the corners across the empty strip.
-  {
-    const Loops loops = PlateWithHoles(8);
-    std::vector<int32_t> triangles;
-    CSG_CHECK(tessellator.Tessellate(loops.Offsets, loops.Ids, loops.Points.data(), up, triangles),
-      "plate with holes tessellated");
-    const Shape shape = Examine(loops, triangles);
-    CSG_CHECK(std::fabs(shape.Covered - loops.Area()) <= 1e-9 * loops.Area(),
-      "covered %.12g of %.12g", shape.Covered, loops.Area());
-    CSG_CHECK(shape.Reversed == 0 && shape.LoopEdgesOnce, "%d reversed triangles, loop edges %s",
-      shape.Reversed, shape.LoopEdgesOnce ? "once" : "not once");
-    CSG_CHECK(shape.NotDelaunay == 0, "%d interior edges not locally Delaunay", shape.NotDelaunay);
-  }
-
-  // One loop: ear clipping fans out from one corner of a long polygon; the flips undo it.
+  // One loop: ear clipping would fan out from one corner of a long polygon.
   {
     Loops loops;
     std::vector<csg::Vec3> comb{ { 0, 0, 0 }, { 50, 0, 0 } };
@@ -150,26 +136,12 @@ int main()
     }
     loops.Add(comb);
     std::vector<int32_t> triangles;
-    CSG_CHECK(tessellator.Tessellate(loops.Offsets, loops.Ids, loops.Points.data(), up, triangles),
-      "comb tessellated");
+    CSG_CHECK(csg::TriangulateWinding(
+                loops.Offsets, loops.Ids, loops.Points.data(), up, false, false, triangles),
+      "comb triangulated");
     const Shape shape = Examine(loops, triangles);
     CSG_CHECK(shape.Reversed == 0 && shape.LoopEdgesOnce && shape.NotDelaunay == 0,
       "comb: %d reversed, %d not Delaunay", shape.Reversed, shape.NotDelaunay);
-  }
-
-  // A hole whose corner pokes 1e-13 through the outer loop (positions of nearly coincident
-  // points in the working frame): GLU would need a new point; the snapped tessellation covers.
-  {
-    Loops loops;
-    loops.Add({ { 0, 0, 0 }, { 10, 0, 0 }, { 10, 10, 0 }, { 0, 10, 0 } });
-    loops.Add({ { 2, 2, 0 }, { 5, 10 + 1e-13, 0 }, { 8, 2, 0 }, { 5, 1, 0 } });
-    std::vector<int32_t> triangles;
-    const bool ok =
-      tessellator.Tessellate(loops.Offsets, loops.Ids, loops.Points.data(), up, triangles);
-    const Shape shape = Examine(loops, triangles);
-    CSG_CHECK(
-      ok && shape.Reversed == 0 && std::fabs(shape.Covered - loops.Area()) <= 1e-9 * loops.Area(),
-      "crossing loops: tessellated %d, covered %.12g of %.12g", ok, shape.Covered, loops.Area());
   }
 
   // Regions: a unit cube whose top face is a fan of slivers from one corner to points along
@@ -336,6 +308,9 @@ int main()
       std::vector<std::vector<csg::Vec3>> Loops;
     } refused[] = {
       { "bow tie", { { { 0, 0, 0 }, { 2, 2, 0 }, { 2, 0, 0 }, { 0, 2, 0 } } } },
+      { "a hole poking 1e-13 through the outer loop",
+        { { { 0, 0, 0 }, { 10, 0, 0 }, { 10, 10, 0 }, { 0, 10, 0 } },
+          { { 2, 2, 0 }, { 5, 10 + 1e-13, 0 }, { 8, 2, 0 }, { 5, 1, 0 } } } },
       { "squares sharing a corner",
         { { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } },
           { { 1, 1, 0 }, { 2, 1, 0 }, { 2, 2, 0 }, { 1, 2, 0 } } } },
