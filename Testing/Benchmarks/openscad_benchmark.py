@@ -8,8 +8,9 @@ A program, not a test: for each plate it writes plate.scad, exports OpenSCAD's C
 CGAL path) and vtkCSG's (`vtkcsg mesh plate.csg`, the stats' time_s, file I/O excluded), checks
 the two volumes against each other and prints time ratios and peak memory of each child.
 Then the same for every `.csg` under --models (default /work/shared/data/scad; skipped when
-absent) that vtkcsg imports (files with constructs it rejects, such as minkowski or text, are
-counted and skipped); OpenSCAD reads the .csg directly and runs under --model-timeout.
+absent) that vtkcsg imports (files with constructs it rejects, such as text, are counted and
+skipped); OpenSCAD reads the .csg directly and runs under --model-timeout (4 minutes, the
+issue's bound). Ratios use vtkcsg's time_s and, as a user sees it, its whole cold process.
 Usage: openscad_benchmark.py [--vtkcsg build/bin/vtkcsg] [--timeout S] [--models DIR]
                              [--model-timeout S] [HOLES...]
 """
@@ -24,6 +25,11 @@ import subprocess
 import sys
 import tempfile
 import time
+
+# Issue 13: OpenSCAD writes float32 STL, so volumes agree to about 1e-4; the time ratio's
+# geometric mean over the models both mesh should be at least 50.
+VOLUME_AGREEMENT = 1e-4
+TARGET_RATIO = 50
 
 
 def plate_layout(holes):
@@ -130,16 +136,23 @@ def run(command, timeout):
     return seconds, done.returncode, peak, done.stdout + done.stderr
 
 
-def mesh_with_vtkcsg(vtkcsg, csg, mesh, stats, timeout):
-    """(seconds of vtkcsg's own timing, volume, message); seconds None when it failed."""
+def mesh_with_vtkcsg(vtkcsg, csg, mesh, stats, timeout, process=None):
+    """(seconds of vtkcsg's own timing, volume, message); seconds None when it failed. With
+    `process` (a list), the cold process's seconds are appended to it."""
     seconds, code, _, output = run([vtkcsg, "mesh", csg, "-o", mesh, "--stats", stats], timeout)
     if seconds is None:
         return None, None, "timeout"
     if code != 0:
         return None, None, output.strip().splitlines()[-1] if output.strip() else f"exit {code}"
+    if process is not None:
+        process.append(seconds)
     with open(stats) as f:
         figures = json.load(f)
     return figures["time_s"], figures["volume"], ""
+
+
+def geometric_mean(values):
+    return 2 ** (sum(math.log2(v) for v in values) / len(values))
 
 
 def benchmark_models(args, work):
@@ -147,14 +160,17 @@ def benchmark_models(args, work):
     models = sorted(os.path.join(folder, name) for folder, _, names in os.walk(args.models)
                     for name in names if name.endswith(".csg"))
     print(f"\nshared OpenSCAD models under {args.models}: {len(models)} .csg files; "
-          f"ratio = openscad / vtkcsg; openscad limited to {args.model_timeout:.0f} s")
-    print(f"{'model':<58} {'openscad s':>10} {'vtkcsg s':>9} {'ratio':>7} {'volume openscad':>16} "
-          f"{'volume vtkcsg':>14} {'rel diff':>9}")
-    rejected, failed, ratios, agreeing, compared = 0, [], [], 0, 0
+          f"ratio = openscad / vtkcsg (its time_s; 'cold' = its whole process, file I/O "
+          f"included); openscad limited to {args.model_timeout:.0f} s")
+    print(f"{'model':<58} {'openscad s':>10} {'vtkcsg s':>9} {'ratio':>7} {'cold':>7} "
+          f"{'volume openscad':>16} {'volume vtkcsg':>14} {'rel diff':>9}")
+    rejected, failed, ratios, cold, agreeing, compared = 0, [], [], [], 0, 0
     for k, model in enumerate(models):
         name = os.path.relpath(model, args.models)
         mesh, stats, stl = (os.path.join(work, f"model{k}.{e}") for e in ("vtkcsg.stl", "json", "stl"))
-        ours, ours_volume, message = mesh_with_vtkcsg(args.vtkcsg, model, mesh, stats, args.timeout)
+        process = []
+        ours, ours_volume, message = mesh_with_vtkcsg(args.vtkcsg, model, mesh, stats, args.timeout,
+                                                      process)
         if ours is None and "line " in message:  # a construct the importer rejects
             rejected += 1
             continue
@@ -171,17 +187,19 @@ def benchmark_models(args, work):
         os.remove(stl)
         ratio = theirs / max(ours, 1e-6)
         ratios.append(ratio)
+        cold.append(theirs / process[0])
         difference = abs(ours_volume - their_volume) / max(abs(their_volume), 1e-12)
         compared += 1
-        agreeing += difference <= 1e-3
-        print(f"{name:<58} {theirs:>10.2f} {ours:>9.3f} {ratio:>7.1f} {their_volume:>16.6g} "
-              f"{ours_volume:>14.6g} {difference:>9.1e}")
+        agreeing += difference <= VOLUME_AGREEMENT
+        print(f"{name:<58} {theirs:>10.2f} {ours:>9.3f} {ratio:>7.1f} {cold[-1]:>7.1f} "
+              f"{their_volume:>16.6g} {ours_volume:>14.6g} {difference:>9.1e}"
+              + ("" if difference <= VOLUME_AGREEMENT else "  VOLUMES DIFFER"))
         sys.stdout.flush()
     if ratios:
-        geometric = 2 ** (sum(math.log2(r) for r in ratios) / len(ratios))
-        print(f"{len(ratios)} models timed on both, time ratio geometric mean {geometric:.1f}, "
-              f"median {sorted(ratios)[len(ratios) // 2]:.1f}; volumes within 1e-3: "
-              f"{agreeing} of {compared}")
+        print(f"{len(ratios)} models timed on both, time ratio geometric mean "
+              f"{geometric_mean(ratios):.1f} (cold process {geometric_mean(cold):.1f}; issue 13: at "
+              f"least {TARGET_RATIO:.0f}), median {sorted(ratios)[len(ratios) // 2]:.1f}; volumes "
+              f"within {VOLUME_AGREEMENT:g}: {agreeing} of {compared}")
     print(f"{rejected} models use constructs vtkcsg rejects; {len(failed)} failed in vtkcsg"
           + (": " + ", ".join(failed) if failed else ""))
 
@@ -192,7 +210,7 @@ def main():
     parser.add_argument("--vtkcsg", default=os.path.join(root, "build", "bin", "vtkcsg"))
     parser.add_argument("--timeout", type=float, default=300)
     parser.add_argument("--models", default="/work/shared/data/scad")
-    parser.add_argument("--model-timeout", type=float, default=120)
+    parser.add_argument("--model-timeout", type=float, default=240)
     parser.add_argument("holes", nargs="*", type=int, default=[20, 80, 1000])
     args = parser.parse_args()
     if not shutil.which("openscad"):
