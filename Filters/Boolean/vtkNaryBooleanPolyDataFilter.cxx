@@ -71,6 +71,7 @@ void ConvertResult(const csg::NaryBooleanResult& result,
   AddFieldArray<vtkIdTypeArray>(fieldData, "CollapsedFacets", { s.CollapsedFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "InvertedFacets", { s.InvertedFacets });
   AddFieldArray<vtkIdTypeArray>(fieldData, "DroppedShells", { s.DroppedShells });
+  AddFieldArray<vtkIdTypeArray>(fieldData, "SplitShells", { s.SplitShells });
   AddFieldArray<vtkIdTypeArray>(fieldData, "SnapCrossings", { s.SnapCrossings });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesFiltered", { s.PredicatesFiltered });
   AddFieldArray<vtkIdTypeArray>(fieldData, "PredicatesExact", { s.PredicatesExact });

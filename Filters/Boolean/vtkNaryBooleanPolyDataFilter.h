@@ -29,6 +29,8 @@
  * `InvertedFacets` (triangles rounding turned over, kept so that the surface stays closed),
  * `DroppedShells` (input shells that bound nothing by the positive winding rule),
  * `SnapCrossings` (facet pairs of one input that cross only once snapped to the grid),
+ * `SplitShells` (inputs added where shells of an input cross each other: each shell an
+ * input of its own, the input's winding their sum),
  * `PredicatesFiltered` and `PredicatesExact` (side tests the floating-point filter decided,
  * and those it left to integer arithmetic).
  *

@@ -230,6 +230,7 @@ nlohmann::json Figures(vtkPolyData* output, vtkPolyData* triangles, double secon
     { "inverted_facets", count("InvertedFacets") } };
   figures["threads"] = count("Threads");
   figures["dropped_shells"] = count("DroppedShells");
+  figures["split_shells"] = count("SplitShells");
   figures["snap_crossings"] = count("SnapCrossings");
   if (output->GetFieldData()->GetArray("VoxelSize"))
   {
@@ -264,6 +265,11 @@ void PrintFigures(const nlohmann::json& f, std::ostream& os)
   {
     os << "dropped_shells     " << f["dropped_shells"]
        << " (bounding nothing by the positive winding rule)\n";
+  }
+  if (f["split_shells"].get<long long>() > 0)
+  {
+    os << "split_shells       " << f["split_shells"]
+       << " (inputs added: shells of an input that cross each other, their windings summed)\n";
   }
   if (f["snap_crossings"].get<long long>() > 0)
   {

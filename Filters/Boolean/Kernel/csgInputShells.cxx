@@ -384,20 +384,53 @@ InputShells ClassifyShells(
   {
     pointBegin[m + 1] = pointBegin[m] + static_cast<int32_t>(inputs[m].GetNumberOfPoints());
   }
+  const std::vector<int32_t> shellOf = LabelShells(t);
+  result.CrossingShells.assign(t.NumberOfMeshes, 0);
+  bool shellsCross = false;
   for (const FacetPair& pair : pairs)
   {
-    if (CrossBeforeSnap(t, inputs, pointBegin.data(), pair.first, pair.second))
+    if (!CrossBeforeSnap(t, inputs, pointBegin.data(), pair.first, pair.second))
+    {
+      ++result.SnapCrossings;
+    }
+    else if (shellOf[pair.first] != shellOf[pair.second])
+    {
+      result.CrossingShells[t.FacetMesh[pair.first]] = 1;
+      shellsCross = true;
+    }
+    else
     {
       result.Error = "input " + std::to_string(t.FacetMesh[pair.first]) +
         " crosses itself: its cells " + std::to_string(t.FacetInputCell[pair.first]) + " and " +
         std::to_string(t.FacetInputCell[pair.second]) +
-        " cross (the exact kernel takes inputs whose facets meet only along shared edges)";
+        " cross (the exact kernel takes inputs whose facets meet only along shared edges, or " +
+        "whose shells cross only each other)";
       return result;
     }
-    ++result.SnapCrossings;
+  }
+  if (shellsCross)
+  {
+    // The caller splits those inputs into their shells (SplitCrossingShells).
+    result.ShellOf = shellOf;
+    result.ShellSign.assign(facets, 0);
+    std::vector<std::vector<int32_t>> members(facets);
+    for (int32_t f = 0; f < facets; ++f)
+    {
+      if (result.CrossingShells[t.FacetMesh[f]])
+      {
+        members[shellOf[f]].push_back(f);
+      }
+    }
+    tbb::parallel_for(int32_t(0), facets, [&](int32_t root) {
+      if (!members[root].empty())
+      {
+        result.ShellSign[root] = static_cast<int8_t>(
+          VolumeSign(t, members[root].data(), members[root].data() + members[root].size()));
+      }
+    });
+    return result;
   }
 
-  const std::vector<int32_t> shellOf = LabelShells(t);
   // The facets grouped by shell (a counting sort on the roots): shell k is
   // order[shellBegin[k], shellBegin[k + 1]), its root roots[k].
   std::vector<int32_t> roots, rank(facets, -1);

@@ -27,12 +27,18 @@ struct InputShells
   std::vector<uint8_t> KeptFacet; // per facet of the topology
   int64_t Dropped = 0;            // shells bounding nothing, left out
   int64_t SnapCrossings = 0;      // facet pairs crossing on the grid only, not before the snap
+  /** Per input, 1 where shells of it cross each other (none crosses itself): the kernel then
+   * takes each of its shells as an input of its own, their windings added (csgShellSplit). */
+  std::vector<uint8_t> CrossingShells;
+  std::vector<int32_t> ShellOf;  // with crossing shells: per facet, the lowest facet of its shell
+  std::vector<int8_t> ShellSign; // ... and per shell (at that facet) the sign of its volume
 };
 
 /**
- * Finds the first pair of facets of one input whose interiors cross (along a segment) and
- * the shells that bound nothing. Facets sharing an edge, and facets that only touch, are no
- * crossing. A pair that crosses on the grid but not on the input's own coordinates
+ * Finds the first pair of facets of one shell of an input whose interiors cross (along a
+ * segment), the inputs whose shells cross each other, and the shells that bound nothing. Facets
+ * sharing an edge, and facets that only touch, are no crossing. A pair that crosses on the grid but
+ * not on the input's own coordinates
  * (`inputs`, the meshes the topology was built from) is the snap's doing, not the input's:
  * two of its sheets within a grid step of each other. It is counted, not refused; the
  * winding may then be off by one within that step of them. Inputs flagged in `unsearched`

@@ -7,6 +7,7 @@
 #include "csgKdExploration.h"
 #include "csgProgress.h"
 #include "csgResultCheck.h"
+#include "csgShellSplit.h"
 #include "csgTopologyPass.h"
 
 #include <tbb/parallel_for.h>
@@ -219,7 +220,36 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   {
     return;
   }
-  const InputShells shells = ClassifyShells(topology, inputs, options.RoundedResults);
+  InputShells shells = ClassifyShells(topology, inputs, options.RoundedResults);
+  // Inputs whose shells cross each other: each shell an input of its own, the function over
+  // them the positive rule on their windings' sum.
+  ShellSplit split;
+  const BooleanFunction* function = &f;
+  if (shells.Error.empty() &&
+    std::find(shells.CrossingShells.begin(), shells.CrossingShells.end(), 1) !=
+      shells.CrossingShells.end())
+  {
+    split = SplitCrossingShells(topology, shells, f, options.RoundedResults);
+    if (split.Inputs.empty())
+    {
+      result.ErrorMessage = "an input whose shells cross bounds nothing (shells of no volume)";
+      return;
+    }
+    topology = Topology();
+    result.ErrorMessage = BuildTopology(split.Inputs, topology);
+    if (!result.ErrorMessage.empty())
+    {
+      return;
+    }
+    for (int32_t facet = 0; facet < topology.GetNumberOfFacets(); ++facet)
+    {
+      int64_t& cell = topology.FacetInputCell[facet];
+      cell = split.Cells[topology.FacetMesh[facet]][cell];
+    }
+    shells = ClassifyShells(topology, split.Inputs, split.Rounded);
+    function = split.Function.get();
+    stats.SplitShells = static_cast<int64_t>(split.Inputs.size() - inputs.size());
+  }
   result.ErrorMessage = shells.Error;
   if (!result.ErrorMessage.empty())
   {
@@ -251,7 +281,7 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   KdExplorationOptions kd;
   kd.LeafSize = std::max(1, options.LeafSize);
   kd.ParallelThreshold = std::max(2, options.ParallelThreshold);
-  std::vector<ExplorationBuffers> buffers = ExploreKd(topology, f, kd, processed, abort);
+  std::vector<ExplorationBuffers> buffers = ExploreKd(topology, *function, kd, processed, abort);
   std::vector<OutputVertex> vertices;
   LoopletGroups looplets;
   int64_t duplicates = 0;
@@ -334,10 +364,15 @@ void Compute(const std::vector<Mesh>& inputs, const BooleanFunction& f,
   result.Flipped = std::move(output.Flipped);
   result.InputIndex.reserve(output.Facet.size());
   result.InputCellId.reserve(output.Facet.size());
-  for (int32_t facet : output.Facet)
+  for (size_t k = 0; k < output.Facet.size(); ++k)
   {
-    result.InputIndex.push_back(topology.FacetMesh[facet]);
-    result.InputCellId.push_back(topology.FacetInputCell[facet]);
+    const int m = topology.FacetMesh[output.Facet[k]];
+    result.InputIndex.push_back(split.Original.empty() ? m : split.Original[m]);
+    result.InputCellId.push_back(topology.FacetInputCell[output.Facet[k]]);
+    if (!split.Flipped.empty())
+    {
+      result.Flipped[k] ^= split.Flipped[m]; // as the original facet was oriented
+    }
   }
   if (cancelled || opposite > 0)
   {

@@ -51,6 +51,7 @@ struct NaryBooleanStatistics
   int64_t InvertedFacets = 0;  // triangles rounding turned over, kept so the surface is closed
   int64_t DroppedShells = 0;   // input shells bounding nothing (positive rule)
   int64_t SnapCrossings = 0;   // facet pairs of one input the snap made cross (csgInputShells)
+  int64_t SplitShells = 0;     // inputs added: shells of inputs whose shells cross (csgShellSplit)
   int64_t PredicatesFiltered = 0; // side tests the floating-point filter decided
   int64_t PredicatesExact = 0;    // ... and those it could not, decided in integers
   int Threads = 1;

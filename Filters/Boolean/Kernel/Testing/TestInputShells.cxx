@@ -150,7 +150,6 @@ void TestNestedShells()
   ExpectVolume("solid in a cavity", { Together({ Box(0, 6), Box(1, 5, true), Box(2, 4) }) }, "0",
     216 - 64 + 8, 0);
   ExpectRefused("inside out", { Box(0, 1, true) }, "bounds nothing");
-  ExpectRefused("boxes crossing", { Together({ Box(0, 2), Box(1, 3) }) }, "crosses itself");
 }
 
 void TestSelfCrossingsAgainstCGAL()
@@ -174,7 +173,7 @@ void TestSelfCrossingsAgainstCGAL()
 
 /** A box in triangles with one corner pushed through the opposite face: its facets cross
  * those of the face, some sharing a corner with them. */
-void TestPushedCorner()
+csg::Mesh PushedCorner()
 {
   const double lo[3] = { 0, 0, 0 }, hi[3] = { 1, 1, 1 };
   const csg::Mesh box = csg::MakeBox(lo, hi);
@@ -193,6 +192,12 @@ void TestPushedCorner()
       m.Points[3 * i + 2] = -0.5;
     }
   }
+  return m;
+}
+
+void TestPushedCorner()
+{
+  const csg::Mesh m = PushedCorner();
   CSG_CHECK(SelfIntersects(m), "the pushed-in box does not cross itself for CGAL");
   ExpectRefused("pushed corner", { m }, "crosses itself");
 }
@@ -282,9 +287,55 @@ void TestResultReadBack()
 }
 }
 
+csg::Mesh Slab(double lo, double hi, double zLo, double zHi)
+{
+  const double min[3] = { lo, lo, zLo }, max[3] = { hi, hi, zHi };
+  return csg::MakeBox(min, max);
+}
+
+/** Shells of one input that cross each other (a model exported as overlapping bodies): each
+ * an input of its own, the input's winding their sum, positive inside. */
+void TestCrossingShells()
+{
+  // A = [0, 2]^3 and B = [1, 3]^3 in one input: A | B, 15. C, a slab z in [1.5, 2.5] over
+  // [0, 3]^2 (9), meets A in 2, B in 4, both in 0.5: (A | B) & C = 5.5.
+  const csg::Mesh crossing = Together({ Box(0, 2), Box(1, 3) }), slab = Slab(0, 3, 1.5, 2.5);
+  ExpectVolume("crossing boxes", { crossing }, "0", 15, 0);
+  ExpectVolume("crossing boxes & slab", { crossing, slab }, "0 & 1", 5.5, 0);
+  ExpectVolume("crossing boxes - slab", { crossing, slab }, "0 - 1", 9.5, 0);
+  ExpectVolume("crossing boxes | slab", { crossing, slab }, "0 | 1", 18.5, 0);
+  ExpectVolume("slab - crossing boxes", { slab, crossing }, "0 - 1", 3.5, 0);
+  // An inside-out box through the outer box's face: winding 0 where they overlap, -1 outside
+  // the outer one: the outer box less the overlap, 64 - 1.
+  csg::Mesh pocket = Slab(1, 2, 1, 2);
+  for (int64_t i = 0; i < pocket.GetNumberOfPoints(); ++i)
+  {
+    pocket.Points[3 * i] += pocket.Points[3 * i] + 1; // x in [3, 5]
+  }
+  for (int64_t f = 0; f < pocket.GetNumberOfFacets(); ++f)
+  {
+    std::reverse(pocket.FacetVertices.begin() + pocket.FacetOffsets[f],
+      pocket.FacetVertices.begin() + pocket.FacetOffsets[f + 1]);
+  }
+  const csg::Mesh through = Together({ Box(0, 4), pocket });
+  ExpectVolume("inside-out box through a face", { through }, "0", 63, 0);
+  const csg::NaryBooleanResult r = Run({ crossing, slab }, "0 | 1");
+  bool provenance = r.Ok && r.Statistics.SplitShells == 1;
+  for (size_t k = 0; provenance && k < r.InputIndex.size(); ++k)
+  {
+    provenance = r.InputIndex[k] >= 0 && r.InputIndex[k] < 2 && r.InputCellId[k] >= 0 &&
+      r.InputCellId[k] < (r.InputIndex[k] == 0 ? 12 : 6);
+  }
+  CSG_CHECK(provenance, "crossing boxes | slab: one shell split off, output cells of the inputs");
+  // Shells crossing each other, one of them crossing itself too: refused.
+  ExpectRefused("crossing shells, one crossing itself",
+    { Together({ PushedCorner(), Box(0.25, 0.75) }) }, "crosses itself");
+}
+
 int main()
 {
   TestNestedShells();
+  TestCrossingShells();
   TestSelfCrossingsAgainstCGAL();
   TestPushedCorner();
   TestSnapCrossings();
