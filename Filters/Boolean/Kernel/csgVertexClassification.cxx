@@ -59,6 +59,7 @@ struct Classifier
   const KdCell& Cell;
   ExplorationBuffers& Out;
   IndicatorVector Indicator;
+  TernaryVector Partial; // the indicator as LocalIndicator learns it
   // Scratch kept per thread from one leaf to the next.
   std::vector<int>& Undecided;
 
@@ -91,16 +92,72 @@ struct Classifier
   /** The vertex being considered, exactly. */
   const ImplicitPoint* Exact = nullptr;
 
-  /** Sets the bits of the undecided inputs other than the vertex's own `inputs`. */
-  void LocalIndicator(const Vec3& x, const int* inputs, int count)
+  /**
+   * Sets the bits of the undecided inputs other than the vertex's own `inputs`, one winding
+   * number at a time; false as soon as those known settle that f does not change along one of
+   * the own inputs (the vertex is not kept whatever the others are: an intersection outside
+   * one input), which spares the remaining winding numbers.
+   */
+  bool LocalIndicator(const Vec3& x, const int* inputs, int count)
   {
+    TernaryVector& partial = this->Partial;
+    partial.Known = this->Cell.Indicator.Known;
+    partial.Value = this->Cell.Indicator.Value;
     for (const int m : this->Undecided)
     {
-      if (std::find(inputs, inputs + count, m) == inputs + count)
+      if (std::find(inputs, inputs + count, m) != inputs + count)
       {
-        this->Indicator.Set(m, this->T.Winding.Inside(this->T, m, *this->Exact, x));
+        continue;
+      }
+      if (!this->MayChangeAlongEach(inputs, count))
+      {
+        return false;
+      }
+      const bool inside = this->T.Winding.Inside(this->T, m, *this->Exact, x);
+      this->Indicator.Set(m, inside);
+      partial.Known.Set(m, true);
+      partial.Value.Set(m, inside);
+    }
+    return true;
+  }
+
+  /** Whether, with Partial's bits, f may still change along each of the own inputs. */
+  bool MayChangeAlongEach(const int* inputs, int count)
+  {
+    TernaryVector& partial = this->Partial;
+    for (int k = 0; k < count; ++k)
+    {
+      partial.Known.Set(inputs[k], true);
+    }
+    bool may = true;
+    for (int k = 0; k < count && may; ++k)
+    {
+      may = false;
+      for (int code = 0; code < (1 << count) && !may; ++code)
+      {
+        if ((code >> k) & 1)
+        {
+          continue;
+        }
+        Ternary values[2];
+        for (int side = 0; side < 2; ++side)
+        {
+          const int bits = code | (side << k);
+          for (int j = 0; j < count; ++j)
+          {
+            partial.Value.Set(inputs[j], (bits >> j) & 1);
+          }
+          values[side] = this->F.EvaluateTernary(partial);
+        }
+        may = values[0] == Ternary::Undecided || values[1] == Ternary::Undecided ||
+          values[0] != values[1];
       }
     }
+    for (int k = 0; k < count; ++k)
+    {
+      partial.Known.Set(inputs[k], false);
+    }
+    return may;
   }
 
   /** f over the bits of own `inputs`, the others as Indicator has them (LocalFunction's table). */
@@ -138,7 +195,10 @@ struct Classifier
    */
   void Consider(const OutputVertex& v, const int* inputs, int count)
   {
-    this->LocalIndicator(v.Position, inputs, count);
+    if (!this->LocalIndicator(v.Position, inputs, count))
+    {
+      return;
+    }
     const uint8_t values = this->Table(inputs, count);
     for (int k = 0; k < count; ++k)
     {

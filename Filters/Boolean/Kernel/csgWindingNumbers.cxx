@@ -10,6 +10,41 @@
 
 namespace csg
 {
+namespace
+{
+/**
+ * Whether facet f's vertical projection may meet the rectangle [x0, x0 + w] x [y0, y0 + h]:
+ * false only where one of its edges has the whole rectangle strictly outside. A long thin
+ * facet's bounds span many bins it does not cross (a silhouette cone's sides): left out of
+ * those, it costs their queries nothing. The convex facet's corners are grid points, exact in
+ * doubles; the edge functions are off by a few roundings of their terms at most.
+ */
+bool MayCover(const Topology& t, int32_t f, double x0, double y0, double w, double h)
+{
+  const double up = t.IntPlanes[f].n[2] > 0 ? 1 : -1; // counter-clockwise seen from above
+  const double corners[4][2] = { { x0, y0 }, { x0 + w, y0 }, { x0, y0 + h }, { x0 + w, y0 + h } };
+  for (int32_t s = t.Begin(f); s < t.End(f); ++s)
+  {
+    const GridPoint &a = t.GridPoints[t.FacetPoints[s]], &b = t.GridPoints[t.SlotEnd(f, s)];
+    const double ax = static_cast<double>(a.x[0]), ay = static_cast<double>(a.x[1]);
+    const double tx = static_cast<double>(b.x[0] - a.x[0]),
+                 ty = static_cast<double>(b.x[1] - a.x[1]);
+    bool outside = true;
+    for (int c = 0; c < 4 && outside; ++c)
+    {
+      const double u = tx * (corners[c][1] - ay), v = ty * (corners[c][0] - ax);
+      const double bound = (std::fabs(u) + std::fabs(v) + std::fabs(tx) + std::fabs(ty)) * 0x1p-48;
+      outside = up * (u - v) < -bound; // right of the edge: outside the facet
+    }
+    if (outside)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
 void WindingNumbers::Build(const Topology& t)
 {
   this->PerMesh.assign(t.NumberOfMeshes, Bins());
@@ -40,11 +75,18 @@ void WindingNumbers::Build(const Topology& t)
           range[i][e] = std::min(side - 1, std::max(0, static_cast<int>(at)));
         }
       }
+      // A facet over a few bins goes in all of them: testing would cost more than it saves.
+      const bool few = (range[0][1] - range[0][0] + 1) * (range[1][1] - range[1][0] + 1) <= 9;
       for (int y = range[1][0]; y <= range[1][1]; ++y)
       {
         for (int x = range[0][0]; x <= range[0][1]; ++x)
         {
-          visit(y * side + x);
+          if (few ||
+            MayCover(t, f, bins.Origin[0] + x * bins.Size[0] - 1,
+              bins.Origin[1] + y * bins.Size[1] - 1, bins.Size[0] + 2, bins.Size[1] + 2))
+          {
+            visit(y * side + x);
+          }
         }
       }
     };
