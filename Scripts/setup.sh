@@ -8,6 +8,8 @@ packages=(
   libtbb-dev libglu1-mesa-dev
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
   libpolyclipping-dev                  # Clipper: OpenSCAD's 2D shapes, as OpenSCAD does them
+  libharfbuzz-dev libfreetype-dev libfontconfig-dev  # text(), with the libraries OpenSCAD uses
+  fonts-liberation2                    # and its default font, Liberation Sans
   nlohmann-json3-dev
   libopencv-dev
   libopenvdb-dev libboost-iostreams-dev  # Debian's FindOpenVDB.cmake also asks for Boost.Iostreams

@@ -196,7 +196,7 @@ bool ConvexPieces(const Mesh& surface, std::vector<std::vector<double>>& pieces,
 
 std::shared_ptr<const MeshLeaf> Minkowski(const Scene& scene,
   const std::vector<OpenSCADFacets>& facets, const std::vector<int32_t>& children,
-  std::string& error)
+  const double placement[3], std::string& error)
 {
   std::vector<std::vector<double>> sum; // convex pieces of the sum so far, by their corners
   for (size_t k = 0; k < children.size(); ++k)
@@ -246,7 +246,7 @@ std::shared_ptr<const MeshLeaf> Minkowski(const Scene& scene,
           {
             for (int c = 0; c < 3; ++c)
             {
-              sums.push_back(a[i + c] + b[j + c]);
+              sums.push_back(a[i + c] + (b[j + c] - placement[c]));
             }
           }
         }

@@ -24,11 +24,13 @@ namespace openscad
  * their points' sums, and the pieces of the sum are united by the n-ary boolean. Folded child
  * by child; a child that meshes empty is left out, as in OpenSCAD. Null with `error` naming the
  * child when one cannot be split (not a 2-manifold); null without an error when the sum spans no
- * volume.
+ * volume. The children are placed under a transform whose translation (`placement`) each of
+ * them carries, so the sum carries it once per child: it is taken back from every child after
+ * the first.
  */
 std::shared_ptr<const MeshLeaf> Minkowski(const Scene& scene,
   const std::vector<OpenSCADFacets>& facets, const std::vector<int32_t>& children,
-  std::string& error);
+  const double placement[3], std::string& error);
 
 /**
  * The convex pieces of the solid a closed, consistently oriented mesh bounds (CGAL's

@@ -17,9 +17,10 @@ Module Classify(const Token& name)
     { "cube", Module::Cube }, { "cylinder", Module::Cylinder },
     { "polyhedron", Module::Polyhedron }, { "import", Module::Import }, { "hull", Module::Hull },
     { "minkowski", Module::Minkowski }, { "square", Module::Square }, { "circle", Module::Circle },
-    { "polygon", Module::Polygon }, { "linear_extrude", Module::LinearExtrude },
-    { "rotate_extrude", Module::RotateExtrude }, { "offset", Module::Offset },
-    { "resize", Module::Resize }, { "projection", Module::Projection } };
+    { "polygon", Module::Polygon }, { "text", Module::Text },
+    { "linear_extrude", Module::LinearExtrude }, { "rotate_extrude", Module::RotateExtrude },
+    { "offset", Module::Offset }, { "resize", Module::Resize },
+    { "projection", Module::Projection } };
   for (const auto& [text, module] : known)
   {
     if (name.Text == text)
@@ -34,7 +35,7 @@ Module Classify(const Token& name)
   std::string hint =
     " (supported: union, difference, intersection, group, render, multmatrix, "
     "color, hull, minkowski, sphere, cube, cylinder, polyhedron, import, square, circle, polygon, "
-    "offset, linear_extrude, rotate_extrude, resize, projection)";
+    "text, offset, linear_extrude, rotate_extrude, resize, projection)";
   for (const char* s : source)
   {
     if (name.Text == s)

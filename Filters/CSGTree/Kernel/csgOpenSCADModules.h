@@ -28,6 +28,7 @@ enum class Module : uint8_t
   Square,
   Circle,
   Polygon,
+  Text,
   LinearExtrude,
   RotateExtrude,
   Offset,

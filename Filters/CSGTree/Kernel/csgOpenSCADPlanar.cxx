@@ -259,7 +259,7 @@ Planar ConvexHull2(const std::vector<const Planar*>& children)
   return shape;
 }
 
-Planar MinkowskiSum2(const std::vector<const Planar*>& children)
+Planar MinkowskiSum2(const std::vector<const Planar*>& children, const double placement[2])
 {
   if (children.empty())
   {
@@ -270,7 +270,8 @@ Planar MinkowskiSum2(const std::vector<const Planar*>& children)
   ClipperLib::Paths sum = ToClipper(*children[0], scale);
   for (size_t i = 1; i < children.size(); ++i)
   {
-    const ClipperLib::Paths next = ToClipper(*children[i], scale);
+    const double back[12] = { 1, 0, 0, -placement[0], 0, 1, 0, -placement[1], 0, 0, 1, 0 };
+    const ClipperLib::Paths next = ToClipper(Transformed(*children[i], back), scale);
     ClipperLib::Paths terms;
     for (const auto& b : next)
     {

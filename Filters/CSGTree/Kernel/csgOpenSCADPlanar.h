@@ -50,8 +50,11 @@ Planar ConvexHull2(const std::vector<const Planar*>& children);
  * minkowski() of 2D children as OpenSCAD's applyMinkowski computes it: every outline of the sum
  * so far convolved with every outline of the next child (Clipper's MinkowskiSum), the insides
  * filled with copies of each moved to a corner of every outer outline of the other, all united.
+ * The children are placed under a transform whose translation (`placement`: x, y) each of them
+ * carries, so the sum carries it once per child: it is taken back from every child after the
+ * first.
  */
-Planar MinkowskiSum2(const std::vector<const Planar*>& children);
+Planar MinkowskiSum2(const std::vector<const Planar*>& children, const double placement[2]);
 
 /** The union of polygons in the plane (facets projected onto z = 0), each counted
  * counter-clockwise whichever way it runs, its turn decided exactly; polygons seen edge-on

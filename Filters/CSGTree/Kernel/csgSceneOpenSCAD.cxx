@@ -10,6 +10,7 @@
 #include "csgOpenSCADResize.h"
 #include "csgOpenSCADSolids.h"
 #include "csgOpenSCADSyntax.h"
+#include "csgOpenSCADText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -166,7 +167,7 @@ private:
 
     if (module == Module::Sphere || module == Module::Cube || module == Module::Cylinder ||
       module == Module::Polyhedron || module == Module::Import || module == Module::Square ||
-      module == Module::Circle || module == Module::Polygon)
+      module == Module::Circle || module == Module::Polygon || module == Module::Text)
     {
       this->Lex.Expect(
         ';', ("after '" + name.Text + "(...)' (a primitive has no children)").c_str());
@@ -410,12 +411,14 @@ private:
     {
       return solids.empty() ? Empty : solids[0];
     }
+    const double* m = frame.Transform;
+    const double placement[3] = { m[3], m[7], m[11] }; // which every child carries
     if (planar)
     {
-      return this->AddShape(MinkowskiSum2(this->ShapesOf(solids)));
+      return this->AddShape(MinkowskiSum2(this->ShapesOf(solids), placement));
     }
     std::string error;
-    auto sum = openscad::Minkowski(this->Out, this->Facets, solids, error);
+    auto sum = openscad::Minkowski(this->Out, this->Facets, solids, placement, error);
     if (!error.empty())
     {
       Fail(frame.Line, frame.Column, "minkowski: " + error);
@@ -462,6 +465,10 @@ private:
       return this->AddShape(module == Module::Square ? Square(args, m)
           : module == Module::Circle                 ? Circle(args, facets, m)
                                                      : Polygon(args, m));
+    }
+    if (module == Module::Text)
+    {
+      return this->AddShape(Text(args, facets, m, context.Line, context.Column));
     }
     if (module == Module::Import)
     {

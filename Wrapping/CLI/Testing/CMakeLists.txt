@@ -153,7 +153,7 @@ file(WRITE "${vtkcsg_cli_work}/tiny.csg"
   "difference() {\n  cube(size = [1, 1, 1], center = false);\n"
   "  multmatrix([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [0, 0, 0, 1]]) sphere(r = 0.6);\n}\n")
 file(WRITE "${vtkcsg_cli_work}/broken.csg.json" "{\"format\": \"vtkcsg-scene\", \"version\": 1, \"primitives\": [")
-file(WRITE "${vtkcsg_cli_work}/text.csg" "linear_extrude(height = 1) text(text = \"A\");\n")
+file(WRITE "${vtkcsg_cli_work}/surface.csg" "surface(file = \"heights.dat\");\n")
 
 vtkcsg_add_cli_test(OptimizeHelp ARGS optimize --help)
 vtkcsg_add_cli_test(RenderHelp ARGS render --help)
@@ -189,7 +189,7 @@ vtkcsg_add_cli_test(RenderNotPNG ARGS render tiny.csg.json -o bad.jpg FAIL ".png
 vtkcsg_add_cli_test(RenderMissingScene ARGS render missing.csg.json -o bad.png FAIL "missing.csg.json")
 vtkcsg_add_cli_test(RenderBrokenScene ARGS render broken.csg.json -o bad.png FAIL "broken.csg.json")
 vtkcsg_add_cli_test(RenderUnsupportedOpenSCAD
-  ARGS render text.csg -o bad.png FAIL "unsupported construct 'text'")
+  ARGS render surface.csg -o bad.png FAIL "unsupported construct 'surface'")
 vtkcsg_add_cli_test(RenderUnknownSceneType ARGS render tiny.off -o bad.png FAIL "unknown scene extension")
 
 vtkcsg_add_cli_test(SceneHelp ARGS scene --help)
@@ -271,7 +271,8 @@ vtkcsg_add_cli_test(MeshNoOutput ARGS mesh tiny.csg.json FAIL "-o OUT.stl")
 vtkcsg_add_cli_test(MeshBadOutput ARGS mesh tiny.csg.json -o tiny.png FAIL "unknown mesh extension")
 vtkcsg_add_cli_test(MeshBadGrouping
   ARGS mesh tiny.csg.json -o bad.stl --grouping -1 FAIL "--grouping needs an integer")
-vtkcsg_add_cli_test(MeshUnsupportedOpenSCAD ARGS mesh text.csg -o bad.stl FAIL "unsupported construct 'text'")
+vtkcsg_add_cli_test(MeshUnsupportedOpenSCAD
+  ARGS mesh surface.csg -o bad.stl FAIL "unsupported construct 'surface'")
 
 # Visual hulls: a dataset written by `vtkcsg views`, and the committed ones in Data/.
 set(visual_hull_keys cones cone_facets time_s stages output_triangles output_points volume errors)
@@ -368,6 +369,26 @@ vtkcsg_add_openscad_model_test(OpenSCADExample024
   openscad-csg/examples/example024-expected.csg 203201.31 203241.96)
 vtkcsg_add_openscad_model_test(OpenSCADModuleRecursion
   openscad-csg/tests/module-recursion-expected.csg 0.2253178 0.2253628)
+# text() in OpenSCAD's default font (Liberation Sans, which Scripts/setup.sh installs): a sign's
+# engraved words and the logo's, through fontconfig, HarfBuzz and FreeType as OpenSCAD lays them
+# out. OpenSCAD 2021's volumes (float32 STL; 2.4 s and 106 s here), 1e-5 around them.
+vtkcsg_add_openscad_model_test(OpenSCADSignText
+  openscad-csg/examples/sign-expected.csg 27653.032 27653.585)
+vtkcsg_add_openscad_model_test(OpenSCADLogoAndText
+  openscad-csg/examples/logo_and_text-expected.csg 267246.90 267252.25)
+# The modular Micro 8088 case: text, hulls, and minkowski() of boxes and cylinders under
+# turns and shifts (slots cut through boards: the sum carries its placement once, not once per
+# child, which left 13495 mm3 of slots uncut). OpenSCAD 2021's volume (615 s here), 1e-5 around.
+vtkcsg_add_openscad_model_test(OpenSCADMicro8088Modular
+  freecad-openscad-workbench/Micro_8088_Case/Micro_8088_Case_Modular.csg 1056920.5 1056941.6)
+# Without any font, text() is one error naming the node, and nothing is written.
+file(WRITE "${vtkcsg_cli_work}/no-fonts.conf"
+  "<?xml version=\"1.0\"?>\n<fontconfig><cachedir>${vtkcsg_cli_work}/no-fonts-cache</cachedir></fontconfig>\n")
+file(WRITE "${vtkcsg_cli_work}/text.csg" "linear_extrude(height = 1) text(text = \"A\");\n")
+vtkcsg_add_cli_test(TextWithoutFonts ARGS mesh text.csg -o text.ply
+  FAIL "line 1, column 28: text: no font found" FILES text.ply)
+set_tests_properties(CLI.TextWithoutFonts PROPERTIES
+  ENVIRONMENT "FONTCONFIG_FILE=${vtkcsg_cli_work}/no-fonts.conf")
 vtkcsg_add_cli_test(VisualHullNoDepths
   ARGS visualhull --images views-knot --cameras views-knot/cameras.json -o bad.stl FAIL "--near")
 vtkcsg_add_cli_test(VisualHullMissingCameras

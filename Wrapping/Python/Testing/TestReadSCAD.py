@@ -1,5 +1,6 @@
 """OpenSCAD programs through vtkCSGTreeReader: a .scad is evaluated by the installed openscad
-into its CSG tree, which meshes to the volume of OpenSCAD's own STL (float32: 1e-4); a syntax
+into its CSG tree, which meshes to the volume and bounds of OpenSCAD's own STL (float32: 1e-4
+relative in volume) -- text() among them; a syntax
 error, an unsupported construct and a missing openscad are one clear error each and an empty
 tree. Skips (exit 125) without openscad.
     python3 TestReadSCAD.py [shared-data folder]"""
@@ -31,8 +32,22 @@ Path("twisted.scad").write_text(
     "  difference() { square(10); translate([5, 4]) circle(r = 2, $fn = 12); }\n"
     "translate([40, 0, 0]) rotate_extrude(angle = 250, $fn = 30) translate([5, 0]) circle(r = 2);\n")
 Path("syntax.scad").write_text("cube(2\n")
-Path("text.scad").write_text("linear_extrude(1) text(\"A\");\n")
-models = [Path("drilled.scad"), Path("twisted.scad")]
+Path("surface.scad").write_text("surface(file = \"heights.dat\");\n")
+# text() laid out as OpenSCAD does: kerned pairs, UTF-8, alignments, spacing, curve pieces from
+# $fn, a named bold serif font, a vertical run, and text cut by a box it overhangs (so that the
+# glyphs' places decide the volume, not only their areas).
+texts = {
+    "kerning.scad": 'linear_extrude(2) text("AVWAY Typo", size = 12);',
+    "aligned.scad": 'linear_extrude(1) text("Grüße & 30%", size = 7, halign = "center", '
+                    'valign = "center", spacing = 1.3, $fn = 40);',
+    "vertical.scad": 'linear_extrude(1) text("ab", font = "DejaVu Serif:style=Bold", '
+                     'direction = "ttb", halign = "right", valign = "top");',
+    "engraved.scad": 'difference() { cube([40, 14, 3]);\n'
+                     '  translate([2, 2, 2]) linear_extrude(2) text("Engraved", size = 9); }',
+}
+for name, source in texts.items():
+    Path(name).write_text(source + "\n")
+models = [Path("drilled.scad"), Path("twisted.scad")] + [Path(name) for name in texts]
 # CSG.scad, and example016.scad, which imports example016.stl from its own folder, not from the
 # working directory.
 for shared in ("Basics/CSG.scad", "Old/example016.scad"):
@@ -77,10 +92,16 @@ for model in models:
     print(f"{model.name}: vtkcsg {ours:.8f}, openscad {theirs:.8f}")
     if errors or not abs(ours - theirs) < 1e-4 * theirs:
         failures.append(f"{model.name}: volume {ours} against OpenSCAD's {theirs} {errors}")
+    # The same place: bounds within 1e-5 of the largest coordinate (float32, and curves cut
+    # into pieces at places that OpenSCAD's float arithmetic moves slightly).
+    ours_box, theirs_box = mesher.GetOutput().GetBounds(), stl_reader.GetOutput().GetBounds()
+    reach = max(abs(b) for b in theirs_box)
+    if any(abs(a - b) > 1e-5 * reach for a, b in zip(ours_box, theirs_box)):
+        failures.append(f"{model.name}: bounds {ours_box} against OpenSCAD's {theirs_box}")
 
 for name, executable, expected in (
         ("syntax.scad", "openscad", "Parser error"),
-        ("text.scad", "openscad", "unsupported construct 'text'"),
+        ("surface.scad", "openscad", "unsupported construct 'surface'"),
         ("drilled.scad", "no-such-openscad", "'no-such-openscad' not found")):
     reader = vtkCSGTreeReader()
     reader.SetFileName(name)

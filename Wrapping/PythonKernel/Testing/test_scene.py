@@ -2,6 +2,7 @@
 boxes exact, closed), the optimizer keeping the solid, point membership against the boxes'
 own inequalities, and the errors of bad files."""
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -116,8 +117,18 @@ def test_scad_through_openscad(tmp_path):
     (tmp_path / "extrude.scad").write_text("linear_extrude(2) difference() { square(2); square(1); }\n")
     V, F = vtkcsg.read_scene(tmp_path / "extrude.scad").mesh()
     assert closed(F) and abs(volume(V, F) - 6) < 1e-12
-    (tmp_path / "text.scad").write_text("linear_extrude(1) text(\"A\");\n")
-    with pytest.raises(ValueError, match="text.scad: .*unsupported construct 'text'"):
-        vtkcsg.read_scene(tmp_path / "text.scad")
+    # text(), against OpenSCAD's own mesh of it (ASCII STL, float32: 1e-4).
+    (tmp_path / "text.scad").write_text("linear_extrude(1) text(\"Ag\", size = 5);\n")
+    V, F = vtkcsg.read_scene(tmp_path / "text.scad").mesh()
+    subprocess.run([openscad, "-o", str(tmp_path / "text.stl"), str(tmp_path / "text.scad")],
+                   check=True, capture_output=True)
+    corners = [[float(x) for x in line.split()[1:]]
+               for line in (tmp_path / "text.stl").read_text().splitlines()
+               if line.strip().startswith("vertex")]
+    theirs = volume(np.array(corners), np.arange(len(corners)).reshape(-1, 3))
+    assert closed(F) and abs(volume(V, F) - theirs) < 1e-4 * theirs
+    (tmp_path / "surface.scad").write_text("surface(file = \"heights.dat\");\n")
+    with pytest.raises(ValueError, match="surface.scad: .*unsupported construct 'surface'"):
+        vtkcsg.read_scene(tmp_path / "surface.scad")
     with pytest.raises(ValueError, match="'no-such-openscad' not found"):
         vtkcsg.read_scene(model, openscad="no-such-openscad")

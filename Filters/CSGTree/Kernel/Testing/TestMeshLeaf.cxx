@@ -199,6 +199,13 @@ int main()
     "minkowski of boxes", "minkowski() { cube(2); cube([1, 2, 3]); }", 3 * 4 * 5);
   csgtest::CheckOpenSCADVolume("minkowski of a box and a sphere",
     "minkowski() { cube([2, 1, 1]); sphere(r = 1, $fn = 4); }", 9 + 6 * std::sqrt(2.0));
+  // Under a turn and a shift: the sum of three unit cubes, [0, 3]^3, turned a quarter about z
+  // and moved by (2, 2, 2) once (each child carries the move), against cube(3): [0, 2] x [2, 3]
+  // x [2, 3]. Empty when the move is added once per child.
+  csgtest::CheckOpenSCADVolume("minkowski placed",
+    "intersection() { cube(3); multmatrix([[0, -1, 0, 2], [1, 0, 0, 2], [0, 0, 1, 2], "
+    "[0, 0, 0, 1]]) minkowski() { cube(1); cube(1); cube(1); } }",
+    2);
   // Of non-convex solids, through their convex pieces: the notch at the origin stays a unit
   // cube, since every point of the notched cube has a coordinate of 1 at least; an L of two
   // boxes grows by a unit cube into an L of area 12, 2 high; a cavity shrinks by the other

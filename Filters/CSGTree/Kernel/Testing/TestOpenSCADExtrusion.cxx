@@ -231,5 +231,10 @@ int main()
     100 + 40 + 2 - 2 * 2);
   csgtest::CheckOpenSCADVolume("2D minkowski of three",
     "linear_extrude(height = 2) minkowski() { square(1); square(1); square(1); }", 18);
+  // Placed, as the 3D one: [0, 3]^2 turned a quarter and moved by (2, 2) once, in square(3).
+  csgtest::CheckOpenSCADVolume("2D minkowski placed",
+    "linear_extrude(height = 1) intersection() { square(3); multmatrix([[0, -1, 0, 2], "
+    "[1, 0, 0, 2], [0, 0, 1, 0], [0, 0, 0, 1]]) minkowski() { square(1); square(1); square(1); } }",
+    2);
   return csgtest::Finish("TestOpenSCADExtrusion");
 }

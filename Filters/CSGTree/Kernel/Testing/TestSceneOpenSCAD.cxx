@@ -287,7 +287,7 @@ void ExpectError(const std::string& text, int line, int column, const char* what
 void TestErrors()
 {
   // Each unsupported construct, inside a valid tree, named at its own line and column.
-  const char* unsupported[] = { "surface", "text", "translate", "module", "frobnicate" };
+  const char* unsupported[] = { "surface", "translate", "module", "frobnicate" };
   for (const char* name : unsupported)
   {
     ExpectError(
@@ -307,6 +307,8 @@ void TestErrors()
   ExpectError("/* never closed\ncube(1);", 1, 1, "unterminated comment");
   ExpectError("cube(1) @", 1, 9, "unexpected character '@'");
   ExpectError("sphere(r = [1]);", 1, 12, "'r' must be a number");
+  ExpectError("linear_extrude(height = 1) text(text = 5);", 1, 40, "'text' must be a string");
+  ExpectError("text(\"A\", halign = 1);", 1, 20, "'halign' must be a string");
   ExpectError("cube(size = [1, 2]);", 1, 13, "'size' must be a number or [x, y, z]");
   ExpectError("cube(1) { sphere(1); }", 1, 9, "a primitive has no children");
   ExpectError(
