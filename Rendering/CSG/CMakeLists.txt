@@ -8,7 +8,7 @@ set(classes
 # (vtk_encode_string comes with find_package(VTK)).
 set(shader_sources)
 set(shader_headers)
-foreach (shader IN ITEMS vtkCSGPrimitives vtkCSGProxyVS vtkCSGTraversalFS)
+foreach (shader IN ITEMS vtkCSGMeshLeaf vtkCSGPrimitives vtkCSGProxyVS vtkCSGTraversalFS)
   vtk_encode_string(
     INPUT         "glsl/${shader}.glsl"
     HEADER_OUTPUT shader_header

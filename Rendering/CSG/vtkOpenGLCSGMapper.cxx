@@ -29,6 +29,7 @@
 #include "csgTopLevelBVH.h"
 
 // Generated from glsl/ at build time (vtk_encode_string).
+#include "vtkCSGMeshLeaf.h"
 #include "vtkCSGPrimitives.h"
 #include "vtkCSGProxyVS.h"
 #include "vtkCSGTraversalFS.h"
@@ -176,8 +177,8 @@ struct vtkOpenGLCSGMapper::Internals
   int ProgramHeight = -1;
   bool ProgramSatellites = false;
   bool ProgramShadows = false;
-  bool ProgramTorus = false;
-  bool HasTorus = false; // of the uploaded layout
+  std::string ProgramPrimitives;
+  std::string PrimitiveDefines; // of the uploaded layout (csg::GpuPrimitiveDefines)
 
   // The proxy: a box, or a viewport quad when Box is false.
   vtkNew<vtkOpenGLBufferObject> Proxy;
@@ -420,17 +421,6 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
     {
       layout = csg::FlattenForGpu(tree->GetScene());
     }
-    if (layout.HasMesh)
-    {
-      if (impl.ReportedTreeTime != sourceTime)
-      {
-        impl.ReportedTreeTime = sourceTime;
-        vtkErrorMacro("The CSG tree has mesh leaves (polyhedron, import, hull, extrusions), "
-                      "which the GPU traversal does not trace yet: not drawn. Mesh it "
-                      "(vtkCSGTreeToPolyData, vtkcsg mesh) to see it.");
-      }
-      return nullptr;
-    }
     if (!impl.Nodes.Upload(context, layout.Nodes, VTK_INT, GL_RGBA32I) ||
       !impl.Bounds.Upload(context, layout.Bounds, VTK_FLOAT, GL_RGBA32F) ||
       !impl.Primitives.Upload(context, layout.Primitives, VTK_FLOAT, GL_RGBA32F))
@@ -444,7 +434,7 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
     impl.BVHRoot = layout.BVHRoot;
     impl.InstanceFirst = layout.InstanceFirst;
     impl.PrimitiveCount = layout.GlobalPrimitiveCount;
-    impl.HasTorus = layout.HasTorus;
+    impl.PrimitiveDefines = csg::GpuPrimitiveDefines(layout);
     const double* bounds = this->GetBounds();
     const std::vector<float> proxy = ProxyTriangles(bounds);
     if (!impl.Proxy->Upload(proxy, vtkOpenGLBufferObject::ArrayBuffer))
@@ -465,7 +455,7 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
   const int stackHeight = 8 * std::max(1, (height + 7) / 8);
   vtkOpenGLShaderCache* cache = context->GetShaderCache();
   if (!impl.Program || impl.ProgramHeight != stackHeight || impl.ProgramSatellites != satellites ||
-    impl.ProgramShadows != this->Shadows || impl.ProgramTorus != impl.HasTorus)
+    impl.ProgramShadows != this->Shadows || impl.ProgramPrimitives != impl.PrimitiveDefines)
   {
     const csg::GpuStackSizes sizes = csg::StackSizesForHeight(stackHeight);
     std::string fs = vtkCSGTraversalFS;
@@ -473,14 +463,14 @@ vtkShaderProgram* vtkOpenGLCSGMapper::Prepare(vtkRenderer* ren)
       "#define CSG_ACTION_STACK " + std::to_string(sizes.Actions) + "\n#define CSG_HIT_STACK " +
         std::to_string(sizes.Hits) + "\n#define CSG_TIME_STACK " + std::to_string(sizes.Times) +
         (satellites ? "\n#define CSG_SATELLITES" : "") +
-        (this->Shadows ? "\n#define CSG_SHADOWS" : "") +
-        (impl.HasTorus ? "\n#define CSG_HAS_TORUS" : ""));
+        (this->Shadows ? "\n#define CSG_SHADOWS" : "") + impl.PrimitiveDefines);
     vtkShaderProgram::Substitute(fs, "//VTK::CSGPrimitives::Dec", vtkCSGPrimitives);
+    vtkShaderProgram::Substitute(fs, "//VTK::CSGMeshLeaf::Dec", vtkCSGMeshLeaf);
     impl.Program = cache->ReadyShaderProgram(vtkCSGProxyVS, fs.c_str(), "");
     impl.ProgramHeight = stackHeight;
     impl.ProgramSatellites = satellites;
     impl.ProgramShadows = this->Shadows;
-    impl.ProgramTorus = impl.HasTorus;
+    impl.ProgramPrimitives = impl.PrimitiveDefines;
   }
   if (!impl.Program || !impl.Program->GetCompiled())
   {

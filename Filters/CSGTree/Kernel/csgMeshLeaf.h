@@ -52,13 +52,17 @@ public:
   /** The first crossing with t > tMin; false when the line meets no triangle after tMin. */
   bool FirstCrossing(const Vec3& o, const Vec3& d, double tMin, Crossing& crossing) const;
 
-private:
+  /** A node of the triangles' BVH (the root first); a leaf's triangles are Triangles()'
+   * First to First + Count - 1. */
   struct BVHNode
   {
     csg::Box Bounds;
     int32_t First = 0; // inner node: its left child (the right one is First + 1)
     int32_t Count = 0; // triangles of a leaf; 0 for an inner node
   };
+  const std::vector<BVHNode>& BVH() const { return this->Nodes; }
+
+private:
   void BuildBVH();
   Vec3 Point(int32_t id) const
   {

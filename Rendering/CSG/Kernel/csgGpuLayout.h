@@ -6,6 +6,7 @@
 #include "csgTopLevelBVH.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace csg
@@ -28,6 +29,18 @@ namespace csg
  *                 6  colour RGBA
  *
  * Doubles become floats here: the GPU traces in single precision.
+ *
+ * Mesh leaves (MeshLeaf), each mesh once, after everything else in Nodes and after the
+ * primitive records in Primitives. A leaf of a mesh keeps the root of its BVH in place of
+ * its right child (-1 for other leaves):
+ *
+ *   Nodes       BVH node: (left child, 0, bounds, 0) inner, (triangles, count, bounds,
+ *               facets) leaf, children as Nodes indices, bounds and triangles as Primitives
+ *               texels, facets as the index of the leaf's first slot in the facet table
+ *           then the facet table: four triangles' facet ids per texel, triangle k of the
+ *               table at texel k / 4, component k % 4
+ *   Primitives  per BVH node its (lo, 0), (hi, 0); per triangle its corners (a, 0), (b, 0),
+ *               (c, 0) in object space, in the BVH's order
  *
  * Satellites (FlattenInstancesForGpu): the objects' trees one after the other in the three
  * buffers (node, child, parent and primitive ids shifted; each object root's parent is -1),
@@ -57,7 +70,7 @@ struct GpuLayout
   int64_t GlobalPrimitiveCount = 0; // the scene's, or over all instances
   /** Whether a primitive is a torus: the shader compiles its quartic in only then. */
   bool HasTorus = false;
-  /** Whether a primitive is a mesh leaf, which the shader does not trace yet. */
+  /** Whether a primitive is a mesh leaf: the shader compiles its BVH walk in only then. */
   bool HasMesh = false;
 
   // Satellites only; InstanceCount 0 otherwise.
@@ -77,6 +90,10 @@ GpuLayout FlattenForGpu(const Scene& scene);
 /** Flattens finalized objects and their instances under bvh (built over the instances). */
 GpuLayout FlattenInstancesForGpu(const std::vector<const Scene*>& objects,
   const std::vector<ObjectInstance>& instances, const TopLevelBVH& bvh);
+
+/** The shader's defines for the primitives of layout (CSG_HAS_TORUS, CSG_HAS_MESH), each on
+ * a line of its own after a newline. */
+std::string GpuPrimitiveDefines(const GpuLayout& layout);
 
 /** Stack sizes of the traversal for a tree of the given height (csgTraversal.h). */
 struct GpuStackSizes

@@ -26,7 +26,8 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 include("${CMAKE_CURRENT_SOURCE_DIR}/../../../Testing/CMake/vtkCSGTesting.cmake")
 
 set(glsl_dir "${CMAKE_CURRENT_SOURCE_DIR}/../glsl")
-set(glsl_files "${glsl_dir}/vtkCSGTraversalFS.glsl" "${glsl_dir}/vtkCSGPrimitives.glsl")
+set(glsl_files "${glsl_dir}/vtkCSGTraversalFS.glsl" "${glsl_dir}/vtkCSGPrimitives.glsl"
+  "${glsl_dir}/vtkCSGMeshLeaf.glsl")
 set(shader_header "${CMAKE_CURRENT_BINARY_DIR}/csgStandaloneShaders.h")
 string(REPLACE ";" "^^" glsl_inputs "${glsl_files}")
 add_custom_command(

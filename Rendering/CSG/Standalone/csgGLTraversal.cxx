@@ -48,9 +48,9 @@ std::string TraversalFragmentShader(const GpuLayout& layout)
   Replace(fs, "//VTK::CSGStack::Dec",
     "#define CSG_ACTION_STACK " + std::to_string(sizes.Actions) + "\n#define CSG_HIT_STACK " +
       std::to_string(sizes.Hits) + "\n#define CSG_TIME_STACK " + std::to_string(sizes.Times) +
-      (layout.InstanceCount > 0 ? "\n#define CSG_SATELLITES" : "") +
-      (layout.HasTorus ? "\n#define CSG_HAS_TORUS" : ""));
+      (layout.InstanceCount > 0 ? "\n#define CSG_SATELLITES" : "") + GpuPrimitiveDefines(layout));
   Replace(fs, "//VTK::CSGPrimitives::Dec", vtkCSGPrimitives);
+  Replace(fs, "//VTK::CSGMeshLeaf::Dec", vtkCSGMeshLeaf);
   Replace(fs, "//VTK::Output::Dec", "out vec4 fragOutput0;");
   Replace(fs, "gl_FragData[0]", "fragOutput0");
   return fs;

@@ -184,6 +184,8 @@ float csgEnterBox(vec3 lo, vec3 hi, vec3 o, vec3 d, float tMin, float tMax)
   return inside && t0 <= t1 ? t0 : CSG_INF;
 }
 
+//VTK::CSGMeshLeaf::Dec
+
 // Ray against a node's bounds over (tMin, +inf).
 bool csgIntersectBounds(int node, float tMin)
 {
@@ -205,8 +207,15 @@ bool csgFirstCrossing(CsgInterval iv, int primitive, float tMin, inout CsgHit hi
   return false;
 }
 
-CsgHit csgIntersectLeaf(int primitive, float tMin)
+CsgHit csgIntersectLeaf(ivec4 leaf, float tMin)
 {
+#ifdef CSG_HAS_MESH
+  if (leaf.z >= 0) // a mesh leaf keeps its BVH's root in place of a right child
+  {
+    return csgIntersectMesh(leaf, tMin);
+  }
+#endif
+  int primitive = leaf.y;
   CsgInterval intervals[2];
   int n = csgIntersectPrimitive(primitive, csgOrigin, csgDirection, intervals);
   CsgHit hit = csgNoHit();
@@ -242,7 +251,7 @@ void csgGoTo()
   ivec4 node = texelFetch(csgNodes, csgNode);
   if (node.x == CSG_LEAF)
   {
-    csgReturn(csgIntersectLeaf(node.y, csgTMin));
+    csgReturn(csgIntersectLeaf(node, csgTMin));
     return;
   }
   int left = node.y, right = node.z;
@@ -254,12 +263,12 @@ void csgGoTo()
   csgR = csgNoHit();
   if (gotoL && leftNode.x == CSG_LEAF)
   {
-    csgL = csgIntersectLeaf(leftNode.y, csgTMin);
+    csgL = csgIntersectLeaf(leftNode, csgTMin);
     gotoL = false;
   }
   if (gotoR && rightNode.x == CSG_LEAF)
   {
-    csgR = csgIntersectLeaf(rightNode.y, csgTMin);
+    csgR = csgIntersectLeaf(rightNode, csgTMin);
     gotoR = false;
   }
   if (gotoL && gotoR)

@@ -223,6 +223,22 @@ vtkcsg_add_cli_test(RenderGLCheeseFrames DISPLAY
   STATS cheese-gl.json KEYS ${gl_keys} optimize_time_s
   STDOUT "ms_per_frame +[0-9.e+-]+ \\(mean of 5 frames\\)"
   BUFFERS cheese-gl.vti cheese.vti REQUIRES cheese cheese-cpu)
+# Mesh leaves on the GPU: a hull, cut by a twisted extrusion of text, against the CPU
+# reference's buffers (a ray looping on through a mesh it has crossed, as a difference does).
+file(WRITE "${vtkcsg_cli_work}/mesh-leaves.csg"
+  "difference() {\n  hull() {\n    cube(size = [2, 2, 1], center = true);\n"
+  "    multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 1.5], [0, 0, 0, 1]]) sphere(r = 0.5, $fn = 16);\n"
+  "  }\n  multmatrix([[1, 0, 0, -0.5], [0, 1, 0, -0.5], [0, 0, 1, 0.2], [0, 0, 0, 1]])\n"
+  "    linear_extrude(height = 2, twist = 90, slices = 8) text(text = \"S\", size = 1.2);\n}\n")
+set(mesh_leaves_camera --size 160x120 --camera 3,-5,4,0,0,0.6,0,0,1,30)
+vtkcsg_add_cli_test(RenderMeshLeavesCPU
+  ARGS render mesh-leaves.csg -o mesh-leaves.png --backend cpu ${mesh_leaves_camera}
+    --buffers mesh-leaves.vti
+  FILES mesh-leaves.png mesh-leaves.vti SETUP mesh-leaves-cpu)
+vtkcsg_add_cli_test(RenderMeshLeavesGL DISPLAY
+  ARGS render mesh-leaves.csg -o mesh-leaves-gl.png ${mesh_leaves_camera}
+    --buffers mesh-leaves-gl.vti
+  FILES mesh-leaves-gl.png BUFFERS mesh-leaves-gl.vti mesh-leaves.vti REQUIRES mesh-leaves-cpu)
 add_test(NAME CLI.RenderGLNoDisplay
   COMMAND "${CMAKE_COMMAND}" -E env DISPLAY= "${CMAKE_COMMAND}"
     "-DVTKCSG=$<TARGET_FILE:vtkcsg>" "-DARGS=render^^tiny.csg.json^^-o^^bad.png" "-DFAIL=X display"

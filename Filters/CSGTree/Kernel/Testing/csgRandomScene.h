@@ -182,15 +182,16 @@ inline csg::NodeType RandomOperation(std::mt19937_64& rng)
                  : (u < 0.7 ? csg::NodeType::Intersection : csg::NodeType::Difference);
 }
 
-/** A finalized scene of n primitives, one leaf each, combined in the given shape. */
-inline csg::Scene RandomScene(
-  std::mt19937_64& rng, int n, TreeShape shape, double halfspaceProbability)
+/** A finalized scene of n primitives made by `make`, one leaf each, combined in the given
+ * shape. */
+template <typename MakePrimitive>
+csg::Scene RandomScene(std::mt19937_64& rng, int n, TreeShape shape, MakePrimitive make)
 {
   csg::Scene scene;
   std::vector<int32_t> pool;
   for (int i = 0; i < n; ++i)
   {
-    pool.push_back(scene.AddLeaf(scene.AddPrimitive(RandomPrimitive(rng, halfspaceProbability))));
+    pool.push_back(scene.AddLeaf(scene.AddPrimitive(make(rng))));
   }
   if (shape == TreeShape::Random)
   {
@@ -216,6 +217,15 @@ inline csg::Scene RandomScene(
   scene.Root = pool[0];
   scene.Finalize();
   return scene;
+}
+
+/** A finalized scene of n random primitives (halfspaces with the given probability). */
+inline csg::Scene RandomScene(
+  std::mt19937_64& rng, int n, TreeShape shape, double halfspaceProbability)
+{
+  return RandomScene(rng, n, shape, [halfspaceProbability](std::mt19937_64& r) {
+    return RandomPrimitive(r, halfspaceProbability);
+  });
 }
 }
 

@@ -2,9 +2,12 @@
 // The texel layout read by the GLSL traversal: every node and primitive record holds the
 // scene's values at the documented offsets (leaves carry their primitive in place of left,
 // parents match, infinite bounds are clamped), the height and the stack bounds follow the
-// tree, an empty scene flattens to nothing, and satellites (objects, top-level BVH and
-// instances) land at their documented offsets with ObjectScene::Flatten's global ids.
+// tree, an empty scene flattens to nothing, satellites (objects, top-level BVH and
+// instances) land at their documented offsets with ObjectScene::Flatten's global ids, and a
+// mesh used by two leaves is laid out once: its BVH walked from the texels as the shader walks
+// it reaches every triangle once, inside its nodes' boxes, with its corners and facet.
 #include "csgGpuLayout.h"
+#include "csgMeshLeaf.h"
 #include "csgRandomScene.h"
 
 #include <algorithm>
@@ -141,5 +144,64 @@ int main()
       first[1] == static_cast<float>(object.Primitives[0].R0);
     ok &= Check(same, "instance record " + std::to_string(slot));
   }
+
+  // Mesh leaves: an octahedron under two leaves (one mesh), among analytic primitives.
+  csg::Scene meshes;
+  const csg::Primitive octahedron = csgtest::RandomPrimitive(rng, csg::PrimitiveType::Mesh);
+  const int32_t sphere = meshes.AddLeaf(meshes.AddPrimitive(csg::MakeSphere(csg::Vec3(), 1)));
+  const int32_t first = meshes.AddLeaf(meshes.AddPrimitive(octahedron));
+  const int32_t second = meshes.AddLeaf(meshes.AddPrimitive(octahedron));
+  meshes.Root = meshes.AddOperation(
+    csg::NodeType::Union, sphere, meshes.AddOperation(csg::NodeType::Difference, first, second));
+  meshes.Finalize();
+  const csg::GpuLayout m = csg::FlattenForGpu(meshes);
+  const csg::MeshLeaf& mesh = *octahedron.Mesh;
+  const int32_t root = m.Nodes[4 * first + 2];
+  ok &= Check(
+    m.HasMesh && m.Nodes[4 * sphere + 2] == -1 && root >= 0 && m.Nodes[4 * second + 2] == root,
+    "mesh leaves keep their BVH root, one mesh for both");
+  const float* texels = m.Primitives.data();
+  const int32_t nodes = static_cast<int32_t>(mesh.BVH().size());
+  const int32_t cornerBase = m.Nodes[4 * root + 2] + 2 * nodes, facetBase = 4 * (root + nodes);
+  std::vector<int> seen(mesh.TriangleFacets().size(), 0);
+  std::vector<int32_t> stack{ root };
+  while (!stack.empty())
+  {
+    const int32_t* node = &m.Nodes[4 * stack.back()];
+    stack.pop_back();
+    const float* lo = texels + 4 * node[2];
+    if (node[1] == 0)
+    {
+      stack.insert(stack.end(), { node[0], node[0] + 1 });
+      continue;
+    }
+    for (int32_t k = 0; k < node[1]; ++k)
+    {
+      // Triangle t of the mesh's BVH order: its corners after the nodes' boxes, its facet
+      // in the table after the nodes.
+      const int32_t corners = node[0] + 3 * k, slot = node[3] + k;
+      const int32_t t = (corners - cornerBase) / 3;
+      bool inside = t == slot - facetBase && t >= 0 && t < static_cast<int32_t>(seen.size());
+      if (!inside)
+      {
+        ok &= Check(false, "a BVH leaf's triangles and facets in step");
+        break;
+      }
+      ++seen[t];
+      inside &= m.Nodes[slot] == mesh.TriangleFacets()[t];
+      for (int c = 0; c < 3; ++c)
+      {
+        const double* point = &mesh.Polygons().Points[3 * mesh.Triangles()[3 * t + c]];
+        for (int e = 0; e < 3; ++e)
+        {
+          const float x = texels[4 * (corners + c) + e];
+          inside &= x == static_cast<float>(point[e]) && lo[e] <= x && x <= lo[4 + e];
+        }
+      }
+      ok &= Check(inside, "a triangle's corners and facet, inside its BVH node's box");
+    }
+  }
+  ok &= Check(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }),
+    "the BVH reaches every triangle once");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

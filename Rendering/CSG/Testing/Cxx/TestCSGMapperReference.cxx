@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The GPU traversal against the C++ reference (csgTraversal) on the same rays: random
 // scenes of every primitive type, random transforms, random / left-deep / right-deep
-// trees with halfspaces, seen from random directions at 160 x 120, every other one placed
-// by a rotated, scaled and moved actor. PrimitiveId must be
-// equal on at least 99.5% of the pixels of every scene, and Depth within 1e-4 relative
-// wherever both hit the same primitive, where FaceId must be equal too but on the pixels
+// trees with halfspaces, then scenes of mesh leaves among them (octahedra, and tori
+// tessellated into thousands of triangles: non-convex, a BVH eight levels deep), seen from
+// random directions at 160 x 120, every other one placed by a rotated, scaled and moved actor.
+// PrimitiveId must be equal on at least 99.5% of the pixels of every scene, and Depth within 1e-4
+// relative wherever both hit the same primitive, where FaceId must be equal too but on the pixels
 // that a face edge or silhouette of the reference passes by. Pick must return the actor and
 // the reference's primitive at a hit pixel.
 #include "vtkCSGIdBuffer.h"
@@ -15,6 +16,7 @@
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
 
+#include "csgPrimitiveTessellation.h"
 #include "csgRandomScene.h"
 
 #include <algorithm>
@@ -48,6 +50,31 @@ bool OnReferenceEdge(const vtkCSGRenderingTest::ReferenceImage& ref, int p)
 }
 }
 
+/** Mostly mesh leaves: an octahedron, or a random torus cut into 48 x 48 quads made a mesh
+ * (turned again at random half of the time); a quarter analytic, no halfspace. */
+csg::Primitive RandomPrimitiveOrMesh(std::mt19937_64& rng)
+{
+  if (csgtest::Uniform(rng, 0, 1) < 0.25)
+  {
+    return csgtest::RandomPrimitive(rng, 0.0);
+  }
+  if (csgtest::Uniform(rng, 0, 1) < 0.5)
+  {
+    return csgtest::RandomPrimitive(rng, csg::PrimitiveType::Mesh);
+  }
+  csg::TessellationOptions options;
+  options.Resolution = 48;
+  std::vector<int32_t> faces;
+  const csg::Primitive torus = csgtest::RandomPrimitive(rng, csg::PrimitiveType::Torus);
+  csg::Primitive mesh = csg::MakeMesh(csg::MeshLeaf::Make(
+    csg::TessellatePrimitive(torus, options, csg::PrimitiveBounds(torus), faces), nullptr));
+  if (csgtest::Uniform(rng, 0, 1) < 0.5)
+  {
+    csgtest::RandomTransform(rng, mesh);
+  }
+  return mesh;
+}
+
 int TestCSGMapperReference(int, char*[])
 {
   using namespace vtkCSGRenderingTest;
@@ -56,13 +83,15 @@ int TestCSGMapperReference(int, char*[])
   vtkCSGRenderingTest::Window window;
   vtkNew<vtkCSGIdBuffer> ids;
   double worstEqual = 1, worstDepth = 0;
-  long pixels = 0, equal = 0, faceMismatches = 0, hits = 0;
+  long pixels = 0, equal = 0, faceMismatches = 0, hits = 0, meshHits = 0;
   const csgtest::TreeShape shapes[3] = { csgtest::TreeShape::Random, csgtest::TreeShape::LeftDeep,
     csgtest::TreeShape::RightDeep };
-  for (int trial = 0; trial < 48; ++trial)
+  for (int trial = 0; trial < 56; ++trial)
   {
-    const int n = 1 + trial % 9;
-    auto tree = MakeTree(csgtest::RandomScene(rng, n, shapes[trial % 3], 0.1));
+    const int n = trial < 48 ? 1 + trial % 9 : 1 + trial % 4;
+    auto tree =
+      MakeTree(trial < 48 ? csgtest::RandomScene(rng, n, shapes[trial % 3], 0.1)
+                          : csgtest::RandomScene(rng, n, shapes[trial % 3], RandomPrimitiveOrMesh));
     window.Mapper->SetInputData(tree);
     const csg::Vec3 direction = csgtest::UnitVector(rng);
     const double look[3] = { direction.x, direction.y, direction.z };
@@ -83,6 +112,7 @@ int TestCSGMapperReference(int, char*[])
     ok &= Check(ids->Capture(window.Renderer), "capture");
 
     const ReferenceImage ref = TraceReference(window.Renderer, window.Actor, tree->GetScene());
+
     vtkPointData* pd = ids->GetIdBuffer()->GetPointData();
     auto* gpuPrimitive = vtkIntArray::SafeDownCast(pd->GetArray("PrimitiveId"));
     auto* gpuFace = vtkIntArray::SafeDownCast(pd->GetArray("FaceId"));
@@ -108,6 +138,7 @@ int TestCSGMapperReference(int, char*[])
         continue;
       }
       ++sceneHits;
+      meshHits += tree->GetScene().Primitives[g].Type == csg::PrimitiveType::Mesh;
       pickPixel = static_cast<long>(p);
       if (gpuFace->GetValue(p) != ref.FaceId[p])
       {
@@ -146,8 +177,9 @@ int TestCSGMapperReference(int, char*[])
   }
   ok &= Check(!ids->Pick(-1, 0) && ids->GetPickedProp() == nullptr, "Pick outside the viewport");
   ok &= Check(hits > pixels / 20, "the scenes cover the images");
+  ok &= Check(meshHits > 8 * Width * Height / 20, "mesh leaves seen on 5% of their scenes' pixels");
   std::printf("PrimitiveId equal on %.3f%% of %ld pixels (worst scene %.3f%%), %ld hit pixels, "
-              "%ld face mismatches, worst relative depth error %.2e\n",
-    100.0 * equal / pixels, pixels, 100 * worstEqual, hits, faceMismatches, worstDepth);
+              "%ld face mismatches, worst relative depth error %.2e, %ld pixels on mesh leaves\n",
+    100.0 * equal / pixels, pixels, 100 * worstEqual, hits, faceMismatches, worstDepth, meshHits);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
