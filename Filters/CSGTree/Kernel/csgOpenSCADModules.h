@@ -29,6 +29,7 @@ enum class Module : uint8_t
   Circle,
   Polygon,
   Text,
+  Surface,
   LinearExtrude,
   RotateExtrude,
   Offset,

@@ -9,6 +9,7 @@
 #include "csgOpenSCADProjection.h"
 #include "csgOpenSCADResize.h"
 #include "csgOpenSCADSolids.h"
+#include "csgOpenSCADSurface.h"
 #include "csgOpenSCADSyntax.h"
 #include "csgOpenSCADText.h"
 
@@ -167,7 +168,8 @@ private:
 
     if (module == Module::Sphere || module == Module::Cube || module == Module::Cylinder ||
       module == Module::Polyhedron || module == Module::Import || module == Module::Square ||
-      module == Module::Circle || module == Module::Polygon || module == Module::Text)
+      module == Module::Circle || module == Module::Polygon || module == Module::Text ||
+      module == Module::Surface)
     {
       this->Lex.Expect(
         ';', ("after '" + name.Text + "(...)' (a primitive has no children)").c_str());
@@ -470,17 +472,22 @@ private:
     {
       return this->AddShape(Text(args, facets, m, context.Line, context.Column));
     }
-    if (module == Module::Import)
+    if (module == Module::Import || module == Module::Surface)
     {
+      const bool import = module == Module::Import;
       if (!this->ImportDirectory)
       {
-        Fail(context.Line, context.Column, "import: only in a model read from a file");
+        Fail(context.Line, context.Column,
+          std::string(import ? "import" : "surface") + ": only in a model read from a file");
       }
-      return Determinant(m) == 0
-        ? Empty
-        : this->AddLeaf(
-            MakeMesh(Import(args, *this->ImportDirectory, m, context.Line, context.Column)),
-            context, facets);
+      if (Determinant(m) == 0)
+      {
+        return Empty;
+      }
+      return this->AddLeaf(
+        MakeMesh(import ? Import(args, *this->ImportDirectory, m, context.Line, context.Column)
+                        : HeightMap(args, *this->ImportDirectory, m, context.Line, context.Column)),
+        context, facets);
     }
     if (module == Module::Polyhedron)
     {
