@@ -10,7 +10,6 @@ packages=(
   libpolyclipping-dev                  # Clipper: OpenSCAD's 2D shapes, as OpenSCAD does them
   libharfbuzz-dev libfreetype-dev libfontconfig-dev  # text(), with the libraries OpenSCAD uses
   fonts-liberation2                    # and its default font, Liberation Sans
-  libpng-dev                           # surface() of a PNG heightmap
   nlohmann-json3-dev
   libopencv-dev
   libopenvdb-dev libboost-iostreams-dev  # Debian's FindOpenVDB.cmake also asks for Boost.Iostreams

@@ -10,11 +10,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(polyclipping REQUIRED IMPORTED_TARGET polyclipping)
 # text() as OpenSCAD lays it out: fonts found by fontconfig, shaped by HarfBuzz, drawn by FreeType.
 pkg_check_modules(text_libraries REQUIRED IMPORTED_TARGET harfbuzz freetype2 fontconfig)
-# surface() of a PNG heightmap.
-find_package(PNG REQUIRED)
 # csgTreeToMesh runs the n-ary boolean kernel on the tessellated leaves.
 target_link_libraries(csgTreeKernel PUBLIC csgKernel PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL
-  PkgConfig::polyclipping PkgConfig::text_libraries PNG::PNG)
+  PkgConfig::polyclipping PkgConfig::text_libraries)
 # minkowski() of non-convex solids decomposes them with CGAL's Nef polyhedra, whose hash maps
 # GCC's -O3 flags as maybe uninitialized: a false positive inside CGAL's headers.
 set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/csgOpenSCADMinkowski.cxx" PROPERTIES

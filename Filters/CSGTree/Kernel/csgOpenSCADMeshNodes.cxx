@@ -137,30 +137,15 @@ std::shared_ptr<const MeshLeaf> Polyhedron(
   return leaf;
 }
 
-std::filesystem::path NodeFile(const Arguments& args, const std::string& directory,
-  const char* module, int line, int column, const Value*& file, bool mustExist)
-{
-  file = args.Get("file", 0);
-  if (!file || file->Type != Value::Kind::String)
-  {
-    Fail(line, column, std::string(module) + ": needs file = \"...\"");
-  }
-  const std::filesystem::path path = std::filesystem::path(directory) / file->String;
-  std::error_code code;
-  if (mustExist && !std::filesystem::is_regular_file(path, code))
-  {
-    Fail(file->Line, file->Column,
-      std::string(module) + ": '" + path.string() +
-        "': not found (relative to the model's folder)");
-  }
-  return path;
-}
-
 std::shared_ptr<const MeshLeaf> Import(const Arguments& args, const std::string& directory,
   const double transform[12], int line, int column)
 {
-  const Value* file = nullptr;
-  const std::filesystem::path path = NodeFile(args, directory, "import", line, column, file, false);
+  const Value* file = args.Get("file", 0);
+  if (!file || file->Type != Value::Kind::String)
+  {
+    Fail(line, column, "import: needs file = \"...\"");
+  }
+  const std::filesystem::path path = std::filesystem::path(directory) / file->String;
   const std::string named = "import: '" + path.string() + "'";
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
@@ -170,7 +155,11 @@ std::shared_ptr<const MeshLeaf> Import(const Arguments& args, const std::string&
     Fail(file->Line, file->Column,
       named + ": only closed meshes (.stl, .off, .obj, .ply) are supported");
   }
-  NodeFile(args, directory, "import", line, column, file, true);
+  std::error_code code;
+  if (!std::filesystem::is_regular_file(path, code))
+  {
+    Fail(file->Line, file->Column, named + ": not found (relative to the model's folder)");
+  }
   std::vector<Point3> points;
   std::vector<std::vector<std::size_t>> polygons;
   if (!CGAL::IO::read_polygon_soup(path.string(), points, polygons) || polygons.empty())

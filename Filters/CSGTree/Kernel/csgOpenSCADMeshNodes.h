@@ -8,7 +8,6 @@
 #include "csgSceneOpenSCAD.h"
 
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,14 +25,6 @@ namespace openscad
  */
 std::shared_ptr<const MeshLeaf> Polyhedron(
   const Arguments& args, const double transform[12], int line, int column);
-
-/**
- * The file that `module`'s file = "..." names, relative to `directory`, with the argument (for
- * errors at its place); fails naming the module without a file argument. `mustExist`: fails
- * too when it is not a regular file.
- */
-std::filesystem::path NodeFile(const Arguments& args, const std::string& directory,
-  const char* module, int line, int column, const Value*& file, bool mustExist);
 
 /**
  * import(file) of a closed mesh (STL, OFF, OBJ or PLY, by CGAL's polygon soup readers, its

@@ -15,12 +15,12 @@ Module Classify(const Token& name)
     { "intersection", Module::Intersection }, { "difference", Module::Difference },
     { "multmatrix", Module::Multmatrix }, { "color", Module::Color }, { "sphere", Module::Sphere },
     { "cube", Module::Cube }, { "cylinder", Module::Cylinder },
-    { "polyhedron", Module::Polyhedron }, { "import", Module::Import },
-    { "surface", Module::Surface }, { "hull", Module::Hull }, { "minkowski", Module::Minkowski },
-    { "square", Module::Square }, { "circle", Module::Circle }, { "polygon", Module::Polygon },
-    { "text", Module::Text }, { "linear_extrude", Module::LinearExtrude },
-    { "rotate_extrude", Module::RotateExtrude }, { "offset", Module::Offset },
-    { "resize", Module::Resize }, { "projection", Module::Projection } };
+    { "polyhedron", Module::Polyhedron }, { "import", Module::Import }, { "hull", Module::Hull },
+    { "minkowski", Module::Minkowski }, { "square", Module::Square }, { "circle", Module::Circle },
+    { "polygon", Module::Polygon }, { "text", Module::Text },
+    { "linear_extrude", Module::LinearExtrude }, { "rotate_extrude", Module::RotateExtrude },
+    { "offset", Module::Offset }, { "resize", Module::Resize },
+    { "projection", Module::Projection } };
   for (const auto& [text, module] : known)
   {
     if (name.Text == text)
@@ -34,8 +34,7 @@ Module Classify(const Token& name)
     "children" };
   std::string hint =
     " (supported: union, difference, intersection, group, render, multmatrix, "
-    "color, hull, minkowski, sphere, cube, cylinder, polyhedron, import, surface, square, circle, "
-    "polygon, "
+    "color, hull, minkowski, sphere, cube, cylinder, polyhedron, import, square, circle, polygon, "
     "text, offset, linear_extrude, rotate_extrude, resize, projection)";
   for (const char* s : source)
   {

@@ -29,7 +29,6 @@ enum class Module : uint8_t
   Circle,
   Polygon,
   Text,
-  Surface,
   LinearExtrude,
   RotateExtrude,
   Offset,

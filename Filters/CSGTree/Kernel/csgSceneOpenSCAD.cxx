@@ -9,7 +9,6 @@
 #include "csgOpenSCADProjection.h"
 #include "csgOpenSCADResize.h"
 #include "csgOpenSCADSolids.h"
-#include "csgOpenSCADSurface.h"
 #include "csgOpenSCADSyntax.h"
 #include "csgOpenSCADText.h"
 
@@ -168,8 +167,7 @@ private:
 
     if (module == Module::Sphere || module == Module::Cube || module == Module::Cylinder ||
       module == Module::Polyhedron || module == Module::Import || module == Module::Square ||
-      module == Module::Circle || module == Module::Polygon || module == Module::Text ||
-      module == Module::Surface)
+      module == Module::Circle || module == Module::Polygon || module == Module::Text)
     {
       this->Lex.Expect(
         ';', ("after '" + name.Text + "(...)' (a primitive has no children)").c_str());
@@ -472,22 +470,17 @@ private:
     {
       return this->AddShape(Text(args, facets, m, context.Line, context.Column));
     }
-    if (module == Module::Import || module == Module::Surface)
+    if (module == Module::Import)
     {
-      const bool import = module == Module::Import;
       if (!this->ImportDirectory)
       {
-        Fail(context.Line, context.Column,
-          std::string(import ? "import" : "surface") + ": only in a model read from a file");
+        Fail(context.Line, context.Column, "import: only in a model read from a file");
       }
-      if (Determinant(m) == 0)
-      {
-        return Empty;
-      }
-      return this->AddLeaf(
-        MakeMesh(import ? Import(args, *this->ImportDirectory, m, context.Line, context.Column)
-                        : HeightMap(args, *this->ImportDirectory, m, context.Line, context.Column)),
-        context, facets);
+      return Determinant(m) == 0
+        ? Empty
+        : this->AddLeaf(
+            MakeMesh(Import(args, *this->ImportDirectory, m, context.Line, context.Column)),
+            context, facets);
     }
     if (module == Module::Polyhedron)
     {

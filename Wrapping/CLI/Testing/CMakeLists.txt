@@ -153,7 +153,7 @@ file(WRITE "${vtkcsg_cli_work}/tiny.csg"
   "difference() {\n  cube(size = [1, 1, 1], center = false);\n"
   "  multmatrix([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [0, 0, 0, 1]]) sphere(r = 0.6);\n}\n")
 file(WRITE "${vtkcsg_cli_work}/broken.csg.json" "{\"format\": \"vtkcsg-scene\", \"version\": 1, \"primitives\": [")
-file(WRITE "${vtkcsg_cli_work}/unsupported.csg" "roof(method = \"straight\") square(2);\n")
+file(WRITE "${vtkcsg_cli_work}/surface.csg" "surface(file = \"heights.dat\");\n")
 
 vtkcsg_add_cli_test(OptimizeHelp ARGS optimize --help)
 vtkcsg_add_cli_test(RenderHelp ARGS render --help)
@@ -189,7 +189,7 @@ vtkcsg_add_cli_test(RenderNotPNG ARGS render tiny.csg.json -o bad.jpg FAIL ".png
 vtkcsg_add_cli_test(RenderMissingScene ARGS render missing.csg.json -o bad.png FAIL "missing.csg.json")
 vtkcsg_add_cli_test(RenderBrokenScene ARGS render broken.csg.json -o bad.png FAIL "broken.csg.json")
 vtkcsg_add_cli_test(RenderUnsupportedOpenSCAD
-  ARGS render unsupported.csg -o bad.png FAIL "unsupported construct 'roof'")
+  ARGS render surface.csg -o bad.png FAIL "unsupported construct 'surface'")
 vtkcsg_add_cli_test(RenderUnknownSceneType ARGS render tiny.off -o bad.png FAIL "unknown scene extension")
 
 vtkcsg_add_cli_test(SceneHelp ARGS scene --help)
@@ -288,7 +288,7 @@ vtkcsg_add_cli_test(MeshBadOutput ARGS mesh tiny.csg.json -o tiny.png FAIL "unkn
 vtkcsg_add_cli_test(MeshBadGrouping
   ARGS mesh tiny.csg.json -o bad.stl --grouping -1 FAIL "--grouping needs an integer")
 vtkcsg_add_cli_test(MeshUnsupportedOpenSCAD
-  ARGS mesh unsupported.csg -o bad.stl FAIL "unsupported construct 'roof'")
+  ARGS mesh surface.csg -o bad.stl FAIL "unsupported construct 'surface'")
 
 # Visual hulls: a dataset written by `vtkcsg views`, and the committed ones in Data/.
 set(visual_hull_keys cones cone_facets time_s stages output_triangles output_points volume errors)

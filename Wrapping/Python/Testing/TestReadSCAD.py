@@ -1,7 +1,8 @@
 """OpenSCAD programs through vtkCSGTreeReader: a .scad is evaluated by the installed openscad
 into its CSG tree, which meshes to the volume and bounds of OpenSCAD's own STL (float32: 1e-4
-relative in volume) -- text() and surface() among them; a syntax
-error, a 2D import (DXF) and a missing openscad are one clear error each and an empty tree. Skips (exit 125) without openscad.
+relative in volume) -- text() among them; a syntax
+error, an unsupported construct and a missing openscad are one clear error each and an empty
+tree. Skips (exit 125) without openscad.
     python3 TestReadSCAD.py [shared-data folder]"""
 import shutil
 import subprocess
@@ -9,12 +10,10 @@ import sys
 from pathlib import Path
 
 from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING, VTK_UNSIGNED_CHAR
+from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkMassProperties, vtkTriangleFilter
 from vtkmodules.vtkIOGeometry import vtkSTLReader
-from vtkmodules.vtkIOImage import vtkPNGWriter
 
 from vtkcsg import vtkCSGTreeReader, vtkCSGTreeToPolyData
 
@@ -33,7 +32,7 @@ Path("twisted.scad").write_text(
     "  difference() { square(10); translate([5, 4]) circle(r = 2, $fn = 12); }\n"
     "translate([40, 0, 0]) rotate_extrude(angle = 250, $fn = 30) translate([5, 0]) circle(r = 2);\n")
 Path("syntax.scad").write_text("cube(2\n")
-Path("drawing.scad").write_text("linear_extrude(1) import(\"drawing.dxf\");\n")
+Path("surface.scad").write_text("surface(file = \"heights.dat\");\n")
 # text() laid out as OpenSCAD does: kerned pairs, UTF-8, alignments, spacing, curve pieces from
 # $fn, a named bold serif font, a vertical run, and text cut by a box it overhangs (so that the
 # glyphs' places decide the volume, not only their areas).
@@ -46,23 +45,6 @@ texts = {
     "engraved.scad": 'difference() { cube([40, 14, 3]);\n'
                      '  translate([2, 2, 2]) linear_extrude(2) text("Engraved", size = 9); }',
 }
-# surface() of a .dat grid (centred, a ball cut out of it) and of a PNG (inverted, turned).
-Path("heights.dat").write_text("# a ridge\n1 2 4 2\n2 5 7 3\n\n1 3 6 2\n0 1 2 1\n")
-grey = vtkImageData()
-grey.SetDimensions(6, 4, 1)
-grey.AllocateScalars(VTK_UNSIGNED_CHAR, 3)
-for y in range(4):
-    for x in range(6):
-        for c in range(3):
-            grey.SetScalarComponentFromDouble(x, y, 0, c, (37 * x + 61 * y + 19 * c) % 256)
-png = vtkPNGWriter()
-png.SetFileName("heights.png")
-png.SetInputData(grey)
-png.Write()
-texts["surfaces.scad"] = ('difference() { surface(file = "heights.dat", center = true);\n'
-                          '  translate([0, 0, 6]) sphere(2, $fn = 24); }\n'
-                          'translate([10, 0, 0]) rotate([0, 0, 30]) '
-                          'surface(file = "heights.png", invert = true);')
 for name, source in texts.items():
     Path(name).write_text(source + "\n")
 models = [Path("drilled.scad"), Path("twisted.scad")] + [Path(name) for name in texts]
@@ -119,7 +101,7 @@ for model in models:
 
 for name, executable, expected in (
         ("syntax.scad", "openscad", "Parser error"),
-        ("drawing.scad", "openscad", "only closed meshes"),
+        ("surface.scad", "openscad", "unsupported construct 'surface'"),
         ("drilled.scad", "no-such-openscad", "'no-such-openscad' not found")):
     reader = vtkCSGTreeReader()
     reader.SetFileName(name)

@@ -127,8 +127,8 @@ def test_scad_through_openscad(tmp_path):
                if line.strip().startswith("vertex")]
     theirs = volume(np.array(corners), np.arange(len(corners)).reshape(-1, 3))
     assert closed(F) and abs(volume(V, F) - theirs) < 1e-4 * theirs
-    (tmp_path / "drawing.scad").write_text("linear_extrude(1) import(\"drawing.dxf\");\n")
-    with pytest.raises(ValueError, match="drawing.scad: .*only closed meshes"):
-        vtkcsg.read_scene(tmp_path / "drawing.scad")
+    (tmp_path / "surface.scad").write_text("surface(file = \"heights.dat\");\n")
+    with pytest.raises(ValueError, match="surface.scad: .*unsupported construct 'surface'"):
+        vtkcsg.read_scene(tmp_path / "surface.scad")
     with pytest.raises(ValueError, match="'no-such-openscad' not found"):
         vtkcsg.read_scene(model, openscad="no-such-openscad")

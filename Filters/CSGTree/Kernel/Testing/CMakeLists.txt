@@ -20,6 +20,3 @@ set_tests_properties(CSGTree.TestSceneOpenSCADSharedData
 vtkcsg_label_tests(kernel)
 # The hull's throw-away is checked against CGAL's hull of all the points.
 target_link_libraries(CSGTreeTestHullCandidates PRIVATE CGAL::CGAL)
-# surface()'s test writes its PNG with libpng.
-find_package(PNG REQUIRED)
-target_link_libraries(CSGTreeTestOpenSCADSurface PRIVATE PNG::PNG)

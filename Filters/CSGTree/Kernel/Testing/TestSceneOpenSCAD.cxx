@@ -287,15 +287,14 @@ void ExpectError(const std::string& text, int line, int column, const char* what
 void TestErrors()
 {
   // Each unsupported construct, inside a valid tree, named at its own line and column.
-  const char* unsupported[] = { "translate", "module", "frobnicate" };
+  const char* unsupported[] = { "surface", "translate", "module", "frobnicate" };
   for (const char* name : unsupported)
   {
     ExpectError(
       std::string("union() {\n\tcube(1);\n\t\t") + name + "(points = [[0, 0], [1, 0]]);\n}\n", 3, 3,
       (std::string("unsupported construct '") + name + "'").c_str());
   }
-  ExpectError(
-    "difference() {\n  cube(1);\n  %  frobnicate(file = \"h.dat\");\n}", 3, 6, "'frobnicate'");
+  ExpectError("difference() {\n  cube(1);\n  %  surface(file = \"h.dat\");\n}", 3, 6, "'surface'");
 
   // Malformed syntax.
   ExpectError("cube(1)\nsphere(1);", 2, 1, "expected ';'");
